@@ -60,7 +60,8 @@ class EipmGaitPlan : public GaitPlan {
       k.tTo = start + h;
       k.x = (2 * n + side) * L;
       k.z = side == 0 ? lateral : -lateral;
-      if (k.tTo >= t0 && k.tIc <= t1) out.push_back(k);
+      // One phase beyond t1 on either side, so that a swing near the ends has its next contact.
+      if (k.tTo >= t0 - h && k.tIc <= t1 + h) out.push_back(k);
     }
     return out;
   }
