@@ -16,6 +16,7 @@
 #include "core/so/static_optimization.h"
 #include "core/gait/gait_pipeline.h"
 #include "core/study/study_setup.h"
+#include "bench/study_bench.h"
 #include "plugins/builtin/register_builtins.h"
 
 using namespace gaitapp;
@@ -127,5 +128,7 @@ int main(int argc, char** argv) {
     std::snprintf(label, sizeof label, "pipeline p -> muscle forces, one cycle (%d frames)", frames);
     report(label, tEval, 50e-3, base, "");
   }
+  // 5. The whole GMED study as a user runs it (bench/study_bench.cpp).
+  benchGmedStudy();
   return 0;
 }
