@@ -1,5 +1,7 @@
 #include "core/common/properties.h"
 
+#include <algorithm>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -42,6 +44,15 @@ bool parseBool(const std::string& text, const SourceLoc& loc) {
   if (t == "true" || t == "1") return true;
   if (t == "false" || t == "0") return false;
   throw InputError(loc, "expected true or false, got '" + t + "'");
+}
+
+void rejectUnknownKeys(const PropertyMap& props, const std::vector<std::string>& known, const std::string& owner) {
+  for (const auto& kv : props.values) {
+    if (std::find(known.begin(), known.end(), kv.first) != known.end()) continue;
+    std::string list;
+    for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw InputError(props.locOf(kv.first), "unknown element <" + kv.first + "> in " + owner + "; known: " + list);
+  }
 }
 
 SourceLoc PropertyMap::locOf(const std::string& key) const {

@@ -33,6 +33,11 @@ class PropertyMap {
   SourceLoc locOf(const std::string& key) const;
 };
 
+/// Throws InputError at the first key of `props` that is not in `known`, naming the key, the
+/// owner (e.g. "<planner type=\"eipm\">") and the known keys. Studies use it so that a
+/// misspelt setting is an error instead of a silently ignored default.
+void rejectUnknownKeys(const PropertyMap& props, const std::vector<std::string>& known, const std::string& owner);
+
 /// Parses a finite double from text; throws InputError(loc, ...) if it is not one.
 double parseDouble(const std::string& text, const SourceLoc& loc);
 /// Parses whitespace-separated finite doubles.

@@ -15,6 +15,9 @@ CompositeObjective::CompositeObjective(const Registry& registry, const std::vect
     PropertyMap props = s.properties;
     if (props.loc.file.empty() && props.loc.line == 0) props.loc = s.loc;
     std::unique_ptr<Objective> o = registry.objectives.create(s.type, s.loc, props);
+    std::vector<std::string> known;
+    for (const ParamDoc& d : registry.objectives.info(s.type, s.loc).params) known.push_back(d.name);
+    rejectUnknownKeys(s.properties, known, "<objective type=\"" + s.type + "\">");
     o->bind(context);
     labels_.push_back(o->label());
     weights_[static_cast<Eigen::Index>(i)] = s.weight;

@@ -20,7 +20,14 @@ std::unique_ptr<Planner> makeStudyPlanner(const StudySpec& study, const Model& m
     setDefault("toe", fm.toe - 0.01);
     setDefault("metatarsal", fm.toe - 0.04);
   }
-  return registry.planners.create(study.plannerType, study.plannerLoc, props);
+  std::unique_ptr<Planner> planner = registry.planners.create(study.plannerType, study.plannerLoc, props);
+  // The study's own settings must be ones the planner declares (gaitapp plugins lists them),
+  // or bounds of its parameters p.
+  std::vector<std::string> known;
+  for (const ParamDoc& d : registry.planners.info(study.plannerType, study.plannerLoc).params) known.push_back(d.name);
+  for (const PlanParameter& p : planner->parameters()) known.push_back("bounds." + p.name);
+  rejectUnknownKeys(study.planner, known, "<planner type=\"" + study.plannerType + "\">");
+  return planner;
 }
 
 PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<double>& strength) {
@@ -30,6 +37,10 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
   s.reserveOptimalForce = study.reserveOptimalForce;
   s.muscleStrength = strength;
   const PropertyMap& p = study.pipeline;
+  rejectUnknownKeys(p,
+                    {"foot.clearance", "foot.pitch_ic", "foot.pitch_to", "foot.l_s", "foot.half_width", "include_passive",
+                     "ik.kp", "ik.kd", "ik.posture_k", "ik.posture_d"},
+                    "<pipeline>");
   s.foot.clearance = p.getDouble("foot.clearance", s.foot.clearance);
   s.foot.pitch_ic = p.getDouble("foot.pitch_ic", s.foot.pitch_ic);
   s.foot.pitch_to = p.getDouble("foot.pitch_to", s.foot.pitch_to);

@@ -107,6 +107,34 @@ TEST(StudyBadInput, UnknownElement) {
                    "unknown element");
 }
 
+// Misspelt settings are errors, not silently ignored defaults: in the planner (checked
+// against the settings the planner declares), in <pipeline>, and in an objective.
+TEST(StudyBadInput, UnknownPlannerSetting) {
+  expectStudyError(badStudy("s_psetting", "<height>", "<hieght>0.93</hieght>\n    <height>"),
+                   "unknown element <hieght> in <planner type=\"eipm\">");
+}
+
+TEST(StudyBadInput, BoundsOfAPlannerSettingThatIsNoParameter) {
+  expectStudyError(badStudy("s_pbounds", "<height>", "<bounds><height>0.9 1.0</height></bounds>\n    <height>"),
+                   "unknown element <bounds.height>");
+}
+
+TEST(StudyBadInput, UnknownPipelineSetting) {
+  expectStudyError(badStudy("s_pipe", "<clearance>", "<clearence>0.01</clearence><clearance>"),
+                   "unknown element <foot.clearence> in <pipeline>");
+}
+
+TEST(StudyBadInput, UnknownObjectiveSetting) {
+  std::string dir = test::tempDir("s_objsetting");
+  std::string s = slurp(test::sourceDir() + "/examples/gmed_weakness/study.xml");
+  const std::string from = "<objective type=\"muscle_force_integral\" weight=\"1\"/>";
+  ASSERT_NE(s.find(from), std::string::npos);
+  s.replace(s.find(from), from.size(),
+            "<objective type=\"muscle_force_integral\" weight=\"1\"><musles>glut_med*</musles></objective>");
+  std::ofstream(dir + "/study.xml") << s;
+  expectStudyError(dir, "unknown element <musles> in <objective type=\"muscle_force_integral\">");
+}
+
 TEST(StudyBadInput, UnwritableOutputFolder) {
   std::string dir = badStudy("s_out", "<sample_rate>", "<sample_rate>");
   std::ofstream(dir + "/blocker") << "a file where the output folder should be";
