@@ -5,10 +5,31 @@
 #include <map>
 
 #include "app/plugins_command.h"
+#include "core/common/error.h"
 
 namespace gaitapp::app {
 
 namespace {
+
+const char* const kSweepHelp =
+    "usage: gaitapp sweep SWEEP.xml [--out DIR] [--threads N] [--study-threads N] [--retry-failed]\n"
+    "                    [--report] [--bench]\n"
+    "       mpirun -np N gaitapp sweep SWEEP.xml ...   (across machines; built with MPI)\n\n"
+    "Runs every study of a sweep (schema in docs/sweep.md: a base study and axes - weakened\n"
+    "muscle groups, strength k, models, study settings - whose product is the set of studies).\n"
+    "Each study runs in its own process into DIR/<id>/ (the study file, log.txt, its outputs);\n"
+    "DIR/sweep.tsv has one row per study (axes, headline numbers, status, error, wall time),\n"
+    "rewritten after every study; with a k axis, DIR/strength.png plots the gait against k.\n"
+    "A rerun skips studies with complete results and keeps failed ones unless --retry-failed.\n"
+    "  --out DIR           output folder (default: the sweep's <output>)\n"
+    "  --threads N         threads in all (default: the machine's cores): min(N, studies) run\n"
+    "                      at once, each with N / running optimizer threads (at least 1)\n"
+    "  --study-threads N   optimizer threads per study (MPI: per rank; default 1)\n"
+    "  --retry-failed      rerun the studies that failed before\n"
+    "  --report            each study also writes its report (video, figures)\n"
+    "  --bench             run the sweep from scratch with 1 thread and with N, print studies\n"
+    "                      per minute and the speed-up (into DIR/bench_1, DIR/bench_N)\n"
+    "Exit status 0 all studies ok, 3 some failed (see sweep.tsv), 130 after Ctrl-C.\n";
 
 struct Command {
   std::string summary;
@@ -71,6 +92,7 @@ const std::map<std::string, Command>& commands() {
         "(kg m^2/s, ground axes: x forward, y up, z right; L_x is the frontal-plane component)\n"
         "for each frame, e.g. of a measured walk to compare with a planned gait.\n",
         runCentroidal}},
+      {"sweep", {"run many studies: the product of a sweep file's axes (threads or MPI)", kSweepHelp, runSweep}},
       {"plugins", {"list muscle models, objectives and planners", kPluginsHelp, runPluginsCommand}},
       {"render",
        {"offscreen MP4 of any motion on a model (frontal and sagittal views)",
@@ -105,6 +127,24 @@ void printHelp() {
 }
 
 }  // namespace
+
+int runGuarded(const std::function<int()>& fn) {
+  try {
+    return fn();
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "gaitapp: %s\n", e.what());
+    return 2;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "gaitapp: error: %s\n", e.what());
+    return 2;
+  } catch (const NumericalError& e) {
+    std::fprintf(stderr, "gaitapp: numerical failure: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gaitapp: error: %s\n", e.what());
+    return 1;
+  }
+}
 
 int runCommand(Registry& registry, const std::vector<std::string>& args) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,6 +22,12 @@ int runSo(Registry& registry, const std::vector<std::string>& args);
 int runStudy(Registry& registry, const std::vector<std::string>& args);
 int runCentroidal(Registry& registry, const std::vector<std::string>& args);
 int runRender(Registry& registry, const std::vector<std::string>& args);
+int runSweep(Registry& registry, const std::vector<std::string>& args);
+
+/// Runs fn, catching every error once and printing it as one line on stderr; returns fn's
+/// exit status or the error's: 2 usage / bad input, 3 numerical failure, 1 anything else.
+/// (main, and each study process of a sweep.)
+int runGuarded(const std::function<int()>& fn);
 
 /// Dispatches `gaitapp COMMAND ...`; returns the exit status.
 int runCommand(Registry& registry, const std::vector<std::string>& args);

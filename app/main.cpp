@@ -12,21 +12,9 @@
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  try {
+  return gaitapp::app::runGuarded([&] {
     gaitapp::Registry registry;
     gaitapp::registerBuiltins(registry);
     return gaitapp::app::runCommand(registry, args);
-  } catch (const gaitapp::app::UsageError& e) {
-    std::fprintf(stderr, "gaitapp: %s\n", e.what());
-    return 2;
-  } catch (const gaitapp::InputError& e) {
-    std::fprintf(stderr, "gaitapp: error: %s\n", e.what());
-    return 2;
-  } catch (const gaitapp::NumericalError& e) {
-    std::fprintf(stderr, "gaitapp: numerical failure: %s\n", e.what());
-    return 3;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "gaitapp: error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -1,6 +1,15 @@
 # The core library: model spec, reader, builder, algorithms. Sources are globbed
 # so that adding a file pair in a stage folder needs no CMake edit.
 file(GLOB_RECURSE GAITAPP_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Sweeps across machines (core/sweep/sweep_mpi.cpp) only when MPI is found (Debian:
+# libopenmpi-dev); without it `gaitapp sweep` runs on one machine.
+option(GAITAPP_MPI "Build MPI support for gaitapp sweep (when MPI is found)" ON)
+if(GAITAPP_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
+if(NOT (GAITAPP_MPI AND MPI_C_FOUND))
+  list(FILTER GAITAPP_CORE_SOURCES EXCLUDE REGEX "/sweep/sweep_mpi\\.cpp$")
+endif()
 add_library(gaitapp_core SHARED ${GAITAPP_CORE_SOURCES})
 add_library(gaitapp::core ALIAS gaitapp_core)
 target_include_directories(gaitapp_core PUBLIC
@@ -11,6 +20,16 @@ target_link_libraries(gaitapp_core PUBLIC gaitapp_simbody Eigen3::Eigen
   PRIVATE tinyxml2::tinyxml2 Threads::Threads ${CMAKE_DL_LIBS})
 # Where the bundled model is found when a study names none.
 target_compile_definitions(gaitapp_core PRIVATE GAITAPP_SOURCE_DIR_FOR_MODELS="${PROJECT_SOURCE_DIR}")
+
+if(GAITAPP_MPI AND MPI_C_FOUND)
+  target_link_libraries(gaitapp_core PRIVATE MPI::MPI_C)
+  # Only the two files that use it see the definition (no rebuild of the rest when MPI comes or goes).
+  set_property(SOURCE sweep/sweep_mpi.cpp APPEND PROPERTY COMPILE_DEFINITIONS GAITAPP_HAVE_MPI)
+  set(GAITAPP_HAVE_MPI ON PARENT_SCOPE)  # app/CMakeLists.txt: app/sweep_command.cpp
+  message(STATUS "gaitapp: MPI sweeps enabled (${MPI_C_LIBRARIES})")
+else()
+  message(STATUS "gaitapp: MPI not found or GAITAPP_MPI=OFF: sweeps run on one machine")
+endif()
 
 # Rendering (core/render): OSMesa offscreen GL, FreeType text, libav* H.264 MP4, libpng.
 # Link libOSMesa only, never libGL as well: with libGL first, every GL call silently

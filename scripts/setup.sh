@@ -9,6 +9,7 @@ PKGS=(
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev ffmpeg
   libfreetype-dev fonts-dejavu-core nlohmann-json3-dev libpng-dev
   libplplot-dev plplot-driver-cairo
+  libopenmpi-dev openmpi-bin
 )
 PKGS+=("$@")  # extra packages from callers (scripts/setup_fuzz.sh)
 missing=()

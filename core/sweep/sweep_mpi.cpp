@@ -1,0 +1,142 @@
+// Compiled only when CMake finds MPI (core/CMakeLists.txt, option GAITAPP_MPI).
+#include "core/sweep/sweep_mpi.h"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <ostream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "core/sweep/study_process.h"
+
+namespace gaitapp {
+
+namespace {
+
+constexpr int kTagWork = 1;    // rank 0 -> worker: study index, or -1 (no more work)
+constexpr int kTagResult = 2;  // worker -> rank 0: the outcome as JSON text
+
+std::string encode(int index, const StudyOutcome& o) {
+  nlohmann::json j;
+  j["index"] = index;
+  j["status"] = o.status;
+  j["exit"] = o.exitCode;
+  j["error"] = o.error;
+  j["summary"] = o.summaryJson;
+  j["wall_s"] = o.wallSeconds;
+  return j.dump();
+}
+
+StudyOutcome decode(const std::string& text, int& index) {
+  auto j = nlohmann::json::parse(text);
+  StudyOutcome o;
+  index = j["index"];
+  o.status = j["status"];
+  o.exitCode = j["exit"];
+  o.error = j["error"];
+  o.summaryJson = j["summary"];
+  o.wallSeconds = j["wall_s"];
+  return o;
+}
+
+// A worker rank: run what rank 0 hands out until it says stop.
+void workerLoop(const std::vector<SweepStudy>& studies, const std::string& outDir, const StudyFunction& run,
+                int threads) {
+  for (;;) {
+    int index = -1;
+    MPI_Recv(&index, 1, MPI_INT, 0, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (index < 0) return;
+    const std::string dir = (std::filesystem::path(outDir) / studies[index].id).string();
+    StudyOutcome o;
+    try {
+      o = runStudyProcess(studies[index], dir, threads, run);
+    } catch (const std::exception& e) {
+      o.status = "failed";
+      o.exitCode = 1;
+      o.error = std::string("cannot run the study: ") + e.what();
+    }
+    const std::string msg = encode(index, o);
+    MPI_Send(msg.data(), static_cast<int>(msg.size()), MPI_CHAR, 0, kTagResult, MPI_COMM_WORLD);
+  }
+}
+
+// Rank 0: hand out studies as ranks become free; record outcomes. Polls with a short sleep
+// rather than a blocking receive, which Open MPI would busy-wait on (a core lost to bookkeeping).
+SweepRunSummary masterLoop(const SweepSpec& spec, const std::vector<SweepStudy>& studies, const std::string& outDir,
+                           const SweepRunOptions& options, int nrank) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SweepBook book(spec, studies, outDir, options.retryFailed, options.progress);
+  SweepRunSummary sum;
+  sum.workers = nrank - 1;
+  sum.studyThreads = options.studyThreads > 0 ? options.studyThreads : 1;
+  if (options.progress && !book.pending().empty())
+    *options.progress << "running " << book.pending().size() << " studies on " << sum.workers << " MPI worker ranks, "
+                      << sum.studyThreads << " thread" << (sum.studyThreads > 1 ? "s" : "") << " each" << std::endl;
+  size_t next = 0;
+  int busy = 0;
+  for (int r = 1; r < nrank; ++r) {
+    int index = next < book.pending().size() ? book.pending()[next++] : -1;
+    MPI_Send(&index, 1, MPI_INT, r, kTagWork, MPI_COMM_WORLD);
+    if (index >= 0) ++busy;
+  }
+  while (busy > 0) {
+    int flag = 0;
+    MPI_Status st;
+    MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &flag, &st);
+    if (!flag) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      continue;
+    }
+    int count = 0;
+    MPI_Get_count(&st, MPI_CHAR, &count);
+    std::string msg(static_cast<size_t>(count), '\0');
+    MPI_Recv(msg.data(), count, MPI_CHAR, st.MPI_SOURCE, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    int index = -1;
+    StudyOutcome o = decode(msg, index);
+    book.record(index, o);
+    ++sum.ran;
+    int give = next < book.pending().size() ? book.pending()[next++] : -1;
+    MPI_Send(&give, 1, MPI_INT, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
+    if (give < 0) --busy;
+  }
+  sum.total = book.total();
+  sum.reused = book.reused();
+  sum.failed = book.failed();
+  sum.interrupted = book.interrupted();
+  sum.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return sum;
+}
+
+}  // namespace
+
+SweepRunSummary runSweepMpi(const SweepSpec& spec, const std::vector<SweepStudy>& studies, const std::string& outDir,
+                            const StudyFunction& run, const SweepRunOptions& options) {
+  MPI_Init(nullptr, nullptr);
+  int rank = 0, nrank = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &nrank);
+  SweepRunSummary sum;
+  try {
+    if (nrank == 1) {
+      sum = runSweepLocal(spec, studies, outDir, run, options);
+    } else if (rank == 0) {
+      sum = masterLoop(spec, studies, outDir, options, nrank);
+    } else {
+      workerLoop(studies, outDir, run, options.studyThreads > 0 ? options.studyThreads : 1);
+      sum.mpiWorker = true;
+    }
+  } catch (const std::exception& e) {
+    // A rank cannot go on (e.g. rank 0 cannot write sweep.tsv): stop every rank.
+    std::fprintf(stderr, "gaitapp: error: rank %d: %s\n", rank, e.what());
+    std::fflush(stderr);
+    MPI_Abort(MPI_COMM_WORLD, 2);
+  }
+  MPI_Finalize();
+  return sum;
+}
+
+}  // namespace gaitapp

@@ -1,0 +1,103 @@
+#include "core/sweep/sweep_plot.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "core/report/plots.h"
+
+namespace gaitapp {
+
+namespace {
+
+std::vector<std::string> splitTabs(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream is(line);
+  while (std::getline(is, cell, '\t')) out.push_back(cell);
+  return out;
+}
+
+const Rgba kColors[] = {{0.85f, 0.15f, 0.12f, 1}, {0.10f, 0.25f, 0.60f, 1}, {0.15f, 0.55f, 0.20f, 1},
+                        {0.55f, 0.30f, 0.65f, 1}, {0.90f, 0.55f, 0.10f, 1}, {0.30f, 0.30f, 0.30f, 1}};
+
+}  // namespace
+
+bool writeStrengthPlot(const std::string& sweepTsv, const std::string& pngPath) {
+  std::ifstream in(sweepTsv);
+  std::string line;
+  if (!std::getline(in, line)) return false;
+  const auto header = splitTabs(line);
+  auto col = [&](const std::string& name) {
+    auto it = std::find(header.begin(), header.end(), name);
+    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+  };
+  const int kCol = col("k"), statusCol = col("status");
+  if (kCol < 0 || statusCol < 0) return false;
+  const char* quantities[3] = {"gait_thorax_frontal_range_deg", "gait_frontal_angular_momentum_p2p",
+                               "gait_weak_force_integral_ns"};
+  // The other axes are the columns between id and status (except k): one curve each.
+  std::map<std::string, std::vector<std::array<double, 4>>> curves;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    const auto c = splitTabs(line);
+    if (static_cast<int>(c.size()) != static_cast<int>(header.size()) || c[statusCol] != "ok") continue;
+    std::string key;
+    for (int i = 1; i < statusCol; ++i)
+      if (i != kCol) key += (key.empty() ? "" : " ") + c[i];
+    std::array<double, 4> v{std::atof(c[kCol].c_str()), 0, 0, 0};
+    bool ok = true;
+    for (int q = 0; q < 3; ++q) {
+      const int qc = col(quantities[q]);
+      ok = ok && qc >= 0 && c[qc] != "-";
+      if (ok) v[q + 1] = std::atof(c[qc].c_str());
+    }
+    if (!ok) continue;
+    curves[key].push_back(v);
+    ++rows;
+  }
+  if (rows < 2) return false;
+  Figure fig;
+  fig.columns = 3;
+  const char* titles[3] = {"Trunk lateral tilt range", "Frontal angular momentum", "Weakened muscles' force"};
+  const char* ylabels[3] = {"range (deg)", "peak-to-peak (kg m#u2#d/s)", "integral over the cycle (N s)"};
+  for (int q = 0; q < 3; ++q) {
+    PlotPanel p;
+    p.title = titles[q];
+    p.xLabel = "strength k";
+    p.yLabel = ylabels[q];
+    p.legend = q == 0 && curves.size() > 1;
+    int ci = 0;
+    for (auto& [key, pts] : curves) {
+      std::sort(pts.begin(), pts.end());
+      PlotSeries s;
+      for (const auto& v : pts) s.x.push_back(v[0]), s.y.push_back(v[q + 1]);
+      s.color = kColors[ci++ % 6];
+      s.label = key;
+      p.series.push_back(s);
+    }
+    if (q == 0) {
+      PlotSeries limit;
+      limit.x = {0, 1};
+      limit.y = {6, 6};
+      limit.color = {0.4f, 0.4f, 0.4f, 1};
+      limit.lineStyle = 2;
+      limit.width = 1;
+      limit.label = curves.size() > 1 ? "healthy limit" : "";
+      p.series.push_back(limit);
+    }
+    fig.panels.push_back(p);
+  }
+  writeFigurePng(pngPath, fig, 1500, 480);
+  std::string svg = pngPath;
+  if (svg.size() > 4 && svg.compare(svg.size() - 4, 4, ".png") == 0) svg.replace(svg.size() - 4, 4, ".svg");
+  else svg += ".svg";
+  writeFigureSvg(svg, fig, 1500, 480);
+  return true;
+}
+
+}  // namespace gaitapp

@@ -1,0 +1,14 @@
+#pragma once
+// The figure of a strength sweep: the resulting gait's trunk lateral tilt range, frontal
+// angular momentum peak-to-peak and weakened muscles' force integral against k, one curve per
+// combination of the other axes (report style, core/report/plots.h).
+#include <string>
+
+namespace gaitapp {
+
+/// Reads sweepTsv (written by SweepBook) and, when it has a `k` column and at least two
+/// rows with status ok, writes pngPath (and the same figure as .svg beside it). Returns
+/// false (writing nothing) otherwise. Trunk panel: the healthy limit 6 deg as a dashed line.
+bool writeStrengthPlot(const std::string& sweepTsv, const std::string& pngPath);
+
+}  // namespace gaitapp

@@ -1,0 +1,111 @@
+#include "core/sweep/sweep_run.h"
+
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstdlib>
+#include <map>
+#include <ostream>
+
+#include "core/optimize/worker_pool.h"
+#include "core/sweep/study_process.h"
+
+namespace gaitapp {
+
+namespace {
+
+volatile sig_atomic_t gStop = 0;
+
+void onStop(int sig) {
+  gStop = 1;
+  // A second signal takes the default action (the study processes die with the sweep).
+  signal(sig, SIG_DFL);
+}
+
+// Installs the stop handler for the lifetime of a run (no SA_RESTART: waitpid returns EINTR).
+class StopHandler {
+ public:
+  StopHandler() {
+    gStop = 0;
+    struct sigaction sa {};
+    sa.sa_handler = onStop;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &oldInt_);
+    sigaction(SIGTERM, &sa, &oldTerm_);
+  }
+  ~StopHandler() {
+    sigaction(SIGINT, &oldInt_, nullptr);
+    sigaction(SIGTERM, &oldTerm_, nullptr);
+  }
+
+ private:
+  struct sigaction oldInt_ {}, oldTerm_ {};
+};
+
+double nowSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+int mpiLaunchSize() {
+  for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMIX_SIZE", "PMI_SIZE", "MPI_LOCALNRANKS"})
+    if (const char* v = std::getenv(var)) return std::max(1, std::atoi(v));
+  return 0;
+}
+
+SweepRunSummary runSweepLocal(const SweepSpec& spec, const std::vector<SweepStudy>& studies, const std::string& outDir,
+                              const StudyFunction& run, const SweepRunOptions& options) {
+  const double t0 = nowSeconds();
+  SweepBook book(spec, studies, outDir, options.retryFailed, options.progress);
+  SweepRunSummary sum;
+  const int npending = static_cast<int>(book.pending().size());
+  const int threads = resolveThreadCount(options.threads, 1 << 20);
+  sum.workers = std::max(1, std::min(threads, npending));
+  sum.studyThreads = options.studyThreads > 0 ? options.studyThreads : std::max(1, threads / sum.workers);
+  if (options.progress && npending > 0)
+    *options.progress << "running " << npending << " studies, " << sum.workers << " at a time, " << sum.studyThreads
+                      << " thread" << (sum.studyThreads > 1 ? "s" : "") << " each" << std::endl;
+
+  StopHandler stopHandler;
+  std::map<pid_t, std::pair<int, double>> running;  // pid -> (study index, start time)
+  size_t next = 0;
+  bool forwarded = false;
+  while (next < book.pending().size() || !running.empty()) {
+    // Launch while there is room and no stop was asked for.
+    while (!gStop && next < book.pending().size() && static_cast<int>(running.size()) < sum.workers) {
+      const int i = book.pending()[next++];
+      running[startStudyProcess(studies[i], book.studyDir(i), sum.studyThreads, run)] = {i, nowSeconds()};
+    }
+    if (gStop && !forwarded) {
+      for (const auto& r : running) kill(r.first, SIGINT);
+      forwarded = true;
+      sum.stopped = true;
+      if (running.empty()) break;
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const auto [index, started] = it->second;
+    running.erase(it);
+    StudyOutcome o = readStudyOutcome(book.studyDir(index), exitCodeOf(status), nowSeconds() - started);
+    book.record(index, o);
+    ++sum.ran;
+  }
+  sum.total = book.total();
+  sum.reused = book.reused();
+  sum.failed = book.failed();
+  sum.interrupted = book.interrupted() + static_cast<int>(book.pending().size() - next);
+  sum.wallSeconds = nowSeconds() - t0;
+  return sum;
+}
+
+}  // namespace gaitapp

@@ -1,0 +1,184 @@
+#include "core/sweep/sweep_spec.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "core/common/properties.h"
+#include "core/io/xml_util.h"
+
+namespace gaitapp {
+
+namespace fs = std::filesystem;
+using tinyxml2::XMLElement;
+
+namespace {
+
+std::string resolve(const std::string& sweepFile, const std::string& p) {
+  if (p.empty() || fs::path(p).is_absolute()) return p;
+  return (fs::path(sweepFile).parent_path() / p).lexically_normal().string();
+}
+
+std::vector<std::string> words(const std::string& s) {
+  std::istringstream is(s);
+  std::vector<std::string> out;
+  std::string w;
+  while (is >> w) out.push_back(w);
+  return out;
+}
+
+void requireKnown(const std::string& file, const XMLElement* e, const std::set<std::string>& known) {
+  for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
+    if (!known.count(c->Name())) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw InputError(xml::locOf(file, c), std::string("unknown element in <") + e->Name() + "> (expected one of: " + list + ")");
+    }
+}
+
+// <weakness><group name="gmed">glut_med*_r glut_med*_l</group>...</weakness>
+SweepAxis readMuscles(const std::string& file, const XMLElement* e) {
+  SweepAxis a;
+  a.kind = SweepAxis::Kind::Muscles;
+  a.name = "muscles";
+  requireKnown(file, e, {"group"});
+  for (const XMLElement* g = e->FirstChildElement("group"); g; g = g->NextSiblingElement("group")) {
+    const SourceLoc loc = xml::locOf(file, g);
+    std::string label = xml::nameAttr(g), text = xml::text(g);
+    if (label.empty()) throw InputError(loc, "a muscle group needs a name attribute (its label in ids and sweep.tsv)");
+    if (words(text).empty()) throw InputError(loc, "muscle group '" + label + "' names no muscle");
+    a.values.push_back({label, text});
+  }
+  return a;
+}
+
+// <strength>1 0.8 0.5</strength> or <strength from="1" to="0" step="0.2"/>
+SweepAxis readStrength(const std::string& file, const XMLElement* e) {
+  SweepAxis a;
+  a.kind = SweepAxis::Kind::Strength;
+  a.name = "k";
+  const SourceLoc loc = xml::locOf(file, e);
+  std::vector<double> ks;
+  if (e->Attribute("from") || e->Attribute("to") || e->Attribute("step")) {
+    if (!e->Attribute("from") || !e->Attribute("to") || !e->Attribute("step"))
+      throw InputError(loc, "a strength range needs from, to and step attributes");
+    const double from = parseDouble(e->Attribute("from"), loc), to = parseDouble(e->Attribute("to"), loc);
+    const double step = std::abs(parseDouble(e->Attribute("step"), loc));
+    if (!(step > 0)) throw InputError(loc, "strength range step must be > 0");
+    const double dir = to >= from ? 1 : -1;
+    const int n = static_cast<int>(std::floor(std::abs(to - from) / step + 1e-9));
+    if (n > 10000) throw InputError(loc, "strength range has more than 10000 values");
+    for (int i = 0; i <= n; ++i) ks.push_back(from + dir * i * step);
+    if (std::abs(ks.back() - to) > 1e-9 * std::max(1.0, std::abs(to)))
+      throw InputError(loc, "strength range from " + sweepNumber(from) + " by " + sweepNumber(step) +
+                                " does not reach to=" + sweepNumber(to));
+    ks.back() = to;
+  } else {
+    ks = parseDoubles(xml::text(e), loc);
+  }
+  if (ks.empty()) throw InputError(loc, "strength axis has no value");
+  for (double k : ks) {
+    if (!(k >= 0 && k <= 1)) throw InputError(loc, "strength k must be in [0, 1], got " + sweepNumber(k));
+    a.values.push_back({sweepNumber(k), sweepNumber(k)});
+  }
+  return a;
+}
+
+// <models><model name="bundled"/><model name="s2">s2.osim</model></models>
+SweepAxis readModels(const std::string& file, const XMLElement* e) {
+  SweepAxis a;
+  a.kind = SweepAxis::Kind::Model;
+  a.name = "model";
+  requireKnown(file, e, {"model"});
+  for (const XMLElement* m = e->FirstChildElement("model"); m; m = m->NextSiblingElement("model")) {
+    const SourceLoc loc = xml::locOf(file, m);
+    std::string path = resolve(file, xml::text(m));
+    std::string label = xml::nameAttr(m);
+    if (label.empty()) label = path.empty() ? "bundled" : fs::path(path).stem().string();
+    if (!path.empty() && !fs::exists(path)) throw InputError(loc, "model file '" + path + "' does not exist");
+    a.values.push_back({label, path});
+  }
+  return a;
+}
+
+// <setting path="planner/step_length">0.5 0.55</setting> or <value> children (texts with spaces).
+SweepAxis readSetting(const std::string& file, const XMLElement* e) {
+  SweepAxis a;
+  a.kind = SweepAxis::Kind::Setting;
+  const SourceLoc loc = xml::locOf(file, e);
+  a.path = e->Attribute("path") ? e->Attribute("path") : "";
+  if (a.path.empty()) throw InputError(loc, "a setting axis needs a path attribute (e.g. path=\"planner/step_length\")");
+  if (a.path.find(' ') != std::string::npos || a.path.front() == '/' || a.path.back() == '/')
+    throw InputError(loc, "setting path '" + a.path + "' must be element names separated by '/'");
+  a.name = a.path;
+  for (char& c : a.name)
+    if (c == '/') c = '.';
+  for (const char* top : {"model", "output", "plugins"})
+    if (a.path == top || a.path.rfind(std::string(top) + "/", 0) == 0)
+      throw InputError(loc, std::string("setting path '") + a.path + "': use the <models> axis or the sweep's own <output>");
+  if (e->FirstChildElement()) {
+    requireKnown(file, e, {"value"});
+    for (const XMLElement* v = e->FirstChildElement("value"); v; v = v->NextSiblingElement("value")) {
+      std::string t = xml::text(v), label = t;
+      for (char& c : label)
+        if (c == ' ' || c == '\t' || c == '\n') c = '_';
+      a.values.push_back({label, t});
+    }
+  } else {
+    for (const auto& w : words(xml::text(e))) a.values.push_back({w, w});
+  }
+  if (a.values.empty()) throw InputError(loc, "setting axis '" + a.path + "' has no value");
+  return a;
+}
+
+}  // namespace
+
+std::string sweepNumber(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v == 0 ? 0.0 : v);  // no "-0"
+  return b;
+}
+
+SweepSpec readSweep(const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  xml::loadFile(doc, path);
+  const XMLElement* root = doc.RootElement();
+  if (std::string(root->Name()) != "GaitSweep")
+    throw InputError(xml::locOf(path, root), "not a gaitapp sweep (root element must be GaitSweep)");
+  requireKnown(path, root, {"study", "output", "threads", "axes", "description"});
+  SweepSpec s;
+  s.file = path;
+  s.loc = xml::locOf(path, root);
+  s.name = xml::nameAttr(root);
+  if (s.name.empty()) s.name = fs::path(path).stem().string();
+  const XMLElement* study = xml::requireChild(path, root, "study");
+  s.baseStudyFile = resolve(path, xml::text(study));
+  if (s.baseStudyFile.empty() || !fs::is_regular_file(s.baseStudyFile))
+    throw InputError(xml::locOf(path, study), "base study '" + s.baseStudyFile + "' does not exist");
+  s.outputDir = resolve(path, xml::childText(root, "output", "out/" + s.name));
+  s.threads = static_cast<int>(xml::childDouble(path, root, "threads", 0));
+  if (s.threads < 0) throw InputError(xml::locOf(path, xml::child(root, "threads")), "threads must be >= 0");
+  const XMLElement* axes = xml::requireChild(path, root, "axes");
+  requireKnown(path, axes, {"weakness", "strength", "models", "setting"});
+  std::set<std::string> seen;
+  for (const XMLElement* e = axes->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string tag = e->Name();
+    SweepAxis a = tag == "weakness" ? readMuscles(path, e)
+                  : tag == "strength" ? readStrength(path, e)
+                  : tag == "models"   ? readModels(path, e)
+                                      : readSetting(path, e);
+    a.loc = xml::locOf(path, e);
+    if (a.values.empty()) throw InputError(a.loc, "axis '" + a.name + "' has no value");
+    if (!seen.insert(a.name).second) throw InputError(a.loc, "axis '" + a.name + "' is given twice");
+    std::set<std::string> labels;
+    for (const auto& v : a.values)
+      if (!labels.insert(v.label).second) throw InputError(a.loc, "axis '" + a.name + "' repeats the value '" + v.label + "'");
+    s.axes.push_back(std::move(a));
+  }
+  if (s.axes.empty()) throw InputError(xml::locOf(path, axes), "<axes> is empty (nothing to sweep)");
+  return s;
+}
+
+}  // namespace gaitapp
