@@ -118,7 +118,7 @@ std::string slugPart(const SweepAxis& axis, const std::string& label) {
 }  // namespace
 
 std::string stableHash(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64 offset basis
   for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
   char b[20];
   std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));

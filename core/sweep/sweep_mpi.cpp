@@ -1,6 +1,9 @@
 // Compiled only when CMake finds MPI (core/CMakeLists.txt, option GAITAPP_MPI).
 #include "core/sweep/sweep_mpi.h"
 
+// The C API only (Open MPI and MPICH would otherwise pull in their deprecated C++ bindings).
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
 
 #include <chrono>

@@ -33,7 +33,7 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
 }
 
 // A tiny sweep in a fresh folder: the GMED study cut to one optimizer iteration at 50 Hz,
-// k = 1, 0.5, 0 x two step lengths (6 studies: 2 healthy, 2 weakened, 2 deactivated).
+// k = 1, 0.5, 0 x two vertical amplitudes (6 studies: 2 healthy, 2 weakened, 2 deactivated).
 std::string tinySweep(const std::string& tag, const std::string& extraAxis = "") {
   const std::string dir = test::tempDir(tag);
   std::string study = slurp(test::sourceDir() + "/examples/gmed_weakness/study.xml");
@@ -42,8 +42,8 @@ std::string tinySweep(const std::string& tag, const std::string& extraAxis = "")
   std::ofstream(dir + "/study.xml") << study;
   std::ofstream(dir + "/sweep.xml") << "<GaitSweep name=\"tiny\">\n  <study>study.xml</study>\n  <axes>\n"
                                        "    <strength>1 0.5 0</strength>\n"
-                                       "    <setting path=\"planner/step_length\">"
-                                    << (extraAxis.empty() ? "0.55 0.5" : extraAxis)
+                                       "    <setting path=\"planner/vertical_amplitude\">"
+                                    << (extraAxis.empty() ? "0.03 0.02" : extraAxis)
                                     << "</setting>\n  </axes>\n</GaitSweep>\n";
   return dir;
 }
