@@ -71,6 +71,7 @@ bool writeStrengthPlot(const std::string& sweepTsv, const std::string& pngPath) 
     p.xLabel = "strength k";
     p.yLabel = ylabels[q];
     p.legend = q == 0 && curves.size() > 1;
+    p.xTick = 0.2;
     int ci = 0;
     for (auto& [key, pts] : curves) {
       std::sort(pts.begin(), pts.end());
@@ -92,11 +93,11 @@ bool writeStrengthPlot(const std::string& sweepTsv, const std::string& pngPath) 
     }
     fig.panels.push_back(p);
   }
-  writeFigurePng(pngPath, fig, 1500, 480);
+  writeFigurePng(pngPath, fig, 1800, 520, 0.8);
   std::string svg = pngPath;
   if (svg.size() > 4 && svg.compare(svg.size() - 4, 4, ".png") == 0) svg.replace(svg.size() - 4, 4, ".svg");
   else svg += ".svg";
-  writeFigureSvg(svg, fig, 1500, 480);
+  writeFigureSvg(svg, fig, 1800, 520, 0.8);
   return true;
 }
 
