@@ -1,6 +1,7 @@
 // gaitapp benchmarks. Each measurement prints its time, its goal, and — where OpenSim 4.6 is
 // installed (a development tool) — OpenSim's time for the same work measured in the same
-// run and the speed-up ratio. Usage: gaitapp_bench [REFERENCE_DIR]
+// run and the speed-up ratio. Usage: gaitapp_bench [REFERENCE_DIR] | gaitapp_bench --video
+// [render] (the report video benchmark alone, bench/video_bench.cpp).
 #include <chrono>
 #include <cstdio>
 #include <functional>
@@ -17,6 +18,7 @@
 #include "core/gait/gait_pipeline.h"
 #include "core/study/study_setup.h"
 #include "plugins/builtin/register_builtins.h"
+#include "bench/video_bench.h"
 
 using namespace gaitapp;
 
@@ -60,6 +62,10 @@ void report(const char* what, double seconds, double goal, const std::map<std::s
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "--video") {
+    bench::benchVideo(argc > 2 ? argv[2] : "");
+    return 0;
+  }
   std::string ref = argc > 1 ? argv[1] : std::string(GAITAPP_SOURCE_DIR) + "/../shared/reference/opensim46";
   Registry registry;
   registerBuiltins(registry);
@@ -127,5 +133,7 @@ int main(int argc, char** argv) {
     std::snprintf(label, sizeof label, "pipeline p -> muscle forces, one cycle (%d frames)", frames);
     report(label, tEval, 50e-3, base, "");
   }
+  // 5. The report video at 1280x720: render, encode, both.
+  bench::benchVideo();
   return 0;
 }

@@ -38,7 +38,13 @@
   X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)                                      \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)                              \
   X(PFNGLDRAWELEMENTSPROC, DrawElements) X(PFNGLVERTEXATTRIBDIVISORPROC, VertexAttribDivisor)  \
-  X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced)
+  X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced)                                  \
+  X(PFNGLDRAWARRAYSPROC, DrawArrays) X(PFNGLCULLFACEPROC, CullFace)                          \
+  X(PFNGLGENTEXTURESPROC, GenTextures) X(PFNGLBINDTEXTUREPROC, BindTexture)                  \
+  X(PFNGLDELETETEXTURESPROC, DeleteTextures) X(PFNGLTEXIMAGE2DPROC, TexImage2D)              \
+  X(PFNGLTEXPARAMETERIPROC, TexParameteri) X(PFNGLACTIVETEXTUREPROC, ActiveTexture)          \
+  X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D) X(PFNGLUNIFORM1IPROC, Uniform1i)    \
+  X(PFNGLUNIFORM2FPROC, Uniform2f) X(PFNGLBUFFERSUBDATAPROC, BufferSubData)
 
 namespace gaitapp {
 

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <map>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
 
 #include "core/common/error.h"
+#include "core/render/fxaa.h"
 #include "core/render/gl_api.h"
 #include "core/render/osmesa_context.h"
 
@@ -75,11 +78,55 @@ void main() {
     base.rgb = mix(base.rgb, vGridColor.rgb, line * vGridColor.a);
   }
   float diffuse = 0.65 * max(dot(n, uKey), 0.0) + 0.25 * max(dot(n, uFill), 0.0);
-  float spec = 0.25 * pow(max(dot(n, normalize(uKey + v)), 0.0), 40.0);
+  float h = max(dot(n, normalize(uKey + v)), 0.0);
+  float h2 = h * h, h4 = h2 * h2, h8 = h4 * h4, h32 = h8 * h8 * h8 * h8;
+  float spec = 0.25 * h32 * h8;
   fragColor = vec4(base.rgb * (vParams.x + diffuse) + vec3(spec), base.a);
 }
 )";
 constexpr int kInstanceFloats = 16 + 9 + 4 + 4 + 4;  // model, normal, colour, params, grid colour
+
+// FXAA post-pass: one triangle covering the viewport, positions from gl_VertexID.
+const char* kFxaaVertexShader = R"(#version 330 core
+void main() {
+  vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
+  gl_Position = vec4(2.0 * p - 1.0, 0.0, 1.0);
+}
+)";
+
+// Fast approximate antialiasing (after T. Lottes' FXAA): where the luma of the pixel and
+// its four diagonal neighbours spans a visible contrast, blend along the edge direction
+// (perpendicular to the luma gradient) over up to 8 pixels; a 4-tap blend that leaves the
+// local luma range falls back to the 2-tap one. Flat regions return the pixel unchanged.
+const char* kFxaaFragmentShader = R"(#version 330 core
+uniform sampler2D uFrame;
+uniform vec2 uTexel;
+out vec4 fragColor;
+float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec3 m = texelFetch(uFrame, p, 0).rgb;
+  float nw = luma(texelFetch(uFrame, p + ivec2(-1, -1), 0).rgb);
+  float ne = luma(texelFetch(uFrame, p + ivec2(1, -1), 0).rgb);
+  float sw = luma(texelFetch(uFrame, p + ivec2(-1, 1), 0).rgb);
+  float se = luma(texelFetch(uFrame, p + ivec2(1, 1), 0).rgb);
+  float lm = luma(m);
+  float lo = min(lm, min(min(nw, ne), min(sw, se)));
+  float hi = max(lm, max(max(nw, ne), max(sw, se)));
+  if (hi - lo < max(0.0312, 0.125 * hi)) {
+    fragColor = vec4(m, 1.0);
+    return;
+  }
+  vec2 uv = gl_FragCoord.xy * uTexel;
+  vec2 dir = vec2(-((nw + ne) - (sw + se)), (nw + sw) - (ne + se));
+  float reduce = max(0.03125 * (nw + ne + sw + se), 1.0 / 128.0);
+  dir = clamp(dir / (min(abs(dir.x), abs(dir.y)) + reduce), vec2(-8.0), vec2(8.0)) * uTexel;
+  vec3 a = 0.5 * (textureLod(uFrame, uv - dir / 6.0, 0.0).rgb + textureLod(uFrame, uv + dir / 6.0, 0.0).rgb);
+  vec3 b = 0.5 * a + 0.25 * (textureLod(uFrame, uv - 0.5 * dir, 0.0).rgb + textureLod(uFrame, uv + 0.5 * dir, 0.0).rgb);
+  float lb = luma(b);
+  fragColor = vec4((lb < lo || lb > hi) ? a : b, 1.0);
+}
+)";
 
 // Vertex: position + normal, interleaved.
 struct MeshData {
@@ -177,13 +224,25 @@ MeshData fromTriangleMesh(const TriangleMesh& t) {
 struct GpuMesh {
   GLuint vao = 0, vbo = 0, ebo = 0, instances = 0;
   GLsizei count = 0;
+  size_t capacity = 0;  // bytes allocated for the instance buffer
 };
 
-enum Shape { kSphere, kSphereLow, kCylinder, kCylinderLow, kCone, kQuad, kNumShapes };  // Low: thin muscle tubes
+// Spheres and cylinders come in levels of detail (6, 12, 24, 48 sides), picked per item
+// from its size on screen; the cone (arrow heads) and the quad have one.
+constexpr int kLevels = 4;
+constexpr int kLevelSlices[kLevels] = {6, 12, 24, 48};
+enum Shape { kSphere = 0, kCylinder = kSphere + kLevels, kCone = kCylinder + kLevels, kQuad, kNumShapes };
+
+// The coarsest level whose polygon departs from a circle of rPx pixels by <= 0.3 px.
+int lodLevel(double rPx) {
+  for (int l = 0; l < kLevels; ++l)
+    if (rPx * (1 - std::cos(kPi / kLevelSlices[l])) <= 0.3) return l;
+  return kLevels - 1;
+}
 
 // One draw: a shape (or a file mesh) with its model matrix and material.
 struct DrawItem {
-  const GpuMesh* mesh = nullptr;
+  GpuMesh* mesh = nullptr;
   Eigen::Matrix4f model;
   Eigen::Matrix3f normal;
   Rgba color;
@@ -191,6 +250,7 @@ struct DrawItem {
   Rgba gridColor;
   float ambient = 0.28f;  // ambient light fraction (flat quads get more)
   float depth = 0;  // distance from the eye, m (sorting of translucent items)
+  bool closed = false;  // closed surface, wound counter-clockwise from outside: back faces culled
 };
 
 // Rotation whose z axis is along d (unit).
@@ -209,10 +269,16 @@ struct OsmesaRenderer::Impl {
   OsmesaContext context;
   GlApi gl;
   int width = 0, height = 0, samples = 1;
+  bool fxaa = false, gpuFxaa = false;
   RendererOptions options;
-  GLuint msFbo = 0, msColor = 0, msDepth = 0, resolveFbo = 0, resolveColor = 0;
-  GLuint program = 0;
-  GLint uViewProj = -1, uEye = -1, uKey = -1, uFill = -1;
+  std::vector<uint8_t> luma;  // FXAA workspace
+  RenderStats stats;
+  // Views are drawn into drawFbo (multisampled renderbuffers, a colour texture for FXAA, or
+  // a plain renderbuffer); the MSAA resolve or the FXAA pass writes outFbo.
+  GLuint drawFbo = 0, drawColor = 0, drawTexture = 0, drawDepth = 0, outFbo = 0, outColor = 0;
+  GLuint program = 0, fxaaProgram = 0, emptyVao = 0;
+  GLint uViewProj = -1, uEye = -1, uKey = -1, uFill = -1, uFrame = -1, uTexel = -1;
+  double pxPerRadian = 1;  // pixels per unit of (size / distance) in the current view
   GpuMesh shapes[kNumShapes];
   std::map<const TriangleMesh*, std::pair<std::shared_ptr<const TriangleMesh>, GpuMesh>> fileMeshes;
   std::vector<DrawItem> opaque, translucent;  // reused every view
@@ -233,25 +299,35 @@ struct OsmesaRenderer::Impl {
     return s;
   }
 
-  void buildProgram() {
-    GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader), fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-    program = gl.CreateProgram();
-    gl.AttachShader(program, vs);
-    gl.AttachShader(program, fs);
-    gl.LinkProgram(program);
+  GLuint link(const char* vsSource, const char* fsSource) {
+    GLuint vs = compile(GL_VERTEX_SHADER, vsSource), fs = compile(GL_FRAGMENT_SHADER, fsSource);
+    GLuint p = gl.CreateProgram();
+    gl.AttachShader(p, vs);
+    gl.AttachShader(p, fs);
+    gl.LinkProgram(p);
     gl.DeleteShader(vs);
     gl.DeleteShader(fs);
     GLint ok = 0;
-    gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+    gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
     if (!ok) {
       char log[2048];
-      gl.GetProgramInfoLog(program, sizeof log, nullptr, log);
+      gl.GetProgramInfoLog(p, sizeof log, nullptr, log);
       throw std::runtime_error(std::string("OpenGL: program link failed: ") + log);
     }
+    return p;
+  }
+
+  void buildPrograms() {
+    program = link(kVertexShader, kFragmentShader);
     uViewProj = gl.GetUniformLocation(program, "uViewProj");
     uEye = gl.GetUniformLocation(program, "uEye");
     uKey = gl.GetUniformLocation(program, "uKey");
     uFill = gl.GetUniformLocation(program, "uFill");
+    if (!gpuFxaa) return;
+    fxaaProgram = link(kFxaaVertexShader, kFxaaFragmentShader);
+    uFrame = gl.GetUniformLocation(fxaaProgram, "uFrame");
+    uTexel = gl.GetUniformLocation(fxaaProgram, "uTexel");
+    gl.GenVertexArrays(1, &emptyVao);
   }
 
   GpuMesh upload(const MeshData& m) {
@@ -284,52 +360,100 @@ struct OsmesaRenderer::Impl {
     return g;
   }
 
+  GLuint renderbuffer(GLenum format, int nsamples) {
+    GLuint rb = 0;
+    gl.GenRenderbuffers(1, &rb);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, rb);
+    if (nsamples > 1)
+      gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, nsamples, format, width, height);
+    else
+      gl.RenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+    return rb;
+  }
+
   void buildFramebuffers() {
     GLint maxSamples = 1;
     gl.GetIntegerv(GL_MAX_SAMPLES, &maxSamples);
     samples = std::clamp(options.samples, 1, std::max(1, static_cast<int>(maxSamples)));
-    // Multisampled colour + depth, then a single-sampled colour target for the resolve.
-    gl.GenFramebuffers(1, &msFbo);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, msFbo);
-    gl.GenRenderbuffers(1, &msColor);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, msColor);
-    if (samples > 1)
-      gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-    else
-      gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColor);
-    gl.GenRenderbuffers(1, &msDepth);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, msDepth);
-    if (samples > 1)
-      gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
-    else
-      gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msDepth);
+    fxaa = options.fxaa && samples == 1;
+    gpuFxaa = fxaa && std::getenv("GAITAPP_FXAA_GPU");
+    // The views' target: colour (multisampled, a texture for FXAA, or plain) + depth.
+    gl.GenFramebuffers(1, &drawFbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo);
+    if (gpuFxaa) {
+      gl.GenTextures(1, &drawTexture);
+      gl.BindTexture(GL_TEXTURE_2D, drawTexture);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, drawTexture, 0);
+    } else {
+      drawColor = renderbuffer(GL_RGBA8, samples);
+      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, drawColor);
+    }
+    drawDepth = renderbuffer(GL_DEPTH_COMPONENT24, samples);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, drawDepth);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error("OpenGL: multisampled framebuffer is incomplete");
+      throw std::runtime_error("OpenGL: framebuffer is incomplete");
     // The implementation may round the sample count up: record what it gave.
-    GLint actual = 0;
-    gl.GetIntegerv(GL_SAMPLES, &actual);
-    samples = std::max(1, static_cast<int>(actual));
-    gl.GenFramebuffers(1, &resolveFbo);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, resolveFbo);
-    gl.GenRenderbuffers(1, &resolveColor);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, resolveColor);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveColor);
+    if (samples > 1) {
+      GLint actual = 0;
+      gl.GetIntegerv(GL_SAMPLES, &actual);
+      samples = std::max(1, static_cast<int>(actual));
+    }
+    if (samples == 1 && !gpuFxaa) return;
+    // Single-sampled target of the resolve or the FXAA pass.
+    gl.GenFramebuffers(1, &outFbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, outFbo);
+    outColor = renderbuffer(GL_RGBA8, 1);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, outColor);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("OpenGL: resolve framebuffer is incomplete");
   }
 
-  const GpuMesh* fileMesh(const std::shared_ptr<const TriangleMesh>& mesh) {
+  // FXAA from the views' texture into outFbo, one pass per viewport; the rest of the frame
+  // is the frame background (as it is in the texture).
+  void fxaaPass(const std::vector<RenderView>& views) {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, outFbo);
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Viewport(0, 0, width, height);
+    const Rgba& bg = options.frameBackground;
+    gl.ClearColor(bg.r, bg.g, bg.b, 1);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+    gl.UseProgram(fxaaProgram);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, drawTexture);
+    gl.Uniform1i(uFrame, 0);
+    gl.Uniform2f(uTexel, 1.0f / width, 1.0f / height);
+    gl.BindVertexArray(emptyVao);
+    for (const RenderView& v : views) {
+      if (!v.scene || v.viewport.width <= 0 || v.viewport.height <= 0) continue;
+      const Viewport& vp = v.viewport;
+      gl.Viewport(vp.x, height - (vp.y + vp.height), vp.width, vp.height);
+      gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    gl.BindVertexArray(0);
+  }
+
+  GpuMesh* fileMesh(const std::shared_ptr<const TriangleMesh>& mesh) {
     auto it = fileMeshes.find(mesh.get());
     if (it == fileMeshes.end()) it = fileMeshes.emplace(mesh.get(), std::make_pair(mesh, upload(fromTriangleMesh(*mesh)))).first;
     return &it->second.second;
   }
 
+  // Radius of a sphere of r metres at p on screen, pixels (distance from the eye, at least znear).
+  double pixels(double r, const Eigen::Vector3d& p, const Eigen::Vector3d& eye) const {
+    return r * pxPerRadian / std::max((p - eye).norm(), 0.05);
+  }
+
   // Queues one item; M3 is the linear part (its inverse transpose transforms normals).
-  void push(const GpuMesh* mesh, const Eigen::Matrix3d& M3, const Eigen::Vector3d& t, const Rgba& color,
-            const Eigen::Vector3d& eye, float grid = 0, Rgba gridColor = {}) {
+  // Built-in shapes are symmetric under their x -> -x, so a mirroring M3 is flipped back to
+  // keep their winding (culling) right.
+  void push(GpuMesh* mesh, Eigen::Matrix3d M3, const Eigen::Vector3d& t, const Rgba& color,
+            const Eigen::Vector3d& eye, bool closed, float grid = 0, Rgba gridColor = {}) {
+    if (closed && M3.determinant() < 0) M3.col(0) *= -1;
     DrawItem d;
     d.mesh = mesh;
     d.model.setIdentity();
@@ -340,18 +464,23 @@ struct OsmesaRenderer::Impl {
     d.gridSpacing = grid;
     d.gridColor = gridColor;
     d.depth = static_cast<float>((t - eye).norm());
+    d.closed = closed;
     (color.a < 1 ? translucent : opaque).push_back(d);
   }
-  void pushSphere(const Eigen::Vector3d& c, double r, const Rgba& color, const Eigen::Vector3d& eye, bool low) {
-    push(&shapes[low ? kSphereLow : kSphere], Eigen::Matrix3d::Identity() * r, c, color, eye);
+  void pushSphere(const Eigen::Vector3d& c, double r, const Rgba& color, const Eigen::Vector3d& eye, int level) {
+    push(&shapes[kSphere + level], Eigen::Matrix3d::Identity() * r, c, color, eye, true);
   }
   void pushCylinder(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r, const Rgba& color,
-                    const Eigen::Vector3d& eye, Shape shape = kCylinder) {
+                    const Eigen::Vector3d& eye, int shape) {
     const Eigen::Vector3d d = b - a;
     const double L = d.norm();
     if (L < 1e-9) return;
     const Eigen::Matrix3d R = frameAlong(d / L);
-    push(&shapes[shape], R * Eigen::Vector3d(r, r, L).asDiagonal(), a, color, eye);
+    push(&shapes[shape], R * Eigen::Vector3d(r, r, L).asDiagonal(), a, color, eye, true);
+  }
+  // Level of detail of a tube of radius r from a to b: from its nearer end.
+  int tubeLevel(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r, const Eigen::Vector3d& eye) const {
+    return lodLevel(std::max(pixels(r, a, eye), pixels(r, b, eye)));
   }
 
   // Turns the scene into draw items.
@@ -359,38 +488,46 @@ struct OsmesaRenderer::Impl {
     opaque.clear();
     translucent.clear();
     for (const Capsule& c : s.capsules) {
-      pushCylinder(c.a, c.b, c.radius, c.color, eye);
-      pushSphere(c.a, c.radius, c.color, eye, false);
-      pushSphere(c.b, c.radius, c.color, eye, false);
+      const int level = tubeLevel(c.a, c.b, c.radius, eye);
+      pushCylinder(c.a, c.b, c.radius, c.color, eye, kCylinder + level);
+      pushSphere(c.a, c.radius, c.color, eye, level);
+      pushSphere(c.b, c.radius, c.color, eye, level);
     }
-    for (const Ellipsoid& e : s.ellipsoids) push(&shapes[kSphere], e.R * e.radii.asDiagonal(), e.center, e.color, eye);
+    for (const Ellipsoid& e : s.ellipsoids)
+      push(&shapes[kSphere + lodLevel(pixels(e.radii.maxCoeff(), e.center, eye))], e.R * e.radii.asDiagonal(),
+           e.center, e.color, eye, true);
+    // Muscle tubes: round joints only where the tube is wide enough on screen to show a gap.
     for (const LineStrip& l : s.lines) {
       for (size_t k = 0; k < l.points.size(); ++k) {
-        pushSphere(l.points[k], l.radius, l.color, eye, true);
-        if (k + 1 < l.points.size()) pushCylinder(l.points[k], l.points[k + 1], l.radius, l.color, eye, kCylinderLow);
+        const bool last = k + 1 == l.points.size();
+        const Eigen::Vector3d& b = last ? l.points[k] : l.points[k + 1];
+        const int level = tubeLevel(l.points[k], b, l.radius, eye);
+        if (pixels(l.radius, l.points[k], eye) >= 2) pushSphere(l.points[k], l.radius, l.color, eye, level);
+        if (!last) pushCylinder(l.points[k], b, l.radius, l.color, eye, kCylinder + level);
       }
     }
     for (const Arrow& a : s.arrows) {
       const Eigen::Vector3d d = a.tip - a.tail;
       const double head = std::min(0.2 * d.norm(), 8 * a.radius);
       const Eigen::Vector3d neck = a.tip - head * d.normalized();
-      pushCylinder(a.tail, neck, a.radius, a.color, eye);
+      pushCylinder(a.tail, neck, a.radius, a.color, eye, kCylinder + tubeLevel(a.tail, neck, a.radius, eye));
       pushCylinder(neck, a.tip, 3 * a.radius, a.color, eye, kCone);
     }
     for (const Quad& q : s.quads) {
       Eigen::Matrix3d M;
       M << q.halfU, q.halfV, q.halfU.cross(q.halfV).normalized();
-      push(&shapes[kQuad], M, q.center, q.color, eye, static_cast<float>(q.gridSpacing), q.gridColor);
+      push(&shapes[kQuad], M, q.center, q.color, eye, false, static_cast<float>(q.gridSpacing), q.gridColor);
       (q.color.a < 1 ? translucent : opaque).back().ambient = 0.6f;
     }
     for (const MeshInstance& m : s.meshes)
-      if (m.mesh) push(fileMesh(m.mesh), m.R * m.scale.asDiagonal(), m.p, m.color, eye);
+      if (m.mesh) push(fileMesh(m.mesh), m.R * m.scale.asDiagonal(), m.p, m.color, eye, false);
     // Translucent items back to front.
     std::sort(translucent.begin(), translucent.end(), [](const DrawItem& a, const DrawItem& b) { return a.depth > b.depth; });
   }
 
   // Draws items [begin, end), which all share one mesh, as one instanced call.
   void drawInstanced(const DrawItem* begin, const DrawItem* end) {
+    GpuMesh& mesh = *begin->mesh;
     instanceData.clear();
     for (const DrawItem* d = begin; d != end; ++d) {
       instanceData.insert(instanceData.end(), d->model.data(), d->model.data() + 16);
@@ -399,11 +536,23 @@ struct OsmesaRenderer::Impl {
                                                d->gridSpacing, 0.f, 0.f, d->gridColor.r, d->gridColor.g,
                                                d->gridColor.b, d->gridColor.a});
     }
-    gl.BindVertexArray(begin->mesh->vao);
-    gl.BindBuffer(GL_ARRAY_BUFFER, begin->mesh->instances);
-    gl.BufferData(GL_ARRAY_BUFFER, instanceData.size() * sizeof(float), instanceData.data(), GL_STREAM_DRAW);
-    gl.DrawElementsInstanced(GL_TRIANGLES, begin->mesh->count, GL_UNSIGNED_INT, nullptr,
-                             static_cast<GLsizei>(end - begin));
+    const GLsizei n = static_cast<GLsizei>(end - begin);
+    if (begin->closed) gl.Enable(GL_CULL_FACE);
+    gl.BindVertexArray(mesh.vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, mesh.instances);
+    // The instance buffer grows (doubling) and is then overwritten in place: reallocating it
+    // every draw costs page faults in Mesa.
+    const size_t bytes = instanceData.size() * sizeof(float);
+    if (bytes > mesh.capacity) {
+      mesh.capacity = std::max(bytes, 2 * mesh.capacity);
+      gl.BufferData(GL_ARRAY_BUFFER, mesh.capacity, nullptr, GL_DYNAMIC_DRAW);
+    }
+    gl.BufferSubData(GL_ARRAY_BUFFER, 0, bytes, instanceData.data());
+    gl.DrawElementsInstanced(GL_TRIANGLES, mesh.count, GL_UNSIGNED_INT, nullptr, n);
+    if (begin->closed) gl.Disable(GL_CULL_FACE);
+    stats.triangles += static_cast<long>(begin->mesh->count / 3) * n;
+    stats.instances += n;
+    ++stats.draws;
   }
 
   void renderView(const RenderView& v) {
@@ -428,8 +577,10 @@ struct OsmesaRenderer::Impl {
     gl.Uniform3fv(uEye, 1, eye.data());
     gl.Uniform3fv(uKey, 1, key.data());
     gl.Uniform3fv(uFill, 1, fill.data());
+    pxPerRadian = 0.5 * vp.height / std::tan(0.5 * cam.fovy * kPi / 180);
     collect(*v.scene, cam.eye);
-    // Opaque first, grouped by mesh; then translucent one by one, without depth writes.
+    // Opaque first, grouped by mesh (closed ones with back faces culled); then translucent
+    // one by one, without depth writes.
     std::stable_sort(opaque.begin(), opaque.end(), [](const DrawItem& a, const DrawItem& b) { return a.mesh < b.mesh; });
     for (size_t i = 0; i < opaque.size();) {
       size_t j = i;
@@ -441,12 +592,7 @@ struct OsmesaRenderer::Impl {
     gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     gl.DepthMask(GL_FALSE);
     // Closed shapes show only their front faces (else back and front blend in stripes).
-    for (const DrawItem& d : translucent) {
-      const bool closed = d.mesh == &shapes[kSphere] || d.mesh == &shapes[kSphereLow];
-      if (closed) gl.Enable(GL_CULL_FACE);
-      drawInstanced(&d, &d + 1);
-      if (closed) gl.Disable(GL_CULL_FACE);
-    }
+    for (const DrawItem& d : translucent) drawInstanced(&d, &d + 1);
     gl.DepthMask(GL_TRUE);
     gl.Disable(GL_BLEND);
   }
@@ -467,12 +613,12 @@ OsmesaRenderer::OsmesaRenderer(int width, int height, const RendererOptions& opt
     throw InputError("renderer: frame " + std::to_string(width) + "x" + std::to_string(height) +
                      " exceeds GL_MAX_RENDERBUFFER_SIZE " + std::to_string(maxSize));
   m.buildFramebuffers();
-  m.buildProgram();
-  m.shapes[kSphere] = m.upload(makeSphere(32, 16));
-  m.shapes[kSphereLow] = m.upload(makeSphere(8, 4));
-  m.shapes[kCylinder] = m.upload(makeCylinder(24));
-  m.shapes[kCylinderLow] = m.upload(makeCylinder(8));
-  m.shapes[kCone] = m.upload(makeCone(24));
+  m.buildPrograms();
+  for (int l = 0; l < kLevels; ++l) {
+    m.shapes[kSphere + l] = m.upload(makeSphere(kLevelSlices[l], std::max(4, kLevelSlices[l] / 2)));
+    m.shapes[kCylinder + l] = m.upload(makeCylinder(kLevelSlices[l]));
+  }
+  m.shapes[kCone] = m.upload(makeCone(16));
   m.shapes[kQuad] = m.upload(makeQuad());
   m.rgba.resize(static_cast<size_t>(width) * height * 4);
 }
@@ -490,7 +636,10 @@ OsmesaRenderer::~OsmesaRenderer() {
   for (auto& g : m.shapes) release(g);
   for (auto& [k, v] : m.fileMeshes) release(v.second);
   m.gl.DeleteProgram(m.program);
-  GLuint rbs[] = {m.msColor, m.msDepth, m.resolveColor}, fbs[] = {m.msFbo, m.resolveFbo};
+  if (m.fxaaProgram) m.gl.DeleteProgram(m.fxaaProgram);
+  if (m.emptyVao) m.gl.DeleteVertexArrays(1, &m.emptyVao);
+  if (m.drawTexture) m.gl.DeleteTextures(1, &m.drawTexture);
+  GLuint rbs[] = {m.drawColor, m.drawDepth, m.outColor}, fbs[] = {m.drawFbo, m.outFbo};
   m.gl.DeleteRenderbuffers(3, rbs);
   m.gl.DeleteFramebuffers(2, fbs);
 }
@@ -498,6 +647,8 @@ OsmesaRenderer::~OsmesaRenderer() {
 int OsmesaRenderer::width() const { return impl_->width; }
 int OsmesaRenderer::height() const { return impl_->height; }
 int OsmesaRenderer::samples() const { return impl_->samples; }
+bool OsmesaRenderer::fxaa() const { return impl_->fxaa; }
+const RenderStats& OsmesaRenderer::lastStats() const { return impl_->stats; }
 
 std::string OsmesaRenderer::glVersion() const {
   impl_->context.makeCurrent();
@@ -512,7 +663,8 @@ void OsmesaRenderer::render(const std::vector<RenderView>& views, Image& out) {
   Impl& m = *impl_;
   GlApi& gl = m.gl;
   m.context.makeCurrent();
-  gl.BindFramebuffer(GL_FRAMEBUFFER, m.msFbo);
+  m.stats = RenderStats{};
+  gl.BindFramebuffer(GL_FRAMEBUFFER, m.drawFbo);
   gl.Disable(GL_SCISSOR_TEST);
   gl.Viewport(0, 0, m.width, m.height);
   const Rgba& bg = m.options.frameBackground;
@@ -525,25 +677,34 @@ void OsmesaRenderer::render(const std::vector<RenderView>& views, Image& out) {
     m.renderView(v);
   }
   gl.Disable(GL_SCISSOR_TEST);
-  // Resolve the samples and read the frame back (GL rows run bottom-up).
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m.msFbo);
-  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, m.resolveFbo);
-  gl.BlitFramebuffer(0, 0, m.width, m.height, 0, 0, m.width, m.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m.resolveFbo);
+  // Antialias (resolve the samples, or FXAA) into the single-sampled target, then read the
+  // frame back (GL rows run bottom-up).
+  GLuint readFbo = m.drawFbo;
+  if (m.samples > 1) {
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m.drawFbo);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, m.outFbo);
+    gl.BlitFramebuffer(0, 0, m.width, m.height, 0, 0, m.width, m.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    readFbo = m.outFbo;
+  } else if (m.gpuFxaa) {
+    m.fxaaPass(views);
+    readFbo = m.outFbo;
+  }
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, readFbo);
   gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
   gl.ReadPixels(0, 0, m.width, m.height, GL_RGBA, GL_UNSIGNED_BYTE, m.rgba.data());
   const GLenum err = gl.GetError();
   if (err != GL_NO_ERROR) throw std::runtime_error("OpenGL error " + std::to_string(err) + " while rendering");
   if (out.width != m.width || out.height != m.height) out = Image(m.width, m.height);
+  // RGBA bottom-up -> RGB top-down: 4-byte copies, each overwriting the previous alpha.
   for (int y = 0; y < m.height; ++y) {
     const unsigned char* src = &m.rgba[static_cast<size_t>(m.height - 1 - y) * m.width * 4];
     uint8_t* dst = out.pixel(0, y);
-    for (int x = 0; x < m.width; ++x) {
-      dst[3 * x] = src[4 * x];
-      dst[3 * x + 1] = src[4 * x + 1];
-      dst[3 * x + 2] = src[4 * x + 2];
-    }
+    for (int x = 0; x + 1 < m.width; ++x) std::memcpy(dst + 3 * x, src + 4 * x, 4);
+    std::memcpy(dst + 3 * (m.width - 1), src + 4 * (m.width - 1), 3);
   }
+  if (m.fxaa && !m.gpuFxaa)
+    for (const RenderView& v : views)
+      if (v.scene) gaitapp::fxaa(m.rgba.data(), v.viewport, out, m.luma);
 }
 
 Image OsmesaRenderer::render(const Scene& scene) {

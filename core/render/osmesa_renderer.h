@@ -1,7 +1,7 @@
 #pragma once
 // Offscreen OpenGL backend (render stage, part 2): draws Scenes with OSMesa (llvmpipe,
-// OpenGL 3.3 core profile, Blinn-Phong shading) into a multisampled framebuffer object,
-// resolves it and returns the frame as RGB. One frame can hold several views, each a
+// OpenGL 3.3 core profile, Blinn-Phong shading) into a framebuffer object, antialiased by
+// MSAA (resolved by a blit) or by an FXAA post-pass, and returns the frame as RGB. One frame can hold several views, each a
 // viewport with its own scene and camera (frontal + sagittal, normal + pathological).
 #include <memory>
 #include <vector>
@@ -21,6 +21,14 @@ struct RenderView {
 struct RendererOptions {
   int samples = 4;                       // MSAA samples (clamped to GL_MAX_SAMPLES; 1 = none)
   Rgba frameBackground{1, 1, 1, 1};      // frame outside every viewport
+  bool fxaa = false;                     // FXAA post-pass over the views (used when samples = 1)
+};
+
+/// What the last render() drew (for benchmarks and docs).
+struct RenderStats {
+  long triangles = 0;   // triangles submitted, all views
+  int draws = 0;        // draw calls, all views (instanced: one per mesh and level)
+  int instances = 0;    // primitives (mesh instances), all views
 };
 
 class OsmesaRenderer {
@@ -35,6 +43,8 @@ class OsmesaRenderer {
   int width() const;
   int height() const;
   int samples() const;             // MSAA samples actually used
+  bool fxaa() const;               // FXAA post-pass in use
+  const RenderStats& lastStats() const;
   std::string glVersion() const;   // GL_VERSION and GL_RENDERER
 
   /// Draws every view (cleared to its scene's background) and reads the frame back into

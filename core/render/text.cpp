@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <unordered_map>
+#include <vector>
 
 #include "core/common/error.h"
 
@@ -38,16 +40,46 @@ std::string findDefaultFont() {
   return "";
 }
 
+// A rendered glyph: 8-bit coverage, rows x width, placed at (pen + left, baseline - top).
+struct Glyph {
+  bool ok = false;  // FreeType could load it
+  int left = 0, top = 0, advance = 0, width = 0, rows = 0;  // pixels
+  std::vector<uint8_t> coverage;
+};
+
 struct TextRenderer::Impl {
   FT_Library library = nullptr;
   FT_Face face = nullptr;
   std::string path;
   int size = 0;
+  std::unordered_map<uint64_t, Glyph> glyphs;  // key: pixel size << 32 | code point
 
   void setSize(int px) {
     if (px == size) return;
     FT_Set_Pixel_Sizes(face, 0, static_cast<FT_UInt>(std::max(1, px)));
     size = px;
+  }
+
+  // Rasterizes a glyph once per size; video frames redraw the same few characters.
+  const Glyph& glyph(char32_t cp, int px) {
+    const uint64_t key = static_cast<uint64_t>(px) << 32 | cp;
+    auto it = glyphs.find(key);
+    if (it != glyphs.end()) return it->second;
+    Glyph& g = glyphs[key];
+    setSize(px);
+    if (FT_Load_Char(face, cp, FT_LOAD_RENDER)) return g;
+    const FT_GlyphSlot slot = face->glyph;
+    const FT_Bitmap& bm = slot->bitmap;
+    g.ok = true;
+    g.left = slot->bitmap_left;
+    g.top = slot->bitmap_top;
+    g.advance = static_cast<int>(slot->advance.x >> 6);
+    g.width = static_cast<int>(bm.width);
+    g.rows = static_cast<int>(bm.rows);
+    g.coverage.resize(static_cast<size_t>(g.width) * g.rows);
+    for (int r = 0; r < g.rows; ++r)
+      std::copy(bm.buffer + r * bm.pitch, bm.buffer + r * bm.pitch + g.width, &g.coverage[static_cast<size_t>(r) * g.width]);
+    return g;
   }
 };
 
@@ -70,24 +102,20 @@ TextRenderer::~TextRenderer() {
 const std::string& TextRenderer::fontPath() const { return impl_->path; }
 
 int TextRenderer::draw(Image& image, int x, int y, const std::string& text, int pixelSize, const Rgba& color) {
-  impl_->setSize(pixelSize);
-  FT_Face face = impl_->face;
   const float cr = color.r * 255, cg = color.g * 255, cb = color.b * 255;
   int pen = x;
   for (size_t i = 0; i < text.size();) {
-    const char32_t cp = nextCodePoint(text, i);
-    if (FT_Load_Char(face, cp, FT_LOAD_RENDER)) continue;
-    const FT_GlyphSlot g = face->glyph;
-    const FT_Bitmap& bm = g->bitmap;
+    const Glyph& g = impl_->glyph(nextCodePoint(text, i), pixelSize);
+    if (!g.ok) continue;
     // Blend the coverage bitmap at (pen + left, baseline - top).
-    const int x0 = pen + g->bitmap_left, y0 = y - g->bitmap_top;
-    for (unsigned r = 0; r < bm.rows; ++r) {
-      const int py = y0 + static_cast<int>(r);
+    const int x0 = pen + g.left, y0 = y - g.top;
+    for (int r = 0; r < g.rows; ++r) {
+      const int py = y0 + r;
       if (py < 0 || py >= image.height) continue;
-      for (unsigned c = 0; c < bm.width; ++c) {
-        const int px = x0 + static_cast<int>(c);
+      for (int c = 0; c < g.width; ++c) {
+        const int px = x0 + c;
         if (px < 0 || px >= image.width) continue;
-        const float a = bm.buffer[r * bm.pitch + c] / 255.0f * color.a;
+        const float a = g.coverage[static_cast<size_t>(r) * g.width + c] / 255.0f * color.a;
         if (a <= 0) continue;
         uint8_t* d = image.pixel(px, py);
         d[0] = static_cast<uint8_t>(d[0] + a * (cr - d[0]) + 0.5f);
@@ -95,18 +123,16 @@ int TextRenderer::draw(Image& image, int x, int y, const std::string& text, int 
         d[2] = static_cast<uint8_t>(d[2] + a * (cb - d[2]) + 0.5f);
       }
     }
-    pen += static_cast<int>(g->advance.x >> 6);
+    pen += g.advance;
   }
   return pen;
 }
 
 int TextRenderer::measure(const std::string& text, int pixelSize) {
-  impl_->setSize(pixelSize);
   int w = 0;
   for (size_t i = 0; i < text.size();) {
-    const char32_t cp = nextCodePoint(text, i);
-    if (FT_Load_Char(impl_->face, cp, FT_LOAD_DEFAULT)) continue;
-    w += static_cast<int>(impl_->face->glyph->advance.x >> 6);
+    const Glyph& g = impl_->glyph(nextCodePoint(text, i), pixelSize);
+    if (g.ok) w += g.advance;
   }
   return w;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // Text overlay (titles, labels, time) through FreeType: glyph coverage bitmaps are
-// alpha-blended onto an RGB Image.
+// alpha-blended onto an RGB Image. Each glyph is rasterized once per size and cached.
 #include <memory>
 #include <string>
 

@@ -7,6 +7,7 @@
 
 #include "core/common/error.h"
 #include "core/model/model_data.h"
+#include "core/render/frame_pipeline.h"
 #include "core/render/mp4_writer.h"
 #include "core/render/osmesa_renderer.h"
 #include "core/render/scene.h"
@@ -115,67 +116,32 @@ struct GaitTrack {
 
 }  // namespace
 
-GaitVideoStats writeGaitVideo(const std::string& path, const Model& model, const GaitPair& gaits,
-                              const GaitVideoText& t, const ReportOptions& o, Image* poster) {
-  const auto tStart = Clock::now();
-  if (!gaits.normal) throw InputError("report: the video needs the normal gait");
-  if (o.width < 64 || o.height < 64 || o.width % 2 || o.height % 2)
-    throw InputError("report: video size must be even and >= 64 x 64, got " + std::to_string(o.width) + " x " +
-                     std::to_string(o.height));
-  if (o.fps < 1 || !(o.seconds > 0) || !(o.titleSeconds >= 0))
-    throw InputError("report: fps must be >= 1, seconds > 0 and titleSeconds >= 0");
+struct GaitVideoFrames::Impl {
+  const Model& model;
+  GaitVideoText text;
+  ReportOptions o;
   GaitVideoStats stats;
-  const int w = o.width, h = o.height;
-
-  // The gaits to show, each with its scene and model map.
-  std::vector<GaitTrack> tracks(gaits.pathological ? 2 : 1);
-  tracks[0].result = gaits.normal, tracks[0].color = kNormalColor, tracks[0].label = gaits.normalLabel;
-  if (gaits.pathological)
-    tracks[1].result = gaits.pathological, tracks[1].color = kPathologicalColor,
-    tracks[1].label = gaits.pathologicalLabel;
-  for (GaitTrack& g : tracks) {
-    g.map = mapToModel(model, *g.result, o.forwardCoordinate);
-    g.steps = cycleSteps(*g.result);
-  }
-  const Layout layout = makeLayout(w, h, 2 * static_cast<int>(tracks.size()));
-
-  // The plot strip is drawn by PLplot once; the cursors are drawn on a copy every frame.
+  std::vector<GaitTrack> tracks;
+  Layout layout;
+  Figure stripFigure;
   std::vector<PanelFrame> panels;
-  const Figure stripFigure = videoPanelsFigure(gaits, t.weakMuscles);
-  const Image strip = renderFigure(stripFigure, w, layout.stripHeight, std::clamp(layout.stripHeight / 400.0, 0.3, 0.8),
-                                   &panels);
-
-  OsmesaRenderer renderer(w, h, RendererOptions{o.samples, Rgba{1, 1, 1, 1}});
-  TextRenderer text(o.fontPath);
-  VideoOptions vo;
-  vo.fps = o.fps;
-  vo.crf = o.crf;
-  vo.preset = o.preset;
-  Mp4Writer video(path, w, h, vo);
-  stats.encoder = video.encoderName();
-
-  // Title card.
-  stats.titleFrames = static_cast<int>(std::lround(o.titleSeconds * o.fps));
-  if (stats.titleFrames > 0) {
-    const Image card = titleCard(w, h, t, gaits.pathological != nullptr, text);
-    for (int f = 0; f < stats.titleFrames; ++f) {
-      const auto t0 = Clock::now();
-      video.addFrame(card);
-      stats.encodeMs += msSince(t0);
-    }
-  }
-
-  // Walking.
-  ModelData data(model);
+  Image strip, card;
+  OsmesaRenderer renderer;
+  TextRenderer font;
+  ModelData data;
   SceneOptions sceneOptions;
-  const double distance = 0.5 * o.viewHeight / std::tan(0.5 * o.fovy * M_PI / 180);
-  const int walkFrames = std::max(1, static_cast<int>(std::lround(o.seconds * o.fps)));
-  const int posterFrame = std::min(walkFrames / 2, o.fps);
-  const int label = std::max(9, h / 36), dot = std::max(2, h / 200);
-  Image frame;
   std::vector<RenderView> views;
-  for (int f = 0; f < walkFrames; ++f) {
-    const double time = static_cast<double>(f) / o.fps;
+  double distance = 0;
+  int walkFrames = 0;
+
+  Impl(const Model& m, const GaitVideoText& t, const ReportOptions& opt)
+      : model(m), text(t), o(opt), renderer(opt.width, opt.height, RendererOptions{opt.samples, Rgba{1, 1, 1, 1}, opt.fxaa}),
+        font(opt.fontPath), data(m) {}
+
+  // A walking frame at video time `time`: scenes, 3D views, then header, labels, strip, cursors.
+  void walking(double time, Image& frame) {
+    const int w = o.width, h = o.height;
+    const int label = std::max(9, h / 36), dot = std::max(2, h / 200);
     // Scenes: looped state, camera on the pelvis (COG) advancing with the walk.
     auto t0 = Clock::now();
     views.clear();
@@ -196,21 +162,23 @@ GaitVideoStats writeGaitVideo(const std::string& path, const Model& model, const
     t0 = Clock::now();
     renderer.render(views, frame);
     stats.renderMs += msSince(t0);
+    stats.triangles = renderer.lastStats().triangles;
+    stats.draws = renderer.lastStats().draws;
 
     // Header, view labels, plot strip with one cursor and dot per gait.
     t0 = Clock::now();
     const Rgba ink{0.1f, 0.1f, 0.12f, 1};
-    text.draw(frame, label / 2, layout.header - label / 2, t.studyName, label, ink);
+    font.draw(frame, label / 2, layout.header - label / 2, text.studyName, label, ink);
     char clock[48];
     std::snprintf(clock, sizeof clock, "t = %.2f s", time);
-    text.draw(frame, w - text.measure(clock, label) - label / 2, layout.header - label / 2, clock, label, ink);
+    font.draw(frame, w - font.measure(clock, label) - label / 2, layout.header - label / 2, clock, label, ink);
     for (size_t g = 0; g < tracks.size(); ++g) {
       char cycle[96];
       std::snprintf(cycle, sizeof cycle, "side, %.0f %% of cycle", tracks[g].now.percent);
       const Viewport& fv = layout.views[2 * g];
       const Viewport& sv = layout.views[2 * g + 1];
-      text.draw(frame, fv.x + label / 2, fv.y + label + label / 3, tracks[g].label + ", front", label, tracks[g].color);
-      text.draw(frame, sv.x + label / 2, sv.y + label + label / 3, cycle, label, tracks[g].color);
+      font.draw(frame, fv.x + label / 2, fv.y + label + label / 3, tracks[g].label + ", front", label, tracks[g].color);
+      font.draw(frame, sv.x + label / 2, sv.y + label + label / 3, cycle, label, tracks[g].color);
     }
     blit(strip, frame, 0, layout.stripTop);
     for (size_t k = 0; k < panels.size(); ++k)
@@ -225,15 +193,94 @@ GaitVideoStats writeGaitVideo(const std::string& path, const Model& model, const
         fillDisc(frame, x, layout.stripTop + p.pixelY(s.y[tracks[g].now.frame]), 1.5 * dot, tracks[g].color);
       }
     stats.composeMs += msSince(t0);
-
-    t0 = Clock::now();
-    video.addFrame(frame);
-    stats.encodeMs += msSince(t0);
-    if (poster && f == posterFrame) *poster = frame;
   }
+};
+
+namespace {
+void checkOptions(const GaitPair& gaits, const ReportOptions& o) {
+  if (!gaits.normal) throw InputError("report: the video needs the normal gait");
+  if (o.width < 64 || o.height < 64 || o.width % 2 || o.height % 2)
+    throw InputError("report: video size must be even and >= 64 x 64, got " + std::to_string(o.width) + " x " +
+                     std::to_string(o.height));
+  if (o.fps < 1 || !(o.seconds > 0) || !(o.titleSeconds >= 0))
+    throw InputError("report: fps must be >= 1, seconds > 0 and titleSeconds >= 0");
+}
+}  // namespace
+
+GaitVideoFrames::GaitVideoFrames(const Model& model, const GaitPair& gaits, const GaitVideoText& t,
+                                 const ReportOptions& o) {
+  checkOptions(gaits, o);
+  impl_ = std::make_unique<Impl>(model, t, o);
+  Impl& m = *impl_;
+  const int w = o.width, h = o.height;
+
+  // The gaits to show, each with its scene and model map.
+  m.tracks.resize(gaits.pathological ? 2 : 1);
+  m.tracks[0].result = gaits.normal, m.tracks[0].color = kNormalColor, m.tracks[0].label = gaits.normalLabel;
+  if (gaits.pathological)
+    m.tracks[1].result = gaits.pathological, m.tracks[1].color = kPathologicalColor,
+    m.tracks[1].label = gaits.pathologicalLabel;
+  for (GaitTrack& g : m.tracks) {
+    g.map = mapToModel(model, *g.result, o.forwardCoordinate);
+    g.steps = cycleSteps(*g.result);
+  }
+  m.layout = makeLayout(w, h, 2 * static_cast<int>(m.tracks.size()));
+
+  // The plot strip is drawn by PLplot once; the cursors are drawn on a copy every frame.
+  m.stripFigure = videoPanelsFigure(gaits, t.weakMuscles);
+  m.strip = renderFigure(m.stripFigure, w, m.layout.stripHeight, std::clamp(m.layout.stripHeight / 400.0, 0.3, 0.8),
+                         &m.panels);
+  m.stats.encoder = "";
+  m.stats.titleFrames = static_cast<int>(std::lround(o.titleSeconds * o.fps));
+  if (m.stats.titleFrames > 0) m.card = titleCard(w, h, t, gaits.pathological != nullptr, m.font);
+  m.distance = 0.5 * o.viewHeight / std::tan(0.5 * o.fovy * M_PI / 180);
+  m.walkFrames = std::max(1, static_cast<int>(std::lround(o.seconds * o.fps)));
+}
+
+GaitVideoFrames::~GaitVideoFrames() = default;
+
+int GaitVideoFrames::titleFrames() const { return impl_->stats.titleFrames; }
+int GaitVideoFrames::walkFrames() const { return impl_->walkFrames; }
+int GaitVideoFrames::frames() const { return titleFrames() + walkFrames(); }
+int GaitVideoFrames::posterFrame() const { return titleFrames() + std::min(walkFrames() / 2, impl_->o.fps); }
+const GaitVideoStats& GaitVideoFrames::stats() const { return impl_->stats; }
+
+void GaitVideoFrames::draw(int f, Image& out) {
+  Impl& m = *impl_;
+  GAITAPP_DEMAND(f >= 0 && f < frames(), "GaitVideoFrames::draw: frame out of range");
+  if (f < titleFrames()) {
+    if (out.width != m.card.width || out.height != m.card.height) out = Image(m.card.width, m.card.height);
+    std::copy(m.card.rgb.begin(), m.card.rgb.end(), out.rgb.begin());
+    return;
+  }
+  m.walking(static_cast<double>(f - titleFrames()) / m.o.fps, out);
+}
+
+GaitVideoStats writeGaitVideo(const std::string& path, const Model& model, const GaitPair& gaits,
+                              const GaitVideoText& t, const ReportOptions& o, Image* poster) {
+  const auto tStart = Clock::now();
+  checkOptions(gaits, o);
+  GaitVideoFrames frames(model, gaits, t, o);
+  VideoOptions vo;
+  vo.fps = o.fps;
+  vo.crf = o.crf;
+  vo.preset = o.preset;
+  Mp4Writer video(path, o.width, o.height, vo);
+  // Frame f + 1 is drawn here while the encoder thread encodes frame f.
+  FramePipeline pipeline([&](const Image& frame) { video.addFrame(frame); }, 3);
+  for (int f = 0; f < frames.frames(); ++f) {
+    Image& frame = pipeline.acquire();
+    frames.draw(f, frame);
+    if (poster && f == frames.posterFrame()) *poster = frame;
+    pipeline.submit();
+  }
+  pipeline.finish();
   auto t0 = Clock::now();
   video.finish();
-  stats.encodeMs += msSince(t0);
+  GaitVideoStats stats = frames.stats();
+  stats.encodeMs = pipeline.consumeMs() + msSince(t0);
+  stats.waitMs = pipeline.waitMs();
+  stats.encoder = video.encoderName();
   stats.frames = video.frameCount();
   stats.totalMs = msSince(tStart);
   return stats;

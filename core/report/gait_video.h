@@ -4,6 +4,7 @@
 // activation, ground forces, COG, ZMP, footprints, and a strip of PLplot panels (frontal
 // angular momentum, force of the weakened muscle, trunk tilt) with moving time cursors.
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,16 +22,45 @@ struct GaitVideoText {
   std::vector<std::array<std::string, 3>> headline;    // label, normal, pathological
 };
 
-/// Where the time went, ms (totals over the video).
+/// Where the time went, ms (totals over the video). Rendering and encoding run at the same
+/// time (encodeMs is on the encoder's thread), so totalMs < the sum of the parts.
 struct GaitVideoStats {
   int frames = 0, titleFrames = 0;
   double sceneMs = 0, renderMs = 0, composeMs = 0, encodeMs = 0, totalMs = 0;
+  double waitMs = 0;         // time rendering waited for the encoder (a full frame queue)
+  long triangles = 0;        // triangles of one walking frame (all views)
+  int draws = 0;             // draw calls of one walking frame
   std::string encoder;
 };
 
-/// Writes the MP4 to `path` (atomically, core/render/mp4_writer.h). If `poster` is given it
-/// receives the walking frame at one second (or the middle of a shorter walk).
-/// Throws InputError on bad options or gait results.
+/// The video's frames one at a time: the title card, then the walk. Owns the renderer, the
+/// text renderer and the plot strip (drawn by PLplot once). Usable alone to render without
+/// encoding (benchmarks, tests).
+class GaitVideoFrames {
+ public:
+  /// Throws InputError on bad options or gait results.
+  GaitVideoFrames(const Model& model, const GaitPair& gaits, const GaitVideoText& text, const ReportOptions& options);
+  ~GaitVideoFrames();
+  GaitVideoFrames(const GaitVideoFrames&) = delete;
+  GaitVideoFrames& operator=(const GaitVideoFrames&) = delete;
+
+  int titleFrames() const;
+  int walkFrames() const;
+  int frames() const;        // titleFrames() + walkFrames()
+  int posterFrame() const;   // the walking frame at one second (or the middle of a shorter walk)
+  /// Draws frame f (0 <= f < frames()) into `out` (resized on first use only).
+  void draw(int f, Image& out);
+  /// Times so far (scene, render, compose) and the last walking frame's triangles and draws.
+  const GaitVideoStats& stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Writes the MP4 to `path` (atomically, core/render/mp4_writer.h): frames are drawn on this
+/// thread and encoded on another (core/render/frame_pipeline.h). If `poster` is given it
+/// receives the poster frame. Throws InputError on bad options or gait results.
 GaitVideoStats writeGaitVideo(const std::string& path, const Model& model, const GaitPair& gaits,
                               const GaitVideoText& text, const ReportOptions& options, Image* poster = nullptr);
 

@@ -12,6 +12,7 @@ struct ReportOptions {
   double seconds = 5;               // walking part of the video, s (the cycle loops)
   double titleSeconds = 1.5;        // title card before it, s
   int samples = 1;                  // MSAA samples of the 3D views (1 = none, 4 = 4x)
+  bool fxaa = true;                 // FXAA post-pass on the 3D views (when samples = 1)
   std::string preset = "veryfast";  // x264 preset
   int crf = 23;                     // x264 constant rate factor
   std::string fontPath;             // TrueType font of the video text; "" = findDefaultFont()
