@@ -79,7 +79,8 @@ const std::map<std::string, Command>& commands() {
         "Renders the motion (an OpenSim .mot/.sto of coordinates, degrees or radians per its\n"
         "header) offscreen (OSMesa), frontal and sagittal views, to an H.264 MP4 (in-process\n"
         "libavcodec). --forces colours each muscle by force / F0 (e.g. muscle_forces.sto or an\n"
-        "OpenSim StaticOptimization force file). --samples 4 turns on antialiasing (slower).\n",
+        "OpenSim StaticOptimization force file). Edges are antialiased by FXAA; --samples 4\n"
+        "uses 4x MSAA instead (slower).\n",
         runRender}},
   };
   return table;

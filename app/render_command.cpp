@@ -38,6 +38,7 @@ int runRender(Registry& registry, const std::vector<std::string>& args) {
 
   RendererOptions ro;
   ro.samples = o.getInt("samples", 1);
+  ro.fxaa = true;  // antialiasing when samples = 1
   OsmesaRenderer renderer(width, height, ro);
   VideoOptions vo;
   vo.fps = fps;

@@ -15,69 +15,90 @@ void bilinear(const uint8_t* rgba, int w, int h, float x, float y, float c[3]) {
   const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
   const int x1 = std::min(x0 + 1, w - 1), y1 = std::min(y0 + 1, h - 1);
   const float fx = x - x0, fy = y - y0;
-  const uint8_t* p00 = rgba + (static_cast<size_t>(h - 1 - y0) * w + x0) * 4;
-  const uint8_t* p10 = rgba + (static_cast<size_t>(h - 1 - y0) * w + x1) * 4;
-  const uint8_t* p01 = rgba + (static_cast<size_t>(h - 1 - y1) * w + x0) * 4;
-  const uint8_t* p11 = rgba + (static_cast<size_t>(h - 1 - y1) * w + x1) * 4;
-  for (int k = 0; k < 3; ++k)
-    c[k] = (1 - fy) * ((1 - fx) * p00[k] + fx * p10[k]) + fy * ((1 - fx) * p01[k] + fx * p11[k]);
+  const uint8_t* r0 = rgba + static_cast<size_t>(h - 1 - y0) * w * 4;
+  const uint8_t* r1 = rgba + static_cast<size_t>(h - 1 - y1) * w * 4;
+  for (int k = 0; k < 3; ++k) {
+    const float top = r0[4 * x0 + k] + fx * (r0[4 * x1 + k] - r0[4 * x0 + k]);
+    const float bottom = r1[4 * x0 + k] + fx * (r1[4 * x1 + k] - r1[4 * x0 + k]);
+    c[k] = top + fy * (bottom - top);
+  }
 }
 
 // Luma in 0..1 with the weights of the 8-bit luma plane.
 float luma(const float c[3]) { return (77 * c[0] + 150 * c[1] + 29 * c[2]) / (256.0f * 255); }
 
+// The FXAA blend of pixel (x, y), given its luma range [lo, hi] (0..255) and the lumas of
+// its diagonal neighbours.
+void blendPixel(const uint8_t* rgba, int w, int h, int x, int y, int lo, int hi, int nw, int ne, int sw, int se,
+                uint8_t* out) {
+  // Edge direction (perpendicular to the luma gradient), scaled so that its shorter
+  // component is about one pixel, at most 8 pixels.
+  const float fnw = nw / 255.0f, fne = ne / 255.0f, fsw = sw / 255.0f, fse = se / 255.0f;
+  float dx = -((fnw + fne) - (fsw + fse)), dy = (fnw + fsw) - (fne + fse);
+  const float reduce = std::max(0.03125f * (fnw + fne + fsw + fse), 1.0f / 128);
+  const float scale = 1 / (std::min(std::abs(dx), std::abs(dy)) + reduce);
+  dx = std::clamp(dx * scale, -8.0f, 8.0f);
+  dy = std::clamp(dy * scale, -8.0f, 8.0f);
+  // Two taps at 1/6, four adding 1/2; the four-tap result unless it leaves the local luma
+  // range (it crossed another edge).
+  float a1[3], a2[3], b1[3], b2[3], a[3], b[3];
+  bilinear(rgba, w, h, x - dx / 6, y - dy / 6, a1);
+  bilinear(rgba, w, h, x + dx / 6, y + dy / 6, a2);
+  bilinear(rgba, w, h, x - dx / 2, y - dy / 2, b1);
+  bilinear(rgba, w, h, x + dx / 2, y + dy / 2, b2);
+  for (int k = 0; k < 3; ++k) {
+    a[k] = 0.5f * (a1[k] + a2[k]);
+    b[k] = 0.5f * a[k] + 0.25f * (b1[k] + b2[k]);
+  }
+  const float lb = luma(b);
+  const float* c = lb < lo / 255.0f || lb > hi / 255.0f ? a : b;
+  for (int k = 0; k < 3; ++k) out[k] = static_cast<uint8_t>(std::clamp(c[k], 0.0f, 255.0f) + 0.5f);
+}
+
 }  // namespace
 
-void fxaa(const uint8_t* rgba, const Viewport& rect, Image& out, std::vector<uint8_t>& lumaPlane) {
+void fxaa(const uint8_t* rgba, const Viewport& rect, Image& out, FxaaWorkspace& work) {
   const int w = out.width, h = out.height;
-  // The rectangle and a one-pixel border, clamped to the frame.
   const int x0 = std::max(rect.x, 0), x1 = std::min(rect.x + rect.width, w);
   const int y0 = std::max(rect.y, 0), y1 = std::min(rect.y + rect.height, h);
   if (x0 >= x1 || y0 >= y1) return;
-  const int bx0 = std::max(x0 - 1, 0), bx1 = std::min(x1 + 1, w), by0 = std::max(y0 - 1, 0), by1 = std::min(y1 + 1, h);
-  const int lw = bx1 - bx0;
-  // Luma plane of the bordered rectangle, top-down, 0..255 (Rec. 601 weights).
-  lumaPlane.resize(static_cast<size_t>(lw) * (by1 - by0));
-  for (int y = by0; y < by1; ++y) {
-    const uint8_t* s = rgba + (static_cast<size_t>(h - 1 - y) * w + bx0) * 4;
-    uint8_t* l = &lumaPlane[static_cast<size_t>(y - by0) * lw];
-    for (int x = 0; x < lw; ++x, s += 4) l[x] = static_cast<uint8_t>((77 * s[0] + 150 * s[1] + 29 * s[2]) >> 8);
-  }
-  auto L = [&](int x, int y) {
-    x = std::clamp(x, bx0, bx1 - 1);
-    y = std::clamp(y, by0, by1 - 1);
-    return lumaPlane[static_cast<size_t>(y - by0) * lw + (x - bx0)];
-  };
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) {
-      // Local contrast of the pixel and its diagonal neighbours; flat pixels stay.
-      const int m = L(x, y), nw = L(x - 1, y - 1), ne = L(x + 1, y - 1), sw = L(x - 1, y + 1), se = L(x + 1, y + 1);
-      const int lo = std::min({m, nw, ne, sw, se}), hi = std::max({m, nw, ne, sw, se});
-      if (hi - lo < std::max(8, hi / 8)) continue;
-      // Edge direction (perpendicular to the luma gradient), scaled so that its shorter
-      // component is about one pixel, at most 8 pixels.
-      const float fnw = nw / 255.0f, fne = ne / 255.0f, fsw = sw / 255.0f, fse = se / 255.0f;
-      float dx = -((fnw + fne) - (fsw + fse)), dy = (fnw + fsw) - (fne + fse);
-      const float reduce = std::max(0.03125f * (fnw + fne + fsw + fse), 1.0f / 128);
-      const float scale = 1 / (std::min(std::abs(dx), std::abs(dy)) + reduce);
-      dx = std::clamp(dx * scale, -8.0f, 8.0f);
-      dy = std::clamp(dy * scale, -8.0f, 8.0f);
-      // Two taps at 1/6, four taps adding 1/2; the four-tap result unless it leaves the
-      // local luma range (it crossed another edge).
-      float a1[3], a2[3], b1[3], b2[3], a[3], b[3];
-      bilinear(rgba, w, h, x - dx / 6, y - dy / 6, a1);
-      bilinear(rgba, w, h, x + dx / 6, y + dy / 6, a2);
-      bilinear(rgba, w, h, x - dx / 2, y - dy / 2, b1);
-      bilinear(rgba, w, h, x + dx / 2, y + dy / 2, b2);
-      for (int k = 0; k < 3; ++k) {
-        a[k] = 0.5f * (a1[k] + a2[k]);
-        b[k] = 0.5f * a[k] + 0.25f * (b1[k] + b2[k]);
-      }
-      const float lb = luma(b);
-      const float* c = lb < lo / 255.0f || lb > hi / 255.0f ? a : b;
-      uint8_t* d = out.pixel(x, y);
-      for (int k = 0; k < 3; ++k) d[k] = static_cast<uint8_t>(std::lround(std::clamp(c[k], 0.0f, 255.0f)));
+  // Luma and mark planes of the rectangle with a one-pixel border (edge pixels repeated).
+  const int pw = x1 - x0 + 2, ph = y1 - y0 + 2;
+  work.luma.resize(static_cast<size_t>(pw) * ph);
+  work.mark.resize(work.luma.size());
+  work.edge.resize(pw);
+  for (int j = 0; j < ph; ++j) {
+    const int y = std::clamp(y0 - 1 + j, 0, h - 1);
+    const uint8_t* row = rgba + static_cast<size_t>(h - 1 - y) * w * 4;
+    uint8_t* l = &work.luma[static_cast<size_t>(j) * pw];
+    uint8_t* m = &work.mark[static_cast<size_t>(j) * pw];
+    for (int i = 0; i < pw; ++i) {
+      const uint8_t* s = row + 4 * std::clamp(x0 - 1 + i, 0, w - 1);
+      l[i] = static_cast<uint8_t>((77 * s[0] + 150 * s[1] + 29 * s[2]) >> 8);
+      m[i] = s[3] != 0;
     }
+  }
+  for (int j = 1; j + 1 < ph; ++j) {
+    const uint8_t *up = &work.luma[static_cast<size_t>(j - 1) * pw], *cur = up + pw, *dn = cur + pw;
+    const uint8_t *mu = &work.mark[static_cast<size_t>(j - 1) * pw], *mc = mu + pw, *md = mc + pw;
+    uint8_t* edge = work.edge.data();
+    // Edge pixels of this row: marked, with a luma range over max(8, hi / 8) among the
+    // pixel and its diagonal neighbours (branch-free, so that it vectorizes).
+    for (int i = 1; i + 1 < pw; ++i) {
+      const uint8_t lo = std::min({cur[i], up[i - 1], up[i + 1], dn[i - 1], dn[i + 1]});
+      const uint8_t hi = std::max({cur[i], up[i - 1], up[i + 1], dn[i - 1], dn[i + 1]});
+      const uint8_t any = mc[i] | mu[i - 1] | mu[i + 1] | md[i - 1] | md[i + 1];
+      edge[i] = (static_cast<uint8_t>(hi - lo) >= std::max<uint8_t>(8, hi >> 3)) & any;
+    }
+    const int y = y0 - 1 + j;
+    for (int i = 1; i + 1 < pw; ++i) {
+      if (!edge[i]) continue;
+      const uint8_t lo = std::min({cur[i], up[i - 1], up[i + 1], dn[i - 1], dn[i + 1]});
+      const uint8_t hi = std::max({cur[i], up[i - 1], up[i + 1], dn[i - 1], dn[i + 1]});
+      const int x = x0 - 1 + i;
+      blendPixel(rgba, w, h, x, y, lo, hi, up[i - 1], up[i + 1], dn[i - 1], dn[i + 1], out.pixel(x, y));
+    }
+  }
 }
 
 }  // namespace gaitapp

@@ -39,12 +39,7 @@
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)                              \
   X(PFNGLDRAWELEMENTSPROC, DrawElements) X(PFNGLVERTEXATTRIBDIVISORPROC, VertexAttribDivisor)  \
   X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced)                                  \
-  X(PFNGLDRAWARRAYSPROC, DrawArrays) X(PFNGLCULLFACEPROC, CullFace)                          \
-  X(PFNGLGENTEXTURESPROC, GenTextures) X(PFNGLBINDTEXTUREPROC, BindTexture)                  \
-  X(PFNGLDELETETEXTURESPROC, DeleteTextures) X(PFNGLTEXIMAGE2DPROC, TexImage2D)              \
-  X(PFNGLTEXPARAMETERIPROC, TexParameteri) X(PFNGLACTIVETEXTUREPROC, ActiveTexture)          \
-  X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D) X(PFNGLUNIFORM1IPROC, Uniform1i)    \
-  X(PFNGLUNIFORM2FPROC, Uniform2f) X(PFNGLBUFFERSUBDATAPROC, BufferSubData)
+  X(PFNGLBUFFERSUBDATAPROC, BufferSubData) X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)
 
 namespace gaitapp {
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <stdexcept>
@@ -81,52 +80,13 @@ void main() {
   float h = max(dot(n, normalize(uKey + v)), 0.0);
   float h2 = h * h, h4 = h2 * h2, h8 = h4 * h4, h32 = h8 * h8 * h8 * h8;
   float spec = 0.25 * h32 * h8;
-  fragColor = vec4(base.rgb * (vParams.x + diffuse) + vec3(spec), base.a);
+  // Alpha: the blending weight of translucent items; opaque ones write 1, except the floor,
+  // whose grid is antialiased here: 0 tells FXAA to leave it (core/render/fxaa.h).
+  fragColor = vec4(base.rgb * (vParams.x + diffuse) + vec3(spec), vParams.y > 0.0 && base.a == 1.0 ? 0.0 : base.a);
 }
 )";
 constexpr int kInstanceFloats = 16 + 9 + 4 + 4 + 4;  // model, normal, colour, params, grid colour
 
-// FXAA post-pass: one triangle covering the viewport, positions from gl_VertexID.
-const char* kFxaaVertexShader = R"(#version 330 core
-void main() {
-  vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
-  gl_Position = vec4(2.0 * p - 1.0, 0.0, 1.0);
-}
-)";
-
-// Fast approximate antialiasing (after T. Lottes' FXAA): where the luma of the pixel and
-// its four diagonal neighbours spans a visible contrast, blend along the edge direction
-// (perpendicular to the luma gradient) over up to 8 pixels; a 4-tap blend that leaves the
-// local luma range falls back to the 2-tap one. Flat regions return the pixel unchanged.
-const char* kFxaaFragmentShader = R"(#version 330 core
-uniform sampler2D uFrame;
-uniform vec2 uTexel;
-out vec4 fragColor;
-float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
-void main() {
-  ivec2 p = ivec2(gl_FragCoord.xy);
-  vec3 m = texelFetch(uFrame, p, 0).rgb;
-  float nw = luma(texelFetch(uFrame, p + ivec2(-1, -1), 0).rgb);
-  float ne = luma(texelFetch(uFrame, p + ivec2(1, -1), 0).rgb);
-  float sw = luma(texelFetch(uFrame, p + ivec2(-1, 1), 0).rgb);
-  float se = luma(texelFetch(uFrame, p + ivec2(1, 1), 0).rgb);
-  float lm = luma(m);
-  float lo = min(lm, min(min(nw, ne), min(sw, se)));
-  float hi = max(lm, max(max(nw, ne), max(sw, se)));
-  if (hi - lo < max(0.0312, 0.125 * hi)) {
-    fragColor = vec4(m, 1.0);
-    return;
-  }
-  vec2 uv = gl_FragCoord.xy * uTexel;
-  vec2 dir = vec2(-((nw + ne) - (sw + se)), (nw + sw) - (ne + se));
-  float reduce = max(0.03125 * (nw + ne + sw + se), 1.0 / 128.0);
-  dir = clamp(dir / (min(abs(dir.x), abs(dir.y)) + reduce), vec2(-8.0), vec2(8.0)) * uTexel;
-  vec3 a = 0.5 * (textureLod(uFrame, uv - dir / 6.0, 0.0).rgb + textureLod(uFrame, uv + dir / 6.0, 0.0).rgb);
-  vec3 b = 0.5 * a + 0.25 * (textureLod(uFrame, uv - 0.5 * dir, 0.0).rgb + textureLod(uFrame, uv + 0.5 * dir, 0.0).rgb);
-  float lb = luma(b);
-  fragColor = vec4((lb < lo || lb > hi) ? a : b, 1.0);
-}
-)";
 
 // Vertex: position + normal, interleaved.
 struct MeshData {
@@ -269,15 +229,14 @@ struct OsmesaRenderer::Impl {
   OsmesaContext context;
   GlApi gl;
   int width = 0, height = 0, samples = 1;
-  bool fxaa = false, gpuFxaa = false;
+  bool fxaa = false;
   RendererOptions options;
-  std::vector<uint8_t> luma;  // FXAA workspace
   RenderStats stats;
-  // Views are drawn into drawFbo (multisampled renderbuffers, a colour texture for FXAA, or
-  // a plain renderbuffer); the MSAA resolve or the FXAA pass writes outFbo.
-  GLuint drawFbo = 0, drawColor = 0, drawTexture = 0, drawDepth = 0, outFbo = 0, outColor = 0;
-  GLuint program = 0, fxaaProgram = 0, emptyVao = 0;
-  GLint uViewProj = -1, uEye = -1, uKey = -1, uFill = -1, uFrame = -1, uTexel = -1;
+  FxaaWorkspace fxaaWork;
+  // Views are drawn into drawFbo (multisampled or not); the MSAA resolve writes outFbo.
+  GLuint drawFbo = 0, drawColor = 0, drawDepth = 0, outFbo = 0, outColor = 0;
+  GLuint program = 0;
+  GLint uViewProj = -1, uEye = -1, uKey = -1, uFill = -1;
   double pxPerRadian = 1;  // pixels per unit of (size / distance) in the current view
   GpuMesh shapes[kNumShapes];
   std::map<const TriangleMesh*, std::pair<std::shared_ptr<const TriangleMesh>, GpuMesh>> fileMeshes;
@@ -323,11 +282,6 @@ struct OsmesaRenderer::Impl {
     uEye = gl.GetUniformLocation(program, "uEye");
     uKey = gl.GetUniformLocation(program, "uKey");
     uFill = gl.GetUniformLocation(program, "uFill");
-    if (!gpuFxaa) return;
-    fxaaProgram = link(kFxaaVertexShader, kFxaaFragmentShader);
-    uFrame = gl.GetUniformLocation(fxaaProgram, "uFrame");
-    uTexel = gl.GetUniformLocation(fxaaProgram, "uTexel");
-    gl.GenVertexArrays(1, &emptyVao);
   }
 
   GpuMesh upload(const MeshData& m) {
@@ -376,23 +330,11 @@ struct OsmesaRenderer::Impl {
     gl.GetIntegerv(GL_MAX_SAMPLES, &maxSamples);
     samples = std::clamp(options.samples, 1, std::max(1, static_cast<int>(maxSamples)));
     fxaa = options.fxaa && samples == 1;
-    gpuFxaa = fxaa && std::getenv("GAITAPP_FXAA_GPU");
-    // The views' target: colour (multisampled, a texture for FXAA, or plain) + depth.
+    // The views' target: colour (multisampled or not) + depth.
     gl.GenFramebuffers(1, &drawFbo);
     gl.BindFramebuffer(GL_FRAMEBUFFER, drawFbo);
-    if (gpuFxaa) {
-      gl.GenTextures(1, &drawTexture);
-      gl.BindTexture(GL_TEXTURE_2D, drawTexture);
-      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-      gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, drawTexture, 0);
-    } else {
-      drawColor = renderbuffer(GL_RGBA8, samples);
-      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, drawColor);
-    }
+    drawColor = renderbuffer(GL_RGBA8, samples);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, drawColor);
     drawDepth = renderbuffer(GL_DEPTH_COMPONENT24, samples);
     gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, drawDepth);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
@@ -403,38 +345,14 @@ struct OsmesaRenderer::Impl {
       gl.GetIntegerv(GL_SAMPLES, &actual);
       samples = std::max(1, static_cast<int>(actual));
     }
-    if (samples == 1 && !gpuFxaa) return;
-    // Single-sampled target of the resolve or the FXAA pass.
+    if (samples == 1) return;
+    // Single-sampled target of the resolve.
     gl.GenFramebuffers(1, &outFbo);
     gl.BindFramebuffer(GL_FRAMEBUFFER, outFbo);
     outColor = renderbuffer(GL_RGBA8, 1);
     gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, outColor);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("OpenGL: resolve framebuffer is incomplete");
-  }
-
-  // FXAA from the views' texture into outFbo, one pass per viewport; the rest of the frame
-  // is the frame background (as it is in the texture).
-  void fxaaPass(const std::vector<RenderView>& views) {
-    gl.BindFramebuffer(GL_FRAMEBUFFER, outFbo);
-    gl.Disable(GL_DEPTH_TEST);
-    gl.Viewport(0, 0, width, height);
-    const Rgba& bg = options.frameBackground;
-    gl.ClearColor(bg.r, bg.g, bg.b, 1);
-    gl.Clear(GL_COLOR_BUFFER_BIT);
-    gl.UseProgram(fxaaProgram);
-    gl.ActiveTexture(GL_TEXTURE0);
-    gl.BindTexture(GL_TEXTURE_2D, drawTexture);
-    gl.Uniform1i(uFrame, 0);
-    gl.Uniform2f(uTexel, 1.0f / width, 1.0f / height);
-    gl.BindVertexArray(emptyVao);
-    for (const RenderView& v : views) {
-      if (!v.scene || v.viewport.width <= 0 || v.viewport.height <= 0) continue;
-      const Viewport& vp = v.viewport;
-      gl.Viewport(vp.x, height - (vp.y + vp.height), vp.width, vp.height);
-      gl.DrawArrays(GL_TRIANGLES, 0, 3);
-    }
-    gl.BindVertexArray(0);
   }
 
   GpuMesh* fileMesh(const std::shared_ptr<const TriangleMesh>& mesh) {
@@ -589,7 +507,8 @@ struct OsmesaRenderer::Impl {
       i = j;
     }
     gl.Enable(GL_BLEND);
-    gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    // Colour: over; alpha: the sum, so that translucent items mark their pixels for FXAA.
+    gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE);
     gl.DepthMask(GL_FALSE);
     // Closed shapes show only their front faces (else back and front blend in stripes).
     for (const DrawItem& d : translucent) drawInstanced(&d, &d + 1);
@@ -636,9 +555,6 @@ OsmesaRenderer::~OsmesaRenderer() {
   for (auto& g : m.shapes) release(g);
   for (auto& [k, v] : m.fileMeshes) release(v.second);
   m.gl.DeleteProgram(m.program);
-  if (m.fxaaProgram) m.gl.DeleteProgram(m.fxaaProgram);
-  if (m.emptyVao) m.gl.DeleteVertexArrays(1, &m.emptyVao);
-  if (m.drawTexture) m.gl.DeleteTextures(1, &m.drawTexture);
   GLuint rbs[] = {m.drawColor, m.drawDepth, m.outColor}, fbs[] = {m.drawFbo, m.outFbo};
   m.gl.DeleteRenderbuffers(3, rbs);
   m.gl.DeleteFramebuffers(2, fbs);
@@ -677,16 +593,13 @@ void OsmesaRenderer::render(const std::vector<RenderView>& views, Image& out) {
     m.renderView(v);
   }
   gl.Disable(GL_SCISSOR_TEST);
-  // Antialias (resolve the samples, or FXAA) into the single-sampled target, then read the
-  // frame back (GL rows run bottom-up).
+  // Resolve the samples into the single-sampled target, then read the frame back (GL rows
+  // run bottom-up).
   GLuint readFbo = m.drawFbo;
   if (m.samples > 1) {
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m.drawFbo);
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, m.outFbo);
     gl.BlitFramebuffer(0, 0, m.width, m.height, 0, 0, m.width, m.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    readFbo = m.outFbo;
-  } else if (m.gpuFxaa) {
-    m.fxaaPass(views);
     readFbo = m.outFbo;
   }
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, readFbo);
@@ -702,9 +615,10 @@ void OsmesaRenderer::render(const std::vector<RenderView>& views, Image& out) {
     for (int x = 0; x + 1 < m.width; ++x) std::memcpy(dst + 3 * x, src + 4 * x, 4);
     std::memcpy(dst + 3 * (m.width - 1), src + 4 * (m.width - 1), 3);
   }
-  if (m.fxaa && !m.gpuFxaa)
+  // FXAA over each view (the alpha channel marks the pixels it may change).
+  if (m.fxaa)
     for (const RenderView& v : views)
-      if (v.scene) gaitapp::fxaa(m.rgba.data(), v.viewport, out, m.luma);
+      if (v.scene) gaitapp::fxaa(m.rgba.data(), v.viewport, out, m.fxaaWork);
 }
 
 Image OsmesaRenderer::render(const Scene& scene) {
