@@ -9,6 +9,7 @@
 #include "core/dynamics/kinematics_input.h"
 #include "core/io/table.h"
 #include "core/model/model_data.h"
+#include "core/render/frame_pipeline.h"
 #include "core/render/mp4_writer.h"
 #include "core/render/osmesa_renderer.h"
 #include "core/render/scene.h"
@@ -46,8 +47,9 @@ int runRender(Registry& registry, const std::vector<std::string>& args) {
   Mp4Writer video(out, width, height, vo);
   ModelData data(*model);
   Scene scene;
-  Image frame;
   SceneOptions so;
+  // Frame f + 1 is drawn while the encoder's thread encodes frame f.
+  FramePipeline pipeline([&](const Image& frame) { video.addFrame(frame); }, 3);
   Eigen::VectorXd act = Eigen::VectorXd::Zero(model->nmuscle()), q(model->ncoord()), fv(haveForces ? forces.ncol() : 0);
   const double t0 = m.time[0], t1 = m.time[m.nframe() - 1];
   const int nframes = std::max(1, static_cast<int>(std::floor((t1 - t0) * fps)) + 1);
@@ -72,10 +74,11 @@ int runRender(Registry& registry, const std::vector<std::string>& args) {
     const Eigen::Vector3d target(com.x(), 0.9, com.z());
     renderer.render({{&scene, frontalCamera(target, 3.5), {0, 0, width / 2, height}},
                      {&scene, sagittalCamera(target, 3.5), {width / 2, 0, width / 2, height}}},
-                    frame);
-    video.addFrame(frame);
+                    pipeline.acquire());
+    pipeline.submit();
     std::fprintf(stderr, "\rgaitapp render: frame %d/%d (%3.0f %%)", f + 1, nframes, 100.0 * (f + 1) / nframes);
   }
+  pipeline.finish();
   video.finish();
   std::fprintf(stderr, "\n");
   std::printf("wrote %s (%d frames, %dx%d, %d fps, %s)\n", out.c_str(), video.frameCount(), width, height, fps,

@@ -13,8 +13,19 @@ target_compile_definitions(gaitapp_tests PRIVATE
   GAITAPP_FIXTURE_GOOD_DIR="${GAITAPP_FIXTURE_GOOD_DIR}"
   GAITAPP_FIXTURE_BAD_DIR="${GAITAPP_FIXTURE_BAD_DIR}")
 add_dependencies(gaitapp_tests ${GAITAPP_PLUGIN_FIXTURES} gaitapp)
-gtest_discover_tests(gaitapp_tests DISCOVERY_TIMEOUT 60
+gtest_discover_tests(gaitapp_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-GmedReport.*"
   PROPERTIES ENVIRONMENT "GAITAPP_EXE=$<TARGET_FILE:gaitapp>")
+
+# The default study's report (the README's main command), made once and checked by the
+# GmedReport tests (tests/app/gmed_report_test.cpp), which share its output.
+set(GAITAPP_GMED_REPORT_DIR ${PROJECT_BINARY_DIR}/test_out/gmed_report)
+add_test(NAME gmed_report.setup
+  COMMAND bash -c "rm -rf \"$1\" && mkdir -p \"$(dirname \"$1\")\" && { \"$2\" \"$3\" --out \"$1\" --threads 2 >\"$1.log\" 2>&1 || { cat \"$1.log\"; exit 1; }; }"
+          _ ${GAITAPP_GMED_REPORT_DIR} $<TARGET_FILE:gaitapp> ${PROJECT_SOURCE_DIR}/examples/gmed_weakness/study.xml)
+set_tests_properties(gmed_report.setup PROPERTIES FIXTURES_SETUP gmed_report TIMEOUT 600)
+add_test(NAME gmed_report.checks COMMAND gaitapp_tests --gtest_filter=GmedReport.*)
+set_tests_properties(gmed_report.checks PROPERTIES FIXTURES_REQUIRED gmed_report TIMEOUT 300
+  ENVIRONMENT "GAITAPP_GMED_REPORT_DIR=${GAITAPP_GMED_REPORT_DIR};GAITAPP_EXE=$<TARGET_FILE:gaitapp>")
 
 # The plugin SDK end to end: install into a temporary prefix, build examples/plugins out
 # of tree against it, then load the result (unit tests and the installed gaitapp).

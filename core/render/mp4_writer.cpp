@@ -10,6 +10,7 @@ extern "C" {
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 
 #include <unistd.h>
 
@@ -183,7 +184,10 @@ void Mp4Writer::finish() {
 const std::string& Mp4Writer::encoderName() const { return impl_->encoder; }
 int Mp4Writer::frameCount() const { return impl_->frames; }
 
-VideoInfo probeVideo(const std::string& path, Image* firstFrame) {
+namespace {
+// Opens `path`, decodes every frame of its first video stream in presentation order and
+// calls onFrame(index, frame) for each. Throws InputError on failure.
+VideoInfo decodeVideo(const std::string& path, const std::function<void(int, const AVFrame*)>& onFrame) {
   auto fail = [&](const std::string& what, int err) {
     throw InputError(path + ": cannot read video: " + what + (err ? ": " + averror(err) : std::string()));
   };
@@ -210,21 +214,9 @@ VideoInfo probeVideo(const std::string& path, Image* firstFrame) {
     info.height = st->codecpar->height;
     info.duration = fmt->duration > 0 ? fmt->duration / static_cast<double>(AV_TIME_BASE) : 0;
     info.fps = st->avg_frame_rate.den ? av_q2d(st->avg_frame_rate) : 0;
-    // Decode everything, counting frames; keep the first as RGB if asked.
+    // Decode everything, counting frames.
     auto drain = [&]() {
-      while (avcodec_receive_frame(dec, frame) >= 0) {
-        if (info.frames == 0 && firstFrame) {
-          *firstFrame = Image(frame->width, frame->height);
-          SwsContext* sws = sws_getContext(frame->width, frame->height, static_cast<AVPixelFormat>(frame->format),
-                                           frame->width, frame->height, AV_PIX_FMT_RGB24, SWS_BICUBIC, nullptr,
-                                           nullptr, nullptr);
-          uint8_t* dst[1] = {firstFrame->rgb.data()};
-          const int stride[1] = {3 * frame->width};
-          sws_scale(sws, frame->data, frame->linesize, 0, frame->height, dst, stride);
-          sws_freeContext(sws);
-        }
-        ++info.frames;
-      }
+      while (avcodec_receive_frame(dec, frame) >= 0) onFrame(info.frames++, frame);
     };
     while (av_read_frame(fmt, packet) >= 0) {
       if (packet->stream_index == si && avcodec_send_packet(dec, packet) >= 0) drain();
@@ -244,6 +236,40 @@ VideoInfo probeVideo(const std::string& path, Image* firstFrame) {
   avcodec_free_context(&dec);
   avformat_close_input(&fmt);
   return info;
+}
+
+// A decoded frame as RGB.
+Image toRgb(const AVFrame* frame) {
+  Image out(frame->width, frame->height);
+  SwsContext* sws = sws_getContext(frame->width, frame->height, static_cast<AVPixelFormat>(frame->format), frame->width,
+                                   frame->height, AV_PIX_FMT_RGB24, SWS_BICUBIC, nullptr, nullptr, nullptr);
+  uint8_t* dst[1] = {out.rgb.data()};
+  const int stride[1] = {3 * frame->width};
+  sws_scale(sws, frame->data, frame->linesize, 0, frame->height, dst, stride);
+  sws_freeContext(sws);
+  return out;
+}
+}  // namespace
+
+VideoInfo probeVideo(const std::string& path, Image* firstFrame) {
+  return decodeVideo(path, [&](int index, const AVFrame* frame) {
+    if (index == 0 && firstFrame) *firstFrame = toRgb(frame);
+  });
+}
+
+std::vector<Image> decodeVideoFrames(const std::string& path, const std::vector<int>& indices, VideoInfo* info) {
+  std::vector<Image> out(indices.size());
+  std::vector<bool> found(indices.size(), false);
+  const VideoInfo v = decodeVideo(path, [&](int index, const AVFrame* frame) {
+    for (size_t k = 0; k < indices.size(); ++k)
+      if (indices[k] == index) out[k] = toRgb(frame), found[k] = true;
+  });
+  for (size_t k = 0; k < indices.size(); ++k)
+    if (!found[k])
+      throw InputError(path + ": cannot read video: frame " + std::to_string(indices[k]) + " requested, the video has " +
+                       std::to_string(v.frames));
+  if (info) *info = v;
+  return out;
 }
 
 }  // namespace gaitapp

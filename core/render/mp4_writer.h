@@ -56,4 +56,10 @@ struct VideoInfo {
 /// given, converts the first decoded frame to RGB into it. Throws InputError on failure.
 VideoInfo probeVideo(const std::string& path, Image* firstFrame = nullptr);
 
+/// Decodes the video and returns the frames `indices` (0-based, presentation order) as RGB;
+/// `info`, if given, receives what probeVideo returns. Throws InputError on failure or if
+/// an index is not in the video.
+std::vector<Image> decodeVideoFrames(const std::string& path, const std::vector<int>& indices,
+                                     VideoInfo* info = nullptr);
+
 }  // namespace gaitapp

@@ -47,14 +47,11 @@ void blit(const Image& src, Image& dst, int x, int y) {
     std::copy(src.pixel(0, r), src.pixel(0, r) + 3 * std::min(src.width, dst.width - x), dst.pixel(x, y + r));
 }
 
-// The frame split into a header line, a row of 3D views and the plot strip, pixels.
-struct Layout {
-  int header = 0, viewTop = 0, viewHeight = 0, stripTop = 0, stripHeight = 0;
-  std::vector<Viewport> views;  // per gait: frontal, sagittal
-};
+}  // namespace
 
-Layout makeLayout(int w, int h, int nviews) {
-  Layout l;
+GaitVideoLayout gaitVideoLayout(int w, int h, int ngaits) {
+  GaitVideoLayout l;
+  const int nviews = 2 * ngaits;
   l.header = std::max(14, static_cast<int>(0.055 * h));
   l.viewTop = l.header;
   l.viewHeight = static_cast<int>(0.62 * h);
@@ -66,6 +63,8 @@ Layout makeLayout(int w, int h, int nviews) {
   }
   return l;
 }
+
+namespace {
 
 // The title card: study name, weakened muscles, headline table.
 Image titleCard(int w, int h, const GaitVideoText& t, bool pathological, TextRenderer& text) {
@@ -122,7 +121,7 @@ struct GaitVideoFrames::Impl {
   ReportOptions o;
   GaitVideoStats stats;
   std::vector<GaitTrack> tracks;
-  Layout layout;
+  GaitVideoLayout layout;
   Figure stripFigure;
   std::vector<PanelFrame> panels;
   Image strip, card;
@@ -224,7 +223,7 @@ GaitVideoFrames::GaitVideoFrames(const Model& model, const GaitPair& gaits, cons
     g.map = mapToModel(model, *g.result, o.forwardCoordinate);
     g.steps = cycleSteps(*g.result);
   }
-  m.layout = makeLayout(w, h, 2 * static_cast<int>(m.tracks.size()));
+  m.layout = gaitVideoLayout(w, h, static_cast<int>(m.tracks.size()));
 
   // The plot strip is drawn by PLplot once; the cursors are drawn on a copy every frame.
   m.stripFigure = videoPanelsFigure(gaits, t.weakMuscles);

@@ -10,6 +10,7 @@
 
 #include "core/model/model.h"
 #include "core/render/image.h"
+#include "core/render/scene.h"
 #include "core/report/gait_figures.h"
 #include "core/report/report_options.h"
 
@@ -32,6 +33,14 @@ struct GaitVideoStats {
   int draws = 0;             // draw calls of one walking frame
   std::string encoder;
 };
+
+/// Where things are in a walking frame (pixels, top-left origin): the header line (study
+/// name, time), the row of 3D views (per gait: frontal, then sagittal) and the plot strip.
+struct GaitVideoLayout {
+  int header = 0, viewTop = 0, viewHeight = 0, stripTop = 0, stripHeight = 0;
+  std::vector<Viewport> views;  // 2 per gait
+};
+GaitVideoLayout gaitVideoLayout(int width, int height, int ngaits);
 
 /// The video's frames one at a time: the title card, then the walk. Owns the renderer, the
 /// text renderer and the plot strip (drawn by PLplot once). Usable alone to render without

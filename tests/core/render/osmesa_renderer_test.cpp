@@ -118,6 +118,66 @@ TEST(OsmesaRenderer, MultisamplingGivesIntermediateEdgeValues) {
   EXPECT_LT(noAa, aa / 10);
 }
 
+// A slanted dark quad drawn with and without FXAA: FXAA gives the edge intermediate values,
+// changes nothing away from the edge, and leaves the shader-antialiased floor grid alone.
+TEST(OsmesaRenderer, FxaaSmoothsEdgesOnly) {
+  Scene scene;
+  Quad q;
+  q.center = Eigen::Vector3d(0, 1, 0);
+  q.halfU = Eigen::Vector3d(0, 0.5, 0.2);
+  q.halfV = Eigen::Vector3d(0, -0.2, 0.5);
+  q.color = Rgba{0.1f, 0.1f, 0.1f, 1};
+  scene.quads.push_back(q);
+  scene.camera = frontalCamera(Eigen::Vector3d(0, 1, 0), 3);
+  auto draw = [&](const Scene& s, bool fxaa) {
+    RendererOptions o;
+    o.samples = 1;
+    o.fxaa = fxaa;
+    OsmesaRenderer r(200, 150, o);
+    EXPECT_EQ(r.fxaa(), fxaa);
+    return r.render(s);
+  };
+  const Image plain = draw(scene, false), smooth = draw(scene, true);
+  int intermediatePlain = 0, intermediateSmooth = 0, changed = 0, changedFarFromEdge = 0;
+  for (int y = 1; y + 1 < 150; ++y)
+    for (int x = 1; x + 1 < 200; ++x) {
+      const int g = plain.pixel(x, y)[1];
+      intermediatePlain += g > 80 && g < 200;
+      const int s = smooth.pixel(x, y)[1];
+      intermediateSmooth += s > 80 && s < 200;
+      const bool differs = std::abs(s - g) > 2;
+      changed += differs;
+      // Far from the edge: the 5x5 neighbourhood in the plain frame is uniform.
+      bool uniform = x >= 2 && y >= 2 && x + 2 < 200 && y + 2 < 150;
+      for (int dy = -2; uniform && dy <= 2; ++dy)
+        for (int dx = -2; uniform && dx <= 2; ++dx) uniform = plain.pixel(x + dx, y + dy)[1] == g;
+      changedFarFromEdge += differs && uniform;
+    }
+  std::printf("[render] FXAA: %d intermediate edge pixels (%d without), %d pixels changed\n", intermediateSmooth,
+              intermediatePlain, changed);
+  EXPECT_GT(intermediateSmooth, 150);
+  EXPECT_LT(intermediatePlain, intermediateSmooth / 10);
+  EXPECT_GT(changed, 150);
+  EXPECT_EQ(changedFarFromEdge, 0);
+  // A floor with grid lines only: FXAA changes no pixel.
+  Scene floor;
+  Quad f;
+  f.center = Eigen::Vector3d(0, 0, 0);
+  f.halfU = Eigen::Vector3d(20, 0, 0);
+  f.halfV = Eigen::Vector3d(0, 0, 20);
+  f.gridSpacing = 0.5;
+  f.color = Rgba{0.86f, 0.87f, 0.89f, 1};
+  f.gridColor = Rgba{0.3f, 0.3f, 0.3f, 1};
+  floor.quads.push_back(f);
+  floor.camera.eye = Eigen::Vector3d(3, 2, 0);  // looking down: the floor fills the frame
+  floor.camera.target = Eigen::Vector3d::Zero();
+  const Image a = draw(floor, false), b = draw(floor, true);
+  int gridPixels = 0;
+  for (size_t i = 1; i < a.rgb.size(); i += 3) gridPixels += a.rgb[i] < 180;
+  EXPECT_GT(gridPixels, 300);
+  EXPECT_EQ(a.rgb, b.rgb);
+}
+
 TEST(OsmesaRenderer, FullHdTwoViewFrameTimingAndPng) {
   // 1280x720, frontal + sagittal, a mid-swing pose with titles; saved as PNG (set
   // GAITAPP_KEEP_PNG=<file> to keep a copy for humans).
