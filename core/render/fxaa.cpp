@@ -8,24 +8,21 @@ namespace gaitapp {
 namespace {
 
 // Bilinear sample of the bottom-up RGBA frame at top-down pixel coordinates (x, y)
-// (pixel centres at integers), clamped to the frame; c receives RGB in 0..255.
-void bilinear(const uint8_t* rgba, int w, int h, float x, float y, float c[3]) {
-  x = std::clamp(x, 0.0f, static_cast<float>(w - 1));
-  y = std::clamp(y, 0.0f, static_cast<float>(h - 1));
-  const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+// (pixel centres at integers), clamped to the frame, in 8-bit fixed point: c receives RGB
+// in 0..255 x 65536.
+void bilinear(const uint8_t* rgba, int w, int h, float x, float y, int c[3]) {
+  const int xi = std::clamp(static_cast<int>(x * 256 + 0.5f), 0, (w - 1) * 256);
+  const int yi = std::clamp(static_cast<int>(y * 256 + 0.5f), 0, (h - 1) * 256);
+  const int x0 = xi >> 8, y0 = yi >> 8, fx = xi & 255, fy = yi & 255;
   const int x1 = std::min(x0 + 1, w - 1), y1 = std::min(y0 + 1, h - 1);
-  const float fx = x - x0, fy = y - y0;
   const uint8_t* r0 = rgba + static_cast<size_t>(h - 1 - y0) * w * 4;
   const uint8_t* r1 = rgba + static_cast<size_t>(h - 1 - y1) * w * 4;
   for (int k = 0; k < 3; ++k) {
-    const float top = r0[4 * x0 + k] + fx * (r0[4 * x1 + k] - r0[4 * x0 + k]);
-    const float bottom = r1[4 * x0 + k] + fx * (r1[4 * x1 + k] - r1[4 * x0 + k]);
-    c[k] = top + fy * (bottom - top);
+    const int top = r0[4 * x0 + k] * (256 - fx) + r0[4 * x1 + k] * fx;
+    const int bottom = r1[4 * x0 + k] * (256 - fx) + r1[4 * x1 + k] * fx;
+    c[k] = top * (256 - fy) + bottom * fy;
   }
 }
-
-// Luma in 0..1 with the weights of the 8-bit luma plane.
-float luma(const float c[3]) { return (77 * c[0] + 150 * c[1] + 29 * c[2]) / (256.0f * 255); }
 
 // The FXAA blend of pixel (x, y), given its luma range [lo, hi] (0..255) and the lumas of
 // its diagonal neighbours.
@@ -40,19 +37,20 @@ void blendPixel(const uint8_t* rgba, int w, int h, int x, int y, int lo, int hi,
   dx = std::clamp(dx * scale, -8.0f, 8.0f);
   dy = std::clamp(dy * scale, -8.0f, 8.0f);
   // Two taps at 1/6, four adding 1/2; the four-tap result unless it leaves the local luma
-  // range (it crossed another edge).
-  float a1[3], a2[3], b1[3], b2[3], a[3], b[3];
+  // range (it crossed another edge). Sums in 0..255 x 65536 per tap.
+  int a1[3], a2[3], b1[3], b2[3];
   bilinear(rgba, w, h, x - dx / 6, y - dy / 6, a1);
   bilinear(rgba, w, h, x + dx / 6, y + dy / 6, a2);
   bilinear(rgba, w, h, x - dx / 2, y - dy / 2, b1);
   bilinear(rgba, w, h, x + dx / 2, y + dy / 2, b2);
+  int a[3], b[3];
   for (int k = 0; k < 3; ++k) {
-    a[k] = 0.5f * (a1[k] + a2[k]);
-    b[k] = 0.5f * a[k] + 0.25f * (b1[k] + b2[k]);
+    a[k] = (a1[k] + a2[k] + (1 << 16)) >> 17;                  // mean of 2, 0..255
+    b[k] = (a1[k] + a2[k] + b1[k] + b2[k] + (1 << 17)) >> 18;  // mean of 4
   }
-  const float lb = luma(b);
-  const float* c = lb < lo / 255.0f || lb > hi / 255.0f ? a : b;
-  for (int k = 0; k < 3; ++k) out[k] = static_cast<uint8_t>(std::clamp(c[k], 0.0f, 255.0f) + 0.5f);
+  const int lb = (77 * b[0] + 150 * b[1] + 29 * b[2]) >> 8;
+  const int* c = lb < lo || lb > hi ? a : b;
+  for (int k = 0; k < 3; ++k) out[k] = static_cast<uint8_t>(c[k]);
 }
 
 }  // namespace
@@ -72,11 +70,14 @@ void fxaa(const uint8_t* rgba, const Viewport& rect, Image& out, FxaaWorkspace& 
     const uint8_t* row = rgba + static_cast<size_t>(h - 1 - y) * w * 4;
     uint8_t* l = &work.luma[static_cast<size_t>(j) * pw];
     uint8_t* m = &work.mark[static_cast<size_t>(j) * pw];
-    for (int i = 0; i < pw; ++i) {
-      const uint8_t* s = row + 4 * std::clamp(x0 - 1 + i, 0, w - 1);
+    auto put = [&](int i, const uint8_t* s) {
       l[i] = static_cast<uint8_t>((77 * s[0] + 150 * s[1] + 29 * s[2]) >> 8);
       m[i] = s[3] != 0;
-    }
+    };
+    put(0, row + 4 * std::max(x0 - 1, 0));
+    const uint8_t* s = row + 4 * x0;
+    for (int i = 1; i + 1 < pw; ++i, s += 4) put(i, s);
+    put(pw - 1, row + 4 * std::min(x1, w - 1));
   }
   for (int j = 1; j + 1 < ph; ++j) {
     const uint8_t *up = &work.luma[static_cast<size_t>(j - 1) * pw], *cur = up + pw, *dn = cur + pw;

@@ -13,7 +13,7 @@ struct ReportOptions {
   double titleSeconds = 1.5;        // title card before it, s
   int samples = 1;                  // MSAA samples of the 3D views (1 = none, 4 = 4x)
   bool fxaa = true;                 // FXAA post-pass on the 3D views (when samples = 1)
-  std::string preset = "veryfast";  // x264 preset
+  std::string preset = "ultrafast";  // x264 preset (docs/report.md: speed vs file size)
   int crf = 23;                     // x264 constant rate factor
   std::string fontPath;             // TrueType font of the video text; "" = findDefaultFont()
   std::string forwardCoordinate = "pelvis_tx";  // advanced by the walking distance each cycle
