@@ -1,22 +1,25 @@
 // Report video benchmark at 1280x720 on the real report layout: the default study's
-// (examples/gmed_weakness) normal gait and a second gait of the weakened model, 4 views and
-// the plot strip. Measured in the same run, so that the ratios compare across machines:
+// (examples/gmed_weakness) gait at its parameters p0 and a second one at the middle of the
+// parameter bounds (no optimization run: the frames cost the same), 4 views and the plot
+// strip. Measured in the same run, so that the ratios compare across machines:
 //   render only (no AA, FXAA, 4x MSAA), encode only (RGB -> yuv420p + x264 of pre-rendered
 //   frames), render then encode on one thread (the serial baseline), and the report's path
 //   (render and encode pipelined, core/report/gait_video.h).
 #include "bench/video_bench.h"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
-#include <ctime>
-#include <unistd.h>
+#include <thread>
 
 #include "core/gait/gait_pipeline.h"
-#include "core/optimize/weakness.h"
 #include "core/render/mp4_writer.h"
 #include "core/report/gait_video.h"
 #include "core/study/study_setup.h"
@@ -74,8 +77,8 @@ void line(const char* what, const Timing& t, bool goal, const std::string& extra
   std::printf("%s\n", extra.c_str());
 }
 
-// The two gaits: the study's parameters p0 on the healthy model, and the middle of the
-// parameter bounds on the weakened one (p0 again if that fails).
+// The two gaits: the study's parameters p0, and the middle of the parameter bounds (p0 again
+// if that evaluation fails).
 struct Gaits {
   GaitResult normal, weak;
 };
@@ -200,6 +203,10 @@ void benchVideo(const std::string& only) {
   std::snprintf(extra, sizeof extra, "   x%.2f vs serial, %.2f of min(render, encode)", piped.fps() / serial.fps(),
                 piped.fps() / std::min(renderDefault, encodeFps));
   line("render + encode, pipelined (report)", piped, true, extra);
+  // What the CPU time allows on this machine's cores when nothing else runs.
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  std::printf("%-40s %7.1f fps (%u cores / %.2f ms of CPU per frame; wall-clock rates above include other load)\n",
+              "render + encode, CPU-time bound", cores * piped.frames / piped.cpu, cores, 1000 * piped.cpu / piped.frames);
   std::printf("load average after: %s\n", loadAverage().c_str());
   std::filesystem::remove_all(dir);
 }
