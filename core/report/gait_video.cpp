@@ -229,7 +229,6 @@ GaitVideoFrames::GaitVideoFrames(const Model& model, const GaitPair& gaits, cons
   m.stripFigure = videoPanelsFigure(gaits, t.weakMuscles);
   m.strip = renderFigure(m.stripFigure, w, m.layout.stripHeight, std::clamp(m.layout.stripHeight / 400.0, 0.3, 0.8),
                          &m.panels);
-  m.stats.encoder = "";
   m.stats.titleFrames = static_cast<int>(std::lround(o.titleSeconds * o.fps));
   if (m.stats.titleFrames > 0) m.card = titleCard(w, h, t, gaits.pathological != nullptr, m.font);
   m.distance = 0.5 * o.viewHeight / std::tan(0.5 * o.fovy * M_PI / 180);
@@ -258,8 +257,7 @@ void GaitVideoFrames::draw(int f, Image& out) {
 GaitVideoStats writeGaitVideo(const std::string& path, const Model& model, const GaitPair& gaits,
                               const GaitVideoText& t, const ReportOptions& o, Image* poster) {
   const auto tStart = Clock::now();
-  checkOptions(gaits, o);
-  GaitVideoFrames frames(model, gaits, t, o);
+  GaitVideoFrames frames(model, gaits, t, o);  // checks the options first
   VideoOptions vo;
   vo.fps = o.fps;
   vo.crf = o.crf;
