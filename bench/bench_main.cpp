@@ -1,6 +1,7 @@
 // gaitapp benchmarks. Each measurement prints its time, its goal, and — where OpenSim 4.6 is
 // installed (a development tool) — OpenSim's time for the same work measured in the same
-// run and the speed-up ratio. Usage: gaitapp_bench [REFERENCE_DIR]
+// run and the speed-up ratio. Usage: gaitapp_bench [REFERENCE_DIR] | gaitapp_bench --video
+// [render] (the report video benchmark alone, bench/video_bench.cpp).
 #include <chrono>
 #include <cstdio>
 #include <functional>
@@ -18,6 +19,7 @@
 #include "core/study/study_setup.h"
 #include "bench/study_bench.h"
 #include "plugins/builtin/register_builtins.h"
+#include "bench/video_bench.h"
 
 using namespace gaitapp;
 
@@ -61,6 +63,10 @@ void report(const char* what, double seconds, double goal, const std::map<std::s
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "--video") {
+    bench::benchVideo(argc > 2 ? argv[2] : "");
+    return 0;
+  }
   std::string ref = argc > 1 ? argv[1] : std::string(GAITAPP_SOURCE_DIR) + "/../shared/reference/opensim46";
   Registry registry;
   registerBuiltins(registry);
@@ -130,5 +136,7 @@ int main(int argc, char** argv) {
   }
   // 5. The whole GMED study as a user runs it (bench/study_bench.cpp).
   benchGmedStudy();
+  // 6. The report video at 1280x720: render, encode, both.
+  bench::benchVideo();
   return 0;
 }

@@ -38,7 +38,8 @@
   X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)                                      \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)                              \
   X(PFNGLDRAWELEMENTSPROC, DrawElements) X(PFNGLVERTEXATTRIBDIVISORPROC, VertexAttribDivisor)  \
-  X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced)
+  X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced)                                  \
+  X(PFNGLBUFFERSUBDATAPROC, BufferSubData) X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)
 
 namespace gaitapp {
 
