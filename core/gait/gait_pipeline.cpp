@@ -60,7 +60,13 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
   r.stepWidth = plan->stepWidth();
   r.stanceFraction = plan->stanceFraction();
   PlanTargets targets(model_, *plan, settings_.foot, 0.0, t1);
-  WholeBodyMotion wm = solveWholeBodyMotion(model_, targets, 0.0, t1, settings_.ik);
+  WholeBodyIkSettings ik = settings_.ik;
+  // The run-in cycles estimate the sagittal momentum constant; the reported one keeps it fixed.
+  if (settings_.adaptSagittalMomentum) {
+    ik.sagittal_period = 0.5 * T;
+    ik.sagittal_freeze = (settings_.cycles - 1) * T;
+  }
+  WholeBodyMotion wm = solveWholeBodyMotion(model_, targets, 0.0, t1, ik);
 
   // 2. The reported cycle: the last one, T*(cycles-1) .. T*cycles (both ends).
   std::vector<int> frames;
@@ -161,10 +167,18 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
     r.reserve.row(i) = fr.actuatorForce.transpose();
   }
   // Angular momentum error in the planned (sagittal and frontal) components, relative to the
-  // planned peak; the vertical component is not planned (a soft IK task).
+  // planned peak; the vertical component is not planned (a soft IK task). The sagittal
+  // constant is free when it is adapted: its error is taken about its mean over the cycle,
+  // which is reported.
+  double offset = 0;
+  if (settings_.adaptSagittalMomentum && nf > 0) {
+    for (int i = 0; i < nf; ++i) offset += r.angMom(i, 2) - r.angMomPlan(i, 2);
+    offset /= nf;
+  }
+  r.sagittalMomentumOffset = offset;
   double worst = 0;
   for (int i = 0; i < nf; ++i)
-    worst = std::max(worst, std::hypot(r.angMom(i, 0) - r.angMomPlan(i, 0), r.angMom(i, 2) - r.angMomPlan(i, 2)));
+    worst = std::max(worst, std::hypot(r.angMom(i, 0) - r.angMomPlan(i, 0), r.angMom(i, 2) - r.angMomPlan(i, 2) - offset));
   r.angMomMaxRelError = worst / peakL;
   r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;

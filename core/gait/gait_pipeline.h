@@ -19,6 +19,9 @@ namespace gaitapp {
 struct PipelineSettings {
   double sampleRate = 100;               // Hz
   int cycles = 1;                        // gait cycles evaluated (the last one is reported)
+  // Re-estimate the sagittal angular momentum constant every half cycle so that the motion
+  // settles on a periodic one (docs/whole_body_ik.md, "Periodic motion"); false: the EIPM's.
+  bool adaptSagittalMomentum = true;
   FootMotionParams foot;                 // swing and heel/toe rocker shape
   WholeBodyIkSettings ik;
   ContactSplitSettings contact;

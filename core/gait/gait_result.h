@@ -55,7 +55,8 @@ struct GaitResult {
 
   // Quality.
   double comMaxError = 0;              // max |COG - planned|, m
-  double angMomMaxRelError = 0;        // max |L - planned| / max |planned|, -
+  double angMomMaxRelError = 0;        // max |L - planned - (0, 0, offset)| / max |planned|, -
+  double sagittalMomentumOffset = 0;   // mean of L_z - planned L_z over the cycle (the free constant), kg m^2/s
   double stanceFootMaxSlip = 0;        // m
   double maxPelvisResidualForce = 0;   // N
   double maxPelvisResidualMoment = 0;  // N m

@@ -58,6 +58,7 @@ nlohmann::ordered_json summarizeGait(const Model& model, const GaitResult& r) {
   j["max_pelvis_residual_moment_nm"] = r.maxPelvisResidualMoment;
   j["com_max_error_m"] = r.comMaxError;
   j["angular_momentum_max_rel_error"] = r.angMomMaxRelError;
+  j["sagittal_angular_momentum_offset"] = r.sagittalMomentumOffset;
   j["stance_foot_max_slip_m"] = r.stanceFootMaxSlip;
   j["max_reserve_torque_nm"] = r.reserve.size() ? r.reserve.cwiseAbs().maxCoeff() : 0.0;
   // Reserves relative to each driven joint's peak torque.

@@ -94,6 +94,24 @@ WholeBodyIkData::WholeBodyIkData(const Model& model, const WholeBodyIkSettings& 
   // reads its uninitialized info field, which UBSan reports).
   ldltS.compute(Eigen::MatrixXd::Identity(m, m));
   udot.setZero(n);
+  sagC0 = sagC1 = s.sagittal_offset;
+  pitchRow.setZero(n);
+  for (const char* name : {"pelvis_tilt", "lumbar_extension"}) pitchRow[model.coordinateIndex(name)] = 1;
+}
+
+void sagittalOffset(const WholeBodyIkData& w, double t, double& c, double& cdot) {
+  const double tau = w.settings.sagittal_blend, x = (t - w.sagBlendStart) / tau;
+  if (!(x > 0) || !(tau > 0)) {
+    c = x > 0 ? w.sagC1 : w.sagC0;
+    cdot = 0;
+  } else if (x >= 1) {
+    c = w.sagC1;
+    cdot = 0;
+  } else {
+    const double sm = x * x * x * (10 - 15 * x + 6 * x * x), ds = 30 * x * x * (1 - x) * (1 - x) / tau;
+    c = w.sagC0 + (w.sagC1 - w.sagC0) * sm;
+    cdot = (w.sagC1 - w.sagC0) * ds;
+  }
 }
 
 namespace {
@@ -120,12 +138,15 @@ void assemble(const Model& model, WholeBodyIkData& w, const WholeBodyTargets& ta
   else
     w.r.head<3>() = tg.cog_vel;
   // Angular momentum about the COG (eq. 18): frontal (x), sagittal (z), vertical (y) if hard.
-  const Eigen::Vector3d hdot = tg.ang_mom_rate + s.kh * (tg.ang_mom - c.angMom) - c.angBias;
+  double sc = 0, scdot = 0;
+  sagittalOffset(w, t, sc, scdot);
+  const Eigen::Vector3d hRef = tg.ang_mom + Eigen::Vector3d(0, 0, sc);
+  const Eigen::Vector3d hdot = tg.ang_mom_rate + Eigen::Vector3d(0, 0, scdot) + s.kh * (hRef - c.angMom) - c.angBias;
   const int comp[3] = {0, 2, 1};
   const int nh = s.vertical_momentum_hard ? 3 : 2;
   for (int k = 0; k < nh; ++k) {
     w.J.row(3 + k) = c.A.row(comp[k]);
-    w.r[3 + k] = acc ? hdot[comp[k]] : tg.ang_mom[comp[k]];
+    w.r[3 + k] = acc ? hdot[comp[k]] : hRef[comp[k]];
   }
   // Feet, 6-D each (eq. 19): angular rows then linear rows of the heel-point frame.
   for (int side = 0; side < 2; ++side) {
@@ -157,7 +178,7 @@ void assemble(const Model& model, WholeBodyIkData& w, const WholeBodyTargets& ta
     w.f.setZero();
   if (!s.vertical_momentum_hard) {
     const double wv = s.vertical_momentum_weight;
-    const double target = acc ? hdot[1] : tg.ang_mom[1];
+    const double target = acc ? hdot[1] : hRef[1];
     w.Hw = wv;
     w.Ha = c.A.row(1).transpose();
     w.f.noalias() += (wv * target) * w.Ha;
@@ -209,6 +230,14 @@ void wholeBodyAcceleration(const Model& model, WholeBodyIkData& w, const WholeBo
   assemble(model, w, targets, t, q, u, Level::kAcceleration);
   solveKkt(model, w, t, udot);
   w.udot = udot;
+  // Sensitivity of the trunk pitch acceleration to the sagittal momentum rate (row 4):
+  // d udot = Y D S^-1 D e_4 (D the Jacobi scaling), projected on the pitch row.
+  w.rs.setZero();
+  w.rs[4] = w.lambda[4];
+  w.ldltS.solveInPlace(w.rs);
+  w.rs = w.rs.cwiseProduct(w.lambda);
+  w.x0.noalias() = w.Y * w.rs;
+  w.pitchGain = w.pitchRow.dot(w.x0);
 }
 
 TaskErrors wholeBodyTaskErrors(const Model& model, WholeBodyIkData& w, const WholeBodyTargets& targets,

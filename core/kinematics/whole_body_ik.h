@@ -11,6 +11,7 @@
 // The EIPM's world frame (x forward, y left, z up) maps to it by (x, y, z) -> (x, z, -y)
 // (a proper rotation, so positions, velocities and angular momenta map alike).
 #include <array>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,6 +59,16 @@ struct WholeBodyIkSettings {
   // this weight in the objective (the EIPM plans only the sagittal and frontal components).
   bool vertical_momentum_hard = false;
   double vertical_momentum_weight = 0.1;  // (rad/s^2)^2 per (N m)^2
+  // Sagittal (ground z) angular momentum constant (docs/whole_body_ik.md, "Periodic motion"):
+  // only its rate enters the dynamics, so the target is L_ref + c with c free. c starts at
+  // sagittal_offset; when sagittal_period > 0 it is re-estimated at t0 + k period so that the
+  // trunk pitch (pelvis_tilt + lumbar_extension) does not drift from one period to the next,
+  // blended in over sagittal_blend seconds (quintic). sagittal_period = 0 keeps c fixed.
+  double sagittal_offset = 0;    // initial c, kg m^2/s
+  double sagittal_period = 0;    // s: the sagittal period of the plan (half the gait cycle)
+  double sagittal_gain = 1.0;    // relaxation of the update, 0..1 (1: one-step estimate)
+  double sagittal_blend = 0.1;   // s
+  double sagittal_freeze = HUGE_VAL;  // s: no update whose blend would end after this time
   // Singularity: the task Jacobian is rank deficient when the smallest pivot of the
   // (scaled) Schur complement J H^-1 J^T falls below rank_tol times the largest.
   double rank_tol = 1e-10;
@@ -78,6 +89,7 @@ struct WholeBodyIkSettings {
 /// integrator's statistics.
 struct WholeBodyMotion : Motion {
   std::vector<std::array<bool, 2>> stance;  // nsample: right, left foot in stance
+  std::vector<double> sagittal_offset;      // nsample: sagittal momentum constant c (ground z), kg m^2/s
   long rhs_evals = 0, steps = 0;            // CVODE statistics
   double wall_seconds = 0;                  // time spent in solveWholeBodyMotion, s
 };
@@ -118,9 +130,16 @@ struct WholeBodyIkData {
   Eigen::VectorXd x0, lambda, rs;        // ncoord, m, m
   Eigen::LDLT<Eigen::MatrixXd> ldltS;
   double minPivot = 0;                   // smallest pivot of the scaled Schur complement (last solve)
-  TaskTargets targets;                   // last evaluated targets
+  TaskTargets targets;                   // last evaluated targets (without the sagittal constant)
+  // Sagittal momentum constant c(t) = c0 + (c1 - c0) s((t - tBlend) / blend), s quintic.
+  double sagC0 = 0, sagC1 = 0, sagBlendStart = -1e300;  // kg m^2/s, kg m^2/s, s
+  Eigen::VectorXd pitchRow;              // ncoord: trunk pitch = pitchRow . q (pelvis_tilt + lumbar_extension)
+  double pitchGain = 0;                  // d(pitch rate)/d(sagittal momentum) of the last solve, 1/(kg m^2)
   Eigen::VectorXd udot;                  // ncoord: last solution
 };
+
+/// The sagittal momentum constant c(t) and its rate (ground z), kg m^2/s and N m.
+void sagittalOffset(const WholeBodyIkData& w, double t, double& c, double& cdot);
 
 /// Names of the task rows, in order (for error messages): e.g. "cog.x", "foot_r.angular.z".
 std::string taskRowName(const WholeBodyIkData& w, int row);

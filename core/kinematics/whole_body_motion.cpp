@@ -147,13 +147,55 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
   check(CVodeSetMaxNumSteps(cv.mem, 200000), "CVodeSetMaxNumSteps", t0);
   check(CVodeSetStopTime(cv.mem, t1), "CVodeSetStopTime", t0);
 
+  // Sagittal momentum constant: re-estimated every sagittal_period (docs/whole_body_ik.md,
+  // "Periodic motion"); the integration stops at each update and restarts from it.
+  const double P = settings.sagittal_period;
+  if (P > 0 && !(settings.sagittal_blend < P))
+    throw InputError(SourceLoc{"", 0, "whole-body IK"}, "sagittal_blend must be shorter than sagittal_period");
+  double nextUpdate = P > 0 ? t0 + P : HUGE_VAL, pitchStart = w.pitchRow.dot(q), gainSum = 0;
+  int gainCount = 0;
+  double t = t0;
+  // An update is pending at nextUpdate; CVODE must not step past it (stop time).
+  auto pending = [&]() {
+    return nextUpdate < t1 - 1e-9 && nextUpdate + settings.sagittal_blend <= settings.sagittal_freeze + 1e-9;
+  };
+  check(CVodeSetStopTime(cv.mem, pending() ? nextUpdate : t1), "CVodeSetStopTime", t0);
+  auto update = [&]() {
+    const double pitch = w.pitchRow.dot(Eigen::Map<const Eigen::VectorXd>(Y, n));
+    double cNow = 0, cdot = 0;
+    sagittalOffset(w, t, cNow, cdot);
+    // Mean of c over the window that ends now (a blend started at its beginning, if any).
+    const bool inWindow = w.sagBlendStart >= t - P - 1e-9;
+    const double cMean = w.sagC1 - (inWindow ? (w.sagC1 - w.sagC0) * settings.sagittal_blend / (2 * P) : 0.0);
+    const double G = gainCount > 0 ? gainSum / gainCount : 0;
+    if (std::abs(G) > 1e-6) {
+      // The pitch drifts by G P (c - c*) per period: estimate c*, relax towards it.
+      const double cStar = cMean - (pitch - pitchStart) / (G * P);
+      w.sagC0 = cNow;
+      w.sagC1 = cNow + settings.sagittal_gain * (cStar - cNow);
+      w.sagBlendStart = t;
+    }
+    pitchStart = pitch;
+    gainSum = 0;
+    gainCount = 0;
+    nextUpdate += P;
+    check(CVodeReInit(cv.mem, t, cv.y), "CVodeReInit", t);
+    check(CVodeSetStopTime(cv.mem, pending() ? nextUpdate : t1), "CVodeSetStopTime", t);
+  };
+  auto advance = [&](double tout) {
+    const int flag = CVode(cv.mem, tout, cv.y, &t, CV_NORMAL);
+    if (ctx.error) std::rethrow_exception(ctx.error);
+    check(flag, "CVode", t);
+  };
+  mo.sagittal_offset.resize(ns);
   for (int k = 0; k < ns; ++k) {
     const double tout = std::min(t0 + k * dt, t1);
-    double t = t0;
     if (k > 0) {
-      const int flag = CVode(cv.mem, tout, cv.y, &t, CV_NORMAL);
-      if (ctx.error) std::rethrow_exception(ctx.error);
-      check(flag, "CVode", t);
+      while (pending() && nextUpdate <= tout + 1e-12) {
+        advance(nextUpdate);
+        update();
+      }
+      if (tout > t + 1e-12) advance(tout);
     }
     for (int i = 0; i < n; ++i) {
       q[i] = Y[i];
@@ -161,12 +203,16 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
     }
     // Sample: accelerations at the sampled state, ranges and task errors.
     wholeBodyAcceleration(model, w, targets, tout, q, u, ctx.udot);
+    gainSum += w.pitchGain;
+    ++gainCount;
     if (settings.check_ranges) checkRanges(model, tout, q);
     mo.time[k] = tout;
     mo.q.row(k) = q.transpose();
     mo.u.row(k) = u.transpose();
     mo.udot.row(k) = ctx.udot.transpose();
     mo.stance[k] = {w.targets.feet[0].stance, w.targets.feet[1].stance};
+    double cdot = 0;
+    sagittalOffset(w, tout, mo.sagittal_offset[k], cdot);
     checkTasks(model, w, tout);
   }
   long nst = 0, nfe = 0;

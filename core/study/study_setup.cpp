@@ -40,6 +40,7 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
   s.ik.kd = p.getDouble("ik.kd", s.ik.kd);
   s.ik.posture_k = p.getDouble("ik.posture_k", s.ik.posture_k);
   s.ik.posture_d = p.getDouble("ik.posture_d", s.ik.posture_d);
+  s.adaptSagittalMomentum = p.getBool("ik.adapt_sagittal_momentum", s.adaptSagittalMomentum);
   return s;
 }
 

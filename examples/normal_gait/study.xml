@@ -18,7 +18,7 @@
     <c_y>1.0</c_y>
   </planner>
   <sample_rate>100</sample_rate>
-  <cycles>1</cycles>
+  <cycles>2</cycles>  <!-- a run-in cycle, then the reported one (docs/whole_body_ik.md) -->
   <pipeline><foot><clearance>0.01</clearance></foot></pipeline>
   <static_optimization>
     <reserve_optimal_force>1</reserve_optimal_force>
