@@ -39,7 +39,7 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
   const PropertyMap& p = study.pipeline;
   rejectUnknownKeys(p,
                     {"foot.clearance", "foot.pitch_ic", "foot.pitch_to", "foot.l_s", "foot.half_width", "include_passive",
-                     "ik.kp", "ik.kd", "ik.posture_k", "ik.posture_d"},
+                     "ik.kp", "ik.kd", "ik.posture_k", "ik.posture_d", "ik.adapt_sagittal_momentum"},
                     "<pipeline>");
   s.foot.clearance = p.getDouble("foot.clearance", s.foot.clearance);
   s.foot.pitch_ic = p.getDouble("foot.pitch_ic", s.foot.pitch_ic);
