@@ -17,8 +17,14 @@ endif()
 option(GAITAPP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GAITAPP_BUILD_BENCH "Build the benchmarks" ON)
 option(GAITAPP_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; ASan + UBSan everywhere)" OFF)
+option(GAITAPP_SANITIZE "Instrument gaitapp's own code with AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 if(GAITAPP_FUZZ)
   include(tests/fuzz/flags.cmake)
+elseif(GAITAPP_SANITIZE)
+  # The whole test suite under ASan + UBSan (gcc or clang); Debian's libraries stay uninstrumented.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # --- Third-party packages (all Debian 12 packages; see scripts/setup.sh) ---

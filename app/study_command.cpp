@@ -92,7 +92,15 @@ int runStudy(Registry& registry, const std::vector<std::string>& args) {
   GaitPipeline healthy(*model, *planner, makePipelineSettings(study, {}));
   GaitPipeline weakened(*model, *planner,
                         makePipelineSettings(study, weak.mode == "weaken" ? weak.activationUpperBound : std::vector<double>{}));
-  OutputDir out(study.outputDir);
+  // An unusable <output> folder is an error at that element; one from --out names the folder.
+  OutputDir out = [&] {
+    try {
+      return OutputDir(study.outputDir);
+    } catch (const InputError& e) {
+      if (o.has("out") || study.outputLoc.line == 0) throw;
+      throw InputError(study.outputLoc, "'" + study.outputDir + "': " + e.message());
+    }
+  }();
 
   // The normal gait: the healthy model at the study's initial parameters.
   Eigen::VectorXd p0(planner->parameters().size());

@@ -21,9 +21,15 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswsca
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 target_link_libraries(gaitapp_core PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::LIBAV
   PkgConfig::LIBPNG)
-# Whole-body motion integration (core/kinematics): SUNDIALS CVODE.
-target_link_libraries(gaitapp_core PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
-  SUNDIALS::sunnonlinsolfixedpoint_shared)
+# Whole-body motion integration (core/kinematics): SUNDIALS CVODE, linked statically with its
+# symbols kept local. libSimTKmath exports its own SUNDIALS-2-era N_V* functions (for CPodes);
+# with the shared libsundials_cvode, whichever of the two the loader meets first serves both,
+# so CVODE 6 called SimTK's N_VScale on a 6.x N_Vector (SEGV in cvRescale whenever
+# libSimTKmath loaded first, e.g. in the ASan build) or CPodes called CVODE 6's. The archive
+# holds CVODE, NVECTOR_SERIAL, the fixed-point solver and SUNContext; --exclude-libs binds
+# our calls and CVODE's internal ones to this copy at link time.
+target_link_libraries(gaitapp_core PRIVATE SUNDIALS::cvode_static)
+target_link_options(gaitapp_core PRIVATE "LINKER:--exclude-libs,libsundials_cvode.a")
 # Outer optimization (core/optimize): Ipopt through its TNLP interface.
 target_link_libraries(gaitapp_core PRIVATE PkgConfig::IPOPT)
 # Report plots (core/report): PLplot with its cairo driver (memcairo, svgcairo).

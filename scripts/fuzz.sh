@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 SECONDS_PER_TARGET="${1:-60}"
 shift || true
 TARGETS=("$@")
-[ ${#TARGETS[@]} -eq 0 ] && TARGETS=(fuzz_storage fuzz_actuator_set fuzz_external_loads fuzz_osim)
+[ ${#TARGETS[@]} -eq 0 ] && TARGETS=(fuzz_storage fuzz_actuator_set fuzz_external_loads fuzz_osim fuzz_study)
 CLANG="${CLANG:-$(command -v clang-14 || command -v clang)}"
 CLANGXX="${CLANGXX:-$(command -v clang++-14 || command -v clang++)}"
 [ -n "$CLANG" ] && [ -n "$CLANGXX" ] || { echo "clang not found: run scripts/setup_fuzz.sh" >&2; exit 2; }
@@ -19,8 +19,10 @@ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release \
 cmake --build build-fuzz -j2 --target "${TARGETS[@]}"
 
 mkdir -p build-fuzz/crashes
-# Leak checking is off: Simbody keeps static singletons alive until exit.
-export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:${ASAN_OPTIONS:-}"
+# Leak checking is on; tests/fuzz/lsan.supp names the few third-party allocations that are
+# never freed by design (each documented there).
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:${ASAN_OPTIONS:-}"
+export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0:${LSAN_OPTIONS:-}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
 status=0
 for t in "${TARGETS[@]}"; do

@@ -1,8 +1,33 @@
 #!/usr/bin/env bash
-# Installs dependencies (idempotent), builds everything and runs the whole test suite.
+# Installs dependencies (idempotent), builds everything and runs the whole test suite, then
+# the robustness stages of docs/errors.md:
+#  * fuzz smoke: every libFuzzer target for GAITAPP_FUZZ_SECONDS (default 30) s, clang-14
+#    ASan + UBSan + LSan (scripts/fuzz.sh); GAITAPP_FUZZ_SECONDS=0 skips it;
+#  * sanitizer suite: the whole ctest suite built with gcc ASan + UBSan (scripts/sanitize.sh),
+#    when GAITAPP_SANITIZE_TESTS=1 (it adds about 35 min on 2 cores, docs/errors.md).
+# Any failure in any stage fails the script. CI (.ci/run) runs exactly this.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+FUZZ_SECONDS="${GAITAPP_FUZZ_SECONDS:-30}"
+stage() { echo "=== $* ($(date +%T), ${SECONDS}s)"; }
+
+stage "setup"
+extra=()
+[ "$FUZZ_SECONDS" != 0 ] && extra=(clang-14 libclang-rt-14-dev)
+bash scripts/setup.sh "${extra[@]}"
+
+stage "build and test"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
 ctest --test-dir build --output-on-failure -j"$(nproc)"
+
+if [ "$FUZZ_SECONDS" != 0 ]; then
+  stage "fuzz smoke, ${FUZZ_SECONDS}s per target"
+  bash scripts/fuzz.sh "$FUZZ_SECONDS"
+fi
+
+if [ "${GAITAPP_SANITIZE_TESTS:-0}" = 1 ]; then
+  stage "sanitizer suite"
+  bash scripts/sanitize.sh
+fi
+stage "all stages passed"

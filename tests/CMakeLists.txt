@@ -16,6 +16,14 @@ add_dependencies(gaitapp_tests ${GAITAPP_PLUGIN_FIXTURES} gaitapp)
 gtest_discover_tests(gaitapp_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "GAITAPP_EXE=$<TARGET_FILE:gaitapp>")
 
+# SUNDIALS isolation (core/CMakeLists.txt): CVODE must keep working when libSimTKmath, which
+# exports SUNDIALS-2-era N_V* functions of its own, is first in the loader's search order.
+add_test(NAME WholeBodyIk.CvodeIsolatedFromSimTKmathNVector
+  COMMAND gaitapp_tests --gtest_filter=WholeBodyIkTest.FollowsSyntheticWalkingTargets)
+set_tests_properties(WholeBodyIk.CvodeIsolatedFromSimTKmathNVector PROPERTIES
+  ENVIRONMENT "LD_PRELOAD=$<TARGET_FILE:SimTKmath>;ASAN_OPTIONS=verify_asan_link_order=0"
+  PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] 1 test")
+
 # The plugin SDK end to end: install into a temporary prefix, build examples/plugins out
 # of tree against it, then load the result (unit tests and the installed gaitapp).
 add_test(NAME sdk.example_plugin_out_of_tree

@@ -1,9 +1,11 @@
 #include "core/study/study.h"
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <sstream>
 
+#include "core/io/table.h"
 #include "core/io/xml_util.h"
 
 namespace gaitapp {
@@ -35,6 +37,17 @@ void requireKnown(const std::string& file, const XMLElement* e, const std::set<s
     }
 }
 
+// A whole-number setting in [lo, hi] (fallback if absent); checked as a double first, since
+// casting an out-of-range double to int is undefined.
+int childInt(const std::string& file, const XMLElement* e, const char* name, int fallback, int lo, int hi) {
+  const double v = xml::childDouble(file, e, name, fallback);
+  if (!(v >= lo && v <= hi && v == std::floor(v)))
+    throw InputError(xml::locOf(file, xml::child(e, name)), std::string(name) + " must be a whole number in [" +
+                                                               std::to_string(lo) + ", " + std::to_string(hi) +
+                                                               "], got " + formatDouble(v));
+  return static_cast<int>(v);
+}
+
 }  // namespace
 
 std::string bundledModelPath() {
@@ -45,9 +58,11 @@ std::string bundledModelPath() {
 #endif
 }
 
-StudySpec readStudy(const std::string& path) {
+StudySpec readStudy(const std::string& path) { return parseStudy(xml::readFile(path), path); }
+
+StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
   tinyxml2::XMLDocument doc;
-  xml::loadFile(doc, path);
+  xml::parseText(doc, xmlText, path);
   const XMLElement* root = doc.RootElement();
   if (std::string(root->Name()) != "GaitStudy")
     throw InputError(xml::locOf(path, root), "not a gaitapp study (root element must be GaitStudy)");
@@ -64,6 +79,7 @@ StudySpec readStudy(const std::string& path) {
     throw InputError(m ? xml::locOf(path, m) : xml::locOf(path, root), "model file '" + s.modelFile + "' does not exist");
   }
   s.outputDir = resolve(path, xml::childText(root, "output", "out/" + s.name));
+  s.outputLoc = xml::child(root, "output") ? xml::locOf(path, xml::child(root, "output")) : SourceLoc{path, 0, ""};
   if (const XMLElement* pl = xml::child(root, "plugins")) {
     requireKnown(path, pl, {"library"});
     for (const XMLElement* l = pl->FirstChildElement("library"); l; l = l->NextSiblingElement("library"))
@@ -77,8 +93,7 @@ StudySpec readStudy(const std::string& path) {
   s.sampleRate = xml::childDouble(path, root, "sample_rate", s.sampleRate);
   if (!(s.sampleRate >= 10 && s.sampleRate <= 2000))
     throw InputError(xml::locOf(path, xml::child(root, "sample_rate")), "sample_rate must be in [10, 2000] Hz");
-  s.cycles = static_cast<int>(xml::childDouble(path, root, "cycles", 1));
-  if (s.cycles < 1 || s.cycles > 20) throw InputError(xml::locOf(path, xml::child(root, "cycles")), "cycles must be 1..20");
+  s.cycles = childInt(path, root, "cycles", 1, 1, 20);
   if (const XMLElement* so = xml::child(root, "static_optimization")) {
     requireKnown(path, so, {"reserve_optimal_force", "reserve_limit_fraction"});
     s.reserveOptimalForce = xml::childDouble(path, so, "reserve_optimal_force", s.reserveOptimalForce);
@@ -113,6 +128,9 @@ StudySpec readStudy(const std::string& path) {
       if (!o->Attribute("type")) throw InputError(spec.loc, "objective has no type attribute");
       spec.type = o->Attribute("type");
       if (o->Attribute("weight")) spec.weight = parseDouble(o->Attribute("weight"), spec.loc);
+      // A negative weight would have the optimizer maximize that term.
+      if (!(spec.weight >= 0))
+        throw InputError(spec.loc, "objective '" + spec.type + "': weight must be >= 0, got " + o->Attribute("weight"));
       spec.properties.loc = spec.loc;
       flatten(o, "", spec.properties);
       s.objectives.push_back(spec);
@@ -122,11 +140,11 @@ StudySpec readStudy(const std::string& path) {
     requireKnown(path, op, {"max_iterations", "tolerance", "objective_threshold", "finite_difference_step", "threads"});
     s.optimize = true;
     s.optimizer.loc = xml::locOf(path, op);
-    s.optimizer.maxIterations = static_cast<int>(xml::childDouble(path, op, "max_iterations", s.optimizer.maxIterations));
+    s.optimizer.maxIterations = childInt(path, op, "max_iterations", s.optimizer.maxIterations, 0, 100000);
     s.optimizer.tolerance = xml::childDouble(path, op, "tolerance", s.optimizer.tolerance);
     s.optimizer.objectiveThreshold = xml::childDouble(path, op, "objective_threshold", s.optimizer.objectiveThreshold);
     s.optimizer.finiteDifferenceStep = xml::childDouble(path, op, "finite_difference_step", s.optimizer.finiteDifferenceStep);
-    s.optimizer.threads = static_cast<int>(xml::childDouble(path, op, "threads", 0));
+    s.optimizer.threads = childInt(path, op, "threads", 0, 0, 1024);
   }
   return s;
 }

@@ -39,6 +39,7 @@ struct StudySpec {
   std::string file;                 // the study file
   std::string modelFile;            // resolved; default the bundled model
   std::string outputDir;            // resolved
+  SourceLoc outputLoc;              // the <output> element (file only when the study has none)
   std::vector<std::string> pluginLibraries;  // resolved
   std::string plannerType = "eipm";
   PropertyMap planner;              // the planner's settings and parameters
@@ -59,6 +60,10 @@ struct StudySpec {
 /// Reads a study file. Throws InputError naming the file, line and element for malformed
 /// XML, unknown elements, bad numbers and missing files.
 StudySpec readStudy(const std::string& path);
+
+/// The same from XML text already in memory; `path` names it in errors and anchors the
+/// relative paths (model, output, plugins) the study gives. Used by the fuzz target.
+StudySpec parseStudy(const std::string& xmlText, const std::string& path);
 
 /// The bundled default model (models/osim/komura2004_29dof86.osim next to the executable's
 /// source tree or install prefix).

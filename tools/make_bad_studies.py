@@ -1,0 +1,208 @@
+#!/usr/bin/env python3
+"""Writes the bad-study corpus tests/bad_inputs/studies/*.xml, its expected.tsv and base/study.xml.
+
+Each case is the valid study BASE below (the GMED experiment of examples/gmed_weakness, with
+its output in the study's own folder) changed by exact text substitutions. As in
+tools/make_bad_inputs.py, the expected line is found independently of gaitapp: it is the line
+of the `blame` text in the derived file (the element the error should point at), and the
+fragment is the part of the message a user must see. Run from the repository root:
+
+    python3 tools/make_bad_studies.py
+"""
+import os
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+OUT = os.path.join(ROOT, "tests", "bad_inputs", "studies")
+
+BASE = """<?xml version="1.0" encoding="UTF-8"?>
+<GaitStudy name="bad_study">
+  <output>out</output>
+  <planner type="eipm">
+    <height>0.93</height>
+    <vertical_amplitude>0.03</vertical_amplitude>
+    <step_length>0.55</step_length>
+    <pivot_height>0.15</pivot_height>
+    <x_oto>-0.12</x_oto>
+    <x_hr>0.12</x_hr>
+    <x_oic>0.26</x_oic>
+    <v_oto>1.2</v_oto>
+    <s>0.065</s>
+    <c_y>1.0</c_y>
+    <bounds>
+      <x_oto>-0.18 -0.08</x_oto>
+      <x_hr>0.08 0.16</x_hr>
+      <x_oic>0.22 0.30</x_oic>
+      <v_oto>1.05 1.35</v_oto>
+      <s>0.03 0.12</s>
+      <c_y>0.5 2.5</c_y>
+    </bounds>
+  </planner>
+  <sample_rate>100</sample_rate>
+  <static_optimization><reserve_optimal_force>1</reserve_optimal_force></static_optimization>
+  <weakness>
+    <muscles>glut_med*_r glut_med*_l</muscles>
+    <mode>deactivate</mode>
+  </weakness>
+  <objectives>
+    <objective type="muscle_force_integral" weight="1"/>
+    <objective type="reserve_penalty" weight="0.1"/>
+  </objectives>
+  <optimizer>
+    <max_iterations>25</max_iterations>
+    <finite_difference_step>0.02</finite_difference_step>
+  </optimizer>
+</GaitStudy>
+"""
+
+WEAKEN = ("<mode>deactivate</mode>", "<mode>weaken</mode>\n    <strength>0.5</strength>")
+
+
+def sub(text, *pairs):
+    """Applies (old, new) substitutions; each old text must occur exactly once."""
+    for old, new in pairs:
+        n = text.count(old)
+        assert n == 1, f"{old!r} occurs {n} times"
+        text = text.replace(old, new)
+    return text
+
+
+# name -> (content, blame text (or a line number), occurrence of blame, expected fragment)
+CASES = {}
+
+
+def case(name, content, blame, fragment, occurrence=1):
+    assert name not in CASES, name
+    CASES[name] = (content, blame, occurrence, fragment)
+
+
+def bad(name, pairs, blame, fragment, occurrence=1):
+    case(name, sub(BASE, *pairs), blame, fragment, occurrence)
+
+
+# Weakness (#6): strength k outside (0, 1], unknown mode, patterns that match nothing.
+bad("strength_zero.xml", [WEAKEN, ("<strength>0.5<", "<strength>0<")], "<strength>",
+    "strength must be in (0, 1], got 0")
+bad("strength_above_one.xml", [WEAKEN, ("<strength>0.5<", "<strength>1.5<")], "<strength>",
+    "strength must be in (0, 1], got 1.5")
+bad("strength_negative.xml", [WEAKEN, ("<strength>0.5<", "<strength>-0.2<")], "<strength>",
+    "strength must be in (0, 1], got -0.2")
+bad("strength_nan.xml", [WEAKEN, ("<strength>0.5<", "<strength>nan<")], "<strength>",
+    "expected a finite number, got 'nan'")
+bad("strength_not_a_number.xml", [WEAKEN, ("<strength>0.5<", "<strength>half<")], "<strength>",
+    "expected a number, got 'half'")
+bad("unknown_weakness_mode.xml", [("<mode>deactivate<", "<mode>cripple<")], "<mode>",
+    "mode must be 'deactivate' or 'weaken', got 'cripple'")
+bad("weakness_pattern_matches_nothing.xml", [("glut_med*_l", "glut_mid*_l")], "<weakness>",
+    "'glut_mid*_l' matches no muscle of the model")
+bad("weakness_unknown_muscle.xml", [("glut_med*_r glut_med*_l", "glut_med1_r gluteus_medius_l")], "<weakness>",
+    "'gluteus_medius_l' matches no muscle of the model")
+bad("weakness_names_no_muscle.xml", [("<muscles>glut_med*_r glut_med*_l</muscles>", "<muscles> </muscles>")],
+    "<weakness>", "<muscles> names no muscle")
+bad("weakness_without_muscles.xml", [("    <muscles>glut_med*_r glut_med*_l</muscles>\n", "")], "<weakness>",
+    "missing <muscles>")
+bad("weakness_unknown_element.xml", [("<mode>deactivate</mode>", "<mode>deactivate</mode>\n    <side>left</side>")],
+    "<side>", "unknown element in <weakness>")
+
+# Parameter bounds (#5, #6): p outside its bounds, bounds that exclude the initial p, min > max.
+bad("parameter_outside_bounds.xml", [("<v_oto>1.2</v_oto>", "<v_oto>9.0</v_oto>")], "<v_oto>9.0",
+    "eipm parameter v_oto = 9.000000 is outside its bounds [1.050000, 1.350000]")
+bad("bounds_exclude_initial.xml", [("<x_oto>-0.18 -0.08</x_oto>", "<x_oto>-0.10 -0.08</x_oto>")], "<x_oto>-0.12",
+    "eipm parameter x_oto = -0.120000 is outside its bounds [-0.100000, -0.080000]")
+bad("bounds_min_above_max.xml", [("<s>0.03 0.12</s>", "<s>0.12 0.03</s>")], "<s>0.12 0.03",
+    "bounds of s must be two numbers, min <= max")
+bad("bounds_one_number.xml", [("<c_y>0.5 2.5</c_y>", "<c_y>0.5</c_y>")], "<c_y>0.5<",
+    "bounds of c_y must be two numbers, min <= max")
+bad("bounds_not_numbers.xml", [("<x_hr>0.08 0.16</x_hr>", "<x_hr>low high</x_hr>")], "<x_hr>low",
+    "expected a number, got 'low'")
+
+# Planner (#5): unknown planner, negative step length, a parameter that is not a number.
+bad("unknown_planner.xml", [('type="eipm"', 'type="lipm"')], "<planner", "unknown planner 'lipm'; registered: eipm")
+bad("negative_step_length.xml", [("<step_length>0.55<", "<step_length>-0.55<")], "<step_length>", "step_length")
+bad("parameter_not_a_number.xml", [("<x_hr>0.12</x_hr>", "<x_hr>0,12</x_hr>")], "<x_hr>0,12",
+    "expected a number, got '0,12'")
+bad("vertical_amplitude_too_large.xml", [("<vertical_amplitude>0.03<", "<vertical_amplitude>0.2<")],
+    "<vertical_amplitude>", "vertical_amplitude must be in [0, 0.1) m")
+bad("no_planner.xml", [(BASE[BASE.index("  <planner"):BASE.index("  <sample_rate>")], "")], "<GaitStudy",
+    "missing <planner>")
+
+# Objectives (#6): unknown name, negative or NaN weight, no type, a muscle pattern matching nothing.
+bad("unknown_objective.xml", [('"muscle_force_integral"', '"muscle_force_integrl"')], "<objective ",
+    "unknown objective 'muscle_force_integrl'; registered:")
+bad("objective_negative_weight.xml", [('weight="0.1"', 'weight="-0.1"')], 'weight="-0.1"',
+    "objective 'reserve_penalty': weight must be >= 0, got -0.1")
+bad("objective_nan_weight.xml", [('weight="1"', 'weight="NaN"')], 'weight="NaN"',
+    "expected a finite number, got 'NaN'")
+bad("objective_weight_not_a_number.xml", [('weight="1"', 'weight="heavy"')], 'weight="heavy"',
+    "expected a number, got 'heavy'")
+bad("objective_without_type.xml", [('type="reserve_penalty" ', "")], '<objective weight="0.1"',
+    "objective has no type attribute")
+bad("objective_muscles_match_nothing.xml",
+    [('<objective type="muscle_force_integral" weight="1"/>',
+      '<objective type="muscle_force_integral" weight="1">\n      <muscles>vast_nothing*</muscles>\n'
+      '    </objective>')],
+    "<muscles>vast", "'vast_nothing*' matches no muscle of the model")
+bad("optimizer_without_objectives.xml",
+    [(BASE[BASE.index("  <objectives>"):BASE.index("  <optimizer>")], "")], "<optimizer>",
+    "<optimizer> needs at least one <objective>")
+
+# Optimizer and pipeline settings.
+bad("finite_difference_step_too_large.xml", [("<finite_difference_step>0.02<", "<finite_difference_step>0.5<")],
+    "<optimizer>", "finite_difference_step must be in (0, 0.1)")
+bad("negative_max_iterations.xml", [("<max_iterations>25<", "<max_iterations>-3<")], "<max_iterations>",
+    "max_iterations must be a whole number in [0, 100000], got -3")
+bad("fractional_max_iterations.xml", [("<max_iterations>25<", "<max_iterations>2.5<")], "<max_iterations>",
+    "max_iterations must be a whole number in [0, 100000], got 2.5")
+bad("negative_threads.xml", [("</optimizer>", "  <threads>-2</threads>\n  </optimizer>")], "<threads>",
+    "threads must be a whole number in [0, 1024], got -2")
+bad("unknown_optimizer_element.xml", [("<max_iterations>25</max_iterations>", "<max_iteration>25</max_iteration>")],
+    "<max_iteration>", "unknown element in <optimizer>")
+bad("sample_rate_out_of_range.xml", [("<sample_rate>100<", "<sample_rate>5<")], "<sample_rate>",
+    "sample_rate must be in [10, 2000] Hz")
+bad("zero_cycles.xml", [("<sample_rate>100</sample_rate>", "<sample_rate>100</sample_rate>\n  <cycles>0</cycles>")],
+    "<cycles>", "cycles must be a whole number in [1, 20], got 0")
+bad("huge_cycles.xml", [("<sample_rate>100</sample_rate>", "<sample_rate>100</sample_rate>\n  <cycles>1e300</cycles>")],
+    "<cycles>", "cycles must be a whole number in [1, 20], got 1e+300")
+bad("zero_reserve_optimal_force.xml", [("<reserve_optimal_force>1<", "<reserve_optimal_force>0<")],
+    "<static_optimization>", "reserve_optimal_force must be > 0")
+
+# The study file itself (#5): missing model, unknown element, not a study, broken XML, output.
+bad("missing_model.xml", [("<output>out</output>", "<output>out</output>\n  <model>no_such_model.osim</model>")],
+    "<model>", "no_such_model.osim' does not exist")
+bad("unknown_element.xml", [("<sample_rate>100</sample_rate>", "<sample_rat>100</sample_rat>")], "<sample_rat>",
+    "unknown element in <GaitStudy>")
+bad("not_a_study.xml", [("<GaitStudy name", "<GaitStudio name"), ("</GaitStudy>", "</GaitStudio>")], "<GaitStudio",
+    "not a gaitapp study (root element must be GaitStudy)")
+case("truncated.xml", BASE[:BASE.index("  <weakness>") + len("  <weakness>\n")], "<weakness>",
+     "malformed XML: an element opened here is never closed")
+case("empty.xml", "", 1, "empty")
+bad("unwritable_output_folder.xml", [("<output>out</output>", "<output>/dev/null/out</output>")], "<output>",
+    "output folder is not writable")
+
+
+def blame_line(content, blame, occurrence):
+    if isinstance(blame, int):
+        return blame
+    pos = -1
+    for _ in range(occurrence):
+        pos = content.index(blame, pos + 1)
+    return content.count("\n", 0, pos) + 1
+
+
+def main():
+    os.makedirs(OUT, exist_ok=True)
+    rows = ["# file\tlocation (file:line)\texpected message fragment"]
+    for name, (content, blame, occurrence, fragment) in sorted(CASES.items()):
+        with open(os.path.join(OUT, name), "w") as f:
+            f.write(content)
+        rows.append(f"{name}\t{name}:{blame_line(content, blame, occurrence)}\t{fragment}")
+    with open(os.path.join(OUT, "expected.tsv"), "w") as f:
+        f.write("\n".join(rows) + "\n")
+    # The valid study every case is derived from (a test checks that it passes every check).
+    os.makedirs(os.path.join(OUT, "base"), exist_ok=True)
+    with open(os.path.join(OUT, "base", "study.xml"), "w") as f:
+        f.write(BASE)
+    print(f"wrote {len(CASES)} cases to {OUT}")
+
+
+if __name__ == "__main__":
+    main()
