@@ -3,6 +3,7 @@
 # for N seconds (default 60), one at a time, starting from the committed seed corpus.
 # New interesting inputs go to build-fuzz/corpus/<target>/ (not committed); crashes are
 # written to build-fuzz/crashes/. Usage: scripts/fuzz.sh [seconds] [target...]
+# GAITAPP_FUZZ_RUNS=N also stops each target after N executions (the long run: 1000000).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_PER_TARGET="${1:-60}"
@@ -30,6 +31,7 @@ for t in "${TARGETS[@]}"; do
   echo "== $t: ${SECONDS_PER_TARGET}s"
   "build-fuzz/tests/fuzz/$t" "build-fuzz/corpus/$t" "tests/fuzz/corpus/$t" \
     -max_total_time="$SECONDS_PER_TARGET" -max_len=16384 -timeout=10 -rss_limit_mb=2048 \
+    ${GAITAPP_FUZZ_RUNS:+-runs="$GAITAPP_FUZZ_RUNS"} \
     -artifact_prefix="build-fuzz/crashes/$t-" -print_final_stats=1 2>&1 | tail -n 25 || status=1
 done
 exit $status

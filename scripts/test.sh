@@ -12,9 +12,8 @@ FUZZ_SECONDS="${GAITAPP_FUZZ_SECONDS:-30}"
 stage() { echo "=== $* ($(date +%T), ${SECONDS}s)"; }
 
 stage "setup"
-extra=()
-[ "$FUZZ_SECONDS" != 0 ] && extra=(clang-14 libclang-rt-14-dev)
-bash scripts/setup.sh "${extra[@]}"
+bash scripts/setup.sh
+[ "$FUZZ_SECONDS" != 0 ] && bash scripts/setup_fuzz.sh  # clang-14 and its runtimes
 
 stage "build and test"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
