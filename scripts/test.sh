@@ -4,7 +4,7 @@
 #  * fuzz smoke: every libFuzzer target for GAITAPP_FUZZ_SECONDS (default 30) s, clang-14
 #    ASan + UBSan + LSan (scripts/fuzz.sh); GAITAPP_FUZZ_SECONDS=0 skips it;
 #  * sanitizer suite: the whole ctest suite built with gcc ASan + UBSan (scripts/sanitize.sh),
-#    when GAITAPP_SANITIZE_TESTS=1 (it adds about 35 min on 2 cores, docs/errors.md).
+#    when GAITAPP_SANITIZE_TESTS=1 (about 25-35 min more on 2 cores, docs/errors.md).
 # Any failure in any stage fails the script. CI (.ci/run) runs exactly this.
 set -euo pipefail
 cd "$(dirname "$0")/.."
