@@ -3,12 +3,13 @@
 # for N seconds (default 60), one at a time, starting from the committed seed corpus.
 # New interesting inputs go to build-fuzz/corpus/<target>/ (not committed); crashes are
 # written to build-fuzz/crashes/. Usage: scripts/fuzz.sh [seconds] [target...]
+# GAITAPP_FUZZ_RUNS=N also stops each target after N executions (the long run: 1000000).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_PER_TARGET="${1:-60}"
 shift || true
 TARGETS=("$@")
-[ ${#TARGETS[@]} -eq 0 ] && TARGETS=(fuzz_storage fuzz_actuator_set fuzz_external_loads fuzz_osim)
+[ ${#TARGETS[@]} -eq 0 ] && TARGETS=(fuzz_storage fuzz_actuator_set fuzz_external_loads fuzz_osim fuzz_study)
 CLANG="${CLANG:-$(command -v clang-14 || command -v clang)}"
 CLANGXX="${CLANGXX:-$(command -v clang++-14 || command -v clang++)}"
 [ -n "$CLANG" ] && [ -n "$CLANGXX" ] || { echo "clang not found: run scripts/setup_fuzz.sh" >&2; exit 2; }
@@ -19,8 +20,10 @@ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release \
 cmake --build build-fuzz -j2 --target "${TARGETS[@]}"
 
 mkdir -p build-fuzz/crashes
-# Leak checking is off: Simbody keeps static singletons alive until exit.
-export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:${ASAN_OPTIONS:-}"
+# Leak checking is on; tests/fuzz/lsan.supp names the few third-party allocations that are
+# never freed by design (each documented there).
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:${ASAN_OPTIONS:-}"
+export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0:${LSAN_OPTIONS:-}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
 status=0
 for t in "${TARGETS[@]}"; do
@@ -28,6 +31,7 @@ for t in "${TARGETS[@]}"; do
   echo "== $t: ${SECONDS_PER_TARGET}s"
   "build-fuzz/tests/fuzz/$t" "build-fuzz/corpus/$t" "tests/fuzz/corpus/$t" \
     -max_total_time="$SECONDS_PER_TARGET" -max_len=16384 -timeout=10 -rss_limit_mb=2048 \
+    ${GAITAPP_FUZZ_RUNS:+-runs="$GAITAPP_FUZZ_RUNS"} \
     -artifact_prefix="build-fuzz/crashes/$t-" -print_final_stats=1 2>&1 | tail -n 25 || status=1
 done
 exit $status

@@ -26,6 +26,13 @@ set_tests_properties(gmed_report.setup PROPERTIES FIXTURES_SETUP gmed_report TIM
 add_test(NAME gmed_report.checks COMMAND gaitapp_tests --gtest_filter=GmedReport.*)
 set_tests_properties(gmed_report.checks PROPERTIES FIXTURES_REQUIRED gmed_report TIMEOUT 300
   ENVIRONMENT "GAITAPP_GMED_REPORT_DIR=${GAITAPP_GMED_REPORT_DIR};GAITAPP_EXE=$<TARGET_FILE:gaitapp>")
+# SUNDIALS isolation (core/CMakeLists.txt): CVODE must keep working when libSimTKmath, which
+# exports SUNDIALS-2-era N_V* functions of its own, is first in the loader's search order.
+add_test(NAME WholeBodyIk.CvodeIsolatedFromSimTKmathNVector
+  COMMAND gaitapp_tests --gtest_filter=WholeBodyIkTest.FollowsSyntheticWalkingTargets)
+set_tests_properties(WholeBodyIk.CvodeIsolatedFromSimTKmathNVector PROPERTIES
+  ENVIRONMENT "LD_PRELOAD=$<TARGET_FILE:SimTKmath>;ASAN_OPTIONS=verify_asan_link_order=0"
+  PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] 1 test")
 
 # The plugin SDK end to end: install into a temporary prefix, build examples/plugins out
 # of tree against it, then load the result (unit tests and the installed gaitapp).
