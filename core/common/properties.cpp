@@ -49,6 +49,11 @@ bool parseBool(const std::string& text, const SourceLoc& loc) {
 void rejectUnknownKeys(const PropertyMap& props, const std::vector<std::string>& known, const std::string& owner) {
   for (const auto& kv : props.values) {
     if (std::find(known.begin(), known.end(), kv.first) != known.end()) continue;
+    // An empty group element (<ik/>) of known settings (ik.kp) says nothing: allowed.
+    const std::string group = kv.first + ".";
+    if (kv.second.text.empty() &&
+        std::any_of(known.begin(), known.end(), [&](const std::string& k) { return k.rfind(group, 0) == 0; }))
+      continue;
     std::string list;
     for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
     throw InputError(props.locOf(kv.first), "unknown element <" + kv.first + "> in " + owner + "; known: " + list);

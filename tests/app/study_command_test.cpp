@@ -124,6 +124,13 @@ TEST(StudyBadInput, UnknownPipelineSetting) {
                    "unknown element <foot.clearence> in <pipeline>");
 }
 
+TEST(StudyCommand, EmptyGroupOfKnownSettingsIsAccepted) {
+  std::string dir = badStudy("s_emptygroup", "<pipeline>", "<pipeline><ik/>");
+  auto r = test::runGaitapp({dir + "/study.xml", "--out", dir + "/out", "--no-report"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  fs::remove_all(dir);
+}
+
 TEST(StudyBadInput, UnknownObjectiveSetting) {
   std::string dir = test::tempDir("s_objsetting");
   std::string s = slurp(test::sourceDir() + "/examples/gmed_weakness/study.xml");

@@ -12,6 +12,7 @@ PLANNER = dict(height=0.93, vertical_amplitude=0.03, step_length=0.55, pivot_hei
                x_oto=-0.12, x_hr=0.12, x_oic=0.26, v_oto=1.2, s=0.065, c_y=1.0)
 FOOT = dict(clearance=0.01)
 IK = dict()
+PLANNER_EXTRA = ("heel", "metatarsal", "toe", "mass", "gravity")
 IK_KEYS = ("kp", "kd", "posture_k", "posture_d")
 KEYS = ["speed_m_s", "stance_fraction", "hip_flexion_range_deg", "knee_peak_flexion_deg",
         "ankle_range_deg", "thorax_frontal_range_deg", "max_pelvis_residual_force_n",
@@ -40,7 +41,7 @@ def main():
         for combo in itertools.product(*[v for _, v in axes]):
             planner, foot, ik = dict(PLANNER), dict(FOOT), dict(IK)
             for (k, _), v in zip(axes, combo):
-                (planner if k in PLANNER else ik if k in IK_KEYS else foot)[k] = v
+                (planner if k in PLANNER or k in PLANNER_EXTRA else ik if k in IK_KEYS else foot)[k] = v
             path = os.path.join(tmp, "s.xml")
             open(path, "w").write(study(planner, foot, ik))
             out = os.path.join(tmp, "out")
