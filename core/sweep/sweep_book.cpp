@@ -145,12 +145,23 @@ StudyOutcome readStudyOutcome(const std::string& dir, int exitCode, double wallS
 
 SweepBook::SweepBook(const SweepSpec& spec, const std::vector<SweepStudy>& studies, const std::string& outDir,
                      bool retryFailed, std::ostream* progress)
-    : spec_(spec), studies_(studies), outDir_(outDir), progress_(progress), outcomes_(studies.size()) {
+    : spec_(spec),
+      studies_(studies),
+      seeds_(studies.size()),
+      seeded_(studies.size(), false),
+      started_(studies.size(), false),
+      outDir_(outDir),
+      progress_(progress),
+      outcomes_(studies.size()) {
   start_ = nowSeconds();
   OutputDir root(outDir);
-  for (const auto& s : studies) {
+  for (const auto& s : studies_) {
+    GAITAPP_DEMAND(s.predecessor < s.index, "a continuation study comes after its predecessor");
     const std::string dir = studyDir(s.index);
-    const bool same = slurp(dir + "/study.xml") == s.studyXml;
+    // A continuation study whose predecessor has no outcome yet cannot be judged: pending.
+    const bool waits = s.predecessor >= 0 && outcomes_[s.predecessor].status.empty();
+    if (!waits) seed(s.index);
+    const bool same = !waits && slurp(dir + "/study.xml") == s.studyXml;
     const std::string summary = same ? slurp(dir + "/summary.json") : "";
     if (same && completeSummary(summary)) {
       outcomes_[s.index] = readStudyOutcome(dir, 0, 0);
@@ -186,6 +197,47 @@ SweepBook::SweepBook(const SweepSpec& spec, const std::vector<SweepStudy>& studi
     *progress_ << "sweep " << spec.name << ": " << total() << " studies, " << (reused_ - failed_) << " complete, "
                << failed_ << " failed kept" << (retryFailed ? "" : " (--retry-failed reruns them)") << ", "
                << pending_.size() << " to run" << std::endl;
+}
+
+void SweepBook::seed(int index) {
+  SweepStudy& s = studies_[index];
+  if (seeded_[index] || s.predecessor < 0) return;
+  const int j = s.predecessor;
+  GAITAPP_DEMAND(!outcomes_[j].status.empty(), "a continuation study is seeded after its predecessor ran");
+  seed(j);
+  NamedParameters p = outcomes_[j].status == "ok" ? finalParameters(outcomes_[j].summaryJson) : NamedParameters();
+  seeds_[index] = p.empty() ? seeds_[j] : p;
+  s.studyXml = seededStudyXml(s.studyXml, seeds_[index]);
+  seeded_[index] = true;
+}
+
+int SweepBook::nextReady() {
+  for (int i : pending_) {
+    if (started_[i]) continue;
+    const int j = studies_[i].predecessor;
+    if (j >= 0 && (outcomes_[j].status.empty() || outcomes_[j].status == "interrupted")) continue;
+    seed(i);
+    started_[i] = true;
+    return i;
+  }
+  return -1;
+}
+
+int SweepBook::notStarted() const {
+  int n = 0;
+  for (int i : pending_) n += started_[i] ? 0 : 1;
+  return n;
+}
+
+int SweepBook::maxConcurrent() const {
+  std::vector<bool> pendingNow(studies_.size(), false);
+  for (int i : pending_) pendingNow[i] = true;
+  int n = 0;
+  for (int i : pending_) {
+    const int j = studies_[i].predecessor;
+    if (j < 0 || !pendingNow[j]) ++n;
+  }
+  return n;
 }
 
 std::string SweepBook::studyDir(int index) const { return (fs::path(outDir_) / studies_[index].id).string(); }

@@ -45,6 +45,17 @@ class SweepBook {
             bool retryFailed, std::ostream* progress);
 
   const std::vector<int>& pending() const { return pending_; }
+  /// The next pending study that can start now (not started yet; a continuation study only
+  /// once its predecessor has an outcome, its file then seeded with the predecessor's optimum
+  /// p, or with the predecessor's own seed when that one failed), marked started; -1: none yet.
+  int nextReady();
+  /// Pending studies not started yet.
+  int notStarted() const;
+  /// How many pending studies can run at once at most: the number of continuation chains
+  /// (a study without predecessor is a chain of its own) with a pending study.
+  int maxConcurrent() const;
+  /// A study as it runs (a continuation study's file seeded once nextReady returned it).
+  const SweepStudy& study(int index) const { return studies_[index]; }
   int total() const { return static_cast<int>(studies_.size()); }
   int reused() const { return reused_; }
   int done() const { return done_; }
@@ -60,8 +71,13 @@ class SweepBook {
   void writeTable() const;
 
  private:
+  // A continuation study's initial p from its predecessor's outcome, into its study file.
+  void seed(int index);
+
   const SweepSpec& spec_;
-  const std::vector<SweepStudy>& studies_;
+  std::vector<SweepStudy> studies_;   // copies: continuation studies' files get seeded
+  std::vector<NamedParameters> seeds_;  // per study: the initial p it was seeded with (empty: base)
+  std::vector<bool> seeded_, started_;
   std::string outDir_;
   std::ostream* progress_;
   std::vector<StudyOutcome> outcomes_;

@@ -21,6 +21,7 @@ namespace gaitapp {
 namespace {
 
 constexpr int kTagWork = 1;    // rank 0 -> worker: study index, or -1 (no more work)
+constexpr int kTagXml = 3;     // rank 0 -> worker, after an index >= 0: the study file to run
 constexpr int kTagResult = 2;  // worker -> rank 0: the outcome as JSON text
 
 std::string encode(int index, const StudyOutcome& o) {
@@ -50,13 +51,24 @@ StudyOutcome decode(const std::string& text, int& index) {
 void workerLoop(const std::vector<SweepStudy>& studies, const std::string& outDir, const StudyFunction& run,
                 int threads) {
   for (;;) {
-    int index = -1;
+    // Poll rather than block: an idle rank (waiting for a continuation chain) costs no core.
+    int index = -1, flag = 0;
+    while (MPI_Iprobe(0, kTagWork, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE), !flag)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     MPI_Recv(&index, 1, MPI_INT, 0, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (index < 0) return;
-    const std::string dir = (std::filesystem::path(outDir) / studies[index].id).string();
+    // The study file as rank 0 has it (a continuation study's is seeded there).
+    MPI_Status st;
+    MPI_Probe(0, kTagXml, MPI_COMM_WORLD, &st);
+    int count = 0;
+    MPI_Get_count(&st, MPI_CHAR, &count);
+    SweepStudy study = studies[index];
+    study.studyXml.assign(static_cast<size_t>(count), '\0');
+    MPI_Recv(study.studyXml.data(), count, MPI_CHAR, 0, kTagXml, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    const std::string dir = (std::filesystem::path(outDir) / study.id).string();
     StudyOutcome o;
     try {
-      o = runStudyProcess(studies[index], dir, threads, run);
+      o = runStudyProcess(study, dir, threads, run);
     } catch (const std::exception& e) {
       o.status = "failed";
       o.exitCode = 1;
@@ -79,13 +91,24 @@ SweepRunSummary masterLoop(const SweepSpec& spec, const std::vector<SweepStudy>&
   if (options.progress && !book.pending().empty())
     *options.progress << "running " << book.pending().size() << " studies on " << sum.workers << " MPI worker ranks, "
                       << sum.studyThreads << " thread" << (sum.studyThreads > 1 ? "s" : "") << " each" << std::endl;
-  size_t next = 0;
+  // Idle ranks wait (blocked in their receive) until a study can start: a continuation
+  // study starts only once its predecessor is done.
+  std::vector<int> idle;
+  for (int r = nrank - 1; r >= 1; --r) idle.push_back(r);
   int busy = 0;
-  for (int r = 1; r < nrank; ++r) {
-    int index = next < book.pending().size() ? book.pending()[next++] : -1;
-    MPI_Send(&index, 1, MPI_INT, r, kTagWork, MPI_COMM_WORLD);
-    if (index >= 0) ++busy;
-  }
+  auto handOut = [&] {
+    while (!idle.empty()) {
+      const int index = book.nextReady();
+      if (index < 0) break;
+      const int r = idle.back();
+      idle.pop_back();
+      const std::string& xml = book.study(index).studyXml;
+      MPI_Send(&index, 1, MPI_INT, r, kTagWork, MPI_COMM_WORLD);
+      MPI_Send(xml.data(), static_cast<int>(xml.size()), MPI_CHAR, r, kTagXml, MPI_COMM_WORLD);
+      ++busy;
+    }
+  };
+  handOut();
   while (busy > 0) {
     int flag = 0;
     MPI_Status st;
@@ -102,14 +125,17 @@ SweepRunSummary masterLoop(const SweepSpec& spec, const std::vector<SweepStudy>&
     StudyOutcome o = decode(msg, index);
     book.record(index, o);
     ++sum.ran;
-    int give = next < book.pending().size() ? book.pending()[next++] : -1;
-    MPI_Send(&give, 1, MPI_INT, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
-    if (give < 0) --busy;
+    --busy;
+    idle.push_back(st.MPI_SOURCE);
+    handOut();
   }
+  // Nothing left that can start: every rank stops.
+  const int stop = -1;
+  for (int r = 1; r < nrank; ++r) MPI_Send(&stop, 1, MPI_INT, r, kTagWork, MPI_COMM_WORLD);
   sum.total = book.total();
   sum.reused = book.reused();
   sum.failed = book.failed();
-  sum.interrupted = book.interrupted();
+  sum.interrupted = book.interrupted() + book.notStarted();
   sum.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sum;
 }

@@ -64,7 +64,8 @@ SweepRunSummary runSweepLocal(const SweepSpec& spec, const std::vector<SweepStud
   SweepRunSummary sum;
   const int npending = static_cast<int>(book.pending().size());
   const int threads = resolveThreadCount(options.threads, 1 << 20);
-  sum.workers = std::max(1, std::min(threads, npending));
+  // Continuation chains run one study at a time each: no more workers than chains.
+  sum.workers = std::max(1, std::min(threads, book.maxConcurrent()));
   sum.studyThreads = options.studyThreads > 0 ? options.studyThreads : std::max(1, threads / sum.workers);
   if (options.progress && npending > 0)
     *options.progress << "running " << npending << " studies, " << sum.workers << " at a time, " << sum.studyThreads
@@ -72,14 +73,15 @@ SweepRunSummary runSweepLocal(const SweepSpec& spec, const std::vector<SweepStud
 
   StopHandler stopHandler;
   std::map<pid_t, std::pair<int, double>> running;  // pid -> (study index, start time)
-  size_t next = 0;
   bool forwarded = false;
-  while (next < book.pending().size() || !running.empty()) {
-    // Launch while there is room and no stop was asked for.
-    while (!gStop && next < book.pending().size() && static_cast<int>(running.size()) < sum.workers) {
-      const int i = book.pending()[next++];
-      running[startStudyProcess(studies[i], book.studyDir(i), sum.studyThreads, run)] = {i, nowSeconds()};
+  for (;;) {
+    // Launch what can start while there is room and no stop was asked for.
+    while (!gStop && static_cast<int>(running.size()) < sum.workers) {
+      const int i = book.nextReady();
+      if (i < 0) break;
+      running[startStudyProcess(book.study(i), book.studyDir(i), sum.studyThreads, run)] = {i, nowSeconds()};
     }
+    if (running.empty()) break;  // nothing left that can start
     if (gStop && !forwarded) {
       for (const auto& r : running) kill(r.first, SIGINT);
       forwarded = true;
@@ -103,7 +105,7 @@ SweepRunSummary runSweepLocal(const SweepSpec& spec, const std::vector<SweepStud
   sum.total = book.total();
   sum.reused = book.reused();
   sum.failed = book.failed();
-  sum.interrupted = book.interrupted() + static_cast<int>(book.pending().size() - next);
+  sum.interrupted = book.interrupted() + book.notStarted();
   sum.wallSeconds = nowSeconds() - t0;
   return sum;
 }

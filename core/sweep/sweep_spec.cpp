@@ -1,5 +1,6 @@
 #include "core/sweep/sweep_spec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -54,12 +55,18 @@ SweepAxis readMuscles(const std::string& file, const XMLElement* e) {
   return a;
 }
 
-// <strength>1 0.8 0.5</strength> or <strength from="1" to="0" step="0.2"/>
+// <strength>1 0.8 0.5</strength> or <strength from="1" to="0" step="0.2"/>, optionally
+// continuation="true" (the values then sorted by decreasing k: the order the chain runs in).
 SweepAxis readStrength(const std::string& file, const XMLElement* e) {
   SweepAxis a;
   a.kind = SweepAxis::Kind::Strength;
   a.name = "k";
   const SourceLoc loc = xml::locOf(file, e);
+  if (const char* c = e->Attribute("continuation")) {
+    const std::string v = c;
+    if (v != "true" && v != "false") throw InputError(loc, "continuation must be true or false, got '" + v + "'");
+    a.continuation = v == "true";
+  }
   std::vector<double> ks;
   if (e->Attribute("from") || e->Attribute("to") || e->Attribute("step")) {
     if (!e->Attribute("from") || !e->Attribute("to") || !e->Attribute("step"))
@@ -79,6 +86,7 @@ SweepAxis readStrength(const std::string& file, const XMLElement* e) {
     ks = parseDoubles(xml::text(e), loc);
   }
   if (ks.empty()) throw InputError(loc, "strength axis has no value");
+  if (a.continuation) std::stable_sort(ks.begin(), ks.end(), [](double x, double y) { return x > y; });
   for (double k : ks) {
     if (!(k >= 0 && k <= 1)) throw InputError(loc, "strength k must be in [0, 1], got " + sweepNumber(k));
     a.values.push_back({sweepNumber(k), sweepNumber(k)});

@@ -23,6 +23,8 @@ struct SweepAxis {
   std::string name;   // column in sweep.tsv: "muscles", "k", "model", or the setting path with '.'
   std::string path;   // Setting: element path inside <GaitStudy>, e.g. "planner/step_length"
   std::vector<SweepAxisValue> values;  // >= 1
+  bool continuation = false;  // Strength only: studies along k run in order of decreasing k, each
+                              // starting from the previous k's optimum p (docs/sweep.md)
   SourceLoc loc;
 };
 
