@@ -1,7 +1,9 @@
 // `gaitapp sweep` with continuation along k, end to end on a 3-study chain (the effort study of
 // examples/gmed_sweep cut to one optimizer iteration at 50 Hz): each study starts from the
-// previous k's optimum p (read back from both summary.json files), and a sweep killed after
-// the first study resumes to the rows of a clean run.
+// previous k's optimum p (read back from both summary.json files), MPI ranks give the same
+// rows, and a sweep killed after the first study resumes to the rows of a clean run.
+#include <sys/wait.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -100,6 +102,24 @@ TEST(SweepContinuationCommand, EachStudyStartsFromThePreviousOptimum) {
   EXPECT_EQ(s3["optimization"]["p_initial"], s2["optimization"]["p_final"]);
   // k = 1 is an optimized study (weaken, strength 1), not the healthy gait.
   EXPECT_TRUE(s1.contains("pathological"));
+}
+
+TEST(SweepContinuationCommand, MpiRanksGiveTheSameRows) {
+  if (std::system("command -v mpirun >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "mpirun is not installed (Debian: openmpi-bin)";
+  const char* exe = std::getenv("GAITAPP_EXE");
+  const std::string bin = exe ? exe : std::string(GAITAPP_BINARY_DIR) + "/app/gaitapp";
+  const std::string dir = chainSweep("sweep_chain_mpi");
+  // Two worker ranks, one chain: one rank waits while the other runs the chain in order.
+  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
+                          "mpirun -np 3 --oversubscribe '" + bin + "' sweep '" + dir + "/sweep.xml' --out '" + dir +
+                          "/out' >'" + dir + "/log' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  const std::string log = slurp(dir + "/log");
+  if (log.find("built without MPI") != std::string::npos) GTEST_SKIP() << "gaitapp was built without MPI (GAITAPP_MPI)";
+  ASSERT_EQ(WEXITSTATUS(rc), 0) << log;
+  EXPECT_EQ(count(log, "ran: "), 3) << log;
+  EXPECT_EQ(rowsWithoutTimes(dir + "/out/sweep.tsv"), reference().rows);
 }
 
 TEST(SweepContinuationCommand, KilledChainResumesToTheSameRows) {
