@@ -91,8 +91,8 @@ SweepRunSummary masterLoop(const SweepSpec& spec, const std::vector<SweepStudy>&
   if (options.progress && !book.pending().empty())
     *options.progress << "running " << book.pending().size() << " studies on " << sum.workers << " MPI worker ranks, "
                       << sum.studyThreads << " thread" << (sum.studyThreads > 1 ? "s" : "") << " each" << std::endl;
-  // Idle ranks wait (blocked in their receive) until a study can start: a continuation
-  // study starts only once its predecessor is done.
+  // Idle ranks wait (polling) until a study can start: a continuation study starts only
+  // once its predecessor is done.
   std::vector<int> idle;
   for (int r = nrank - 1; r >= 1; --r) idle.push_back(r);
   int busy = 0;

@@ -81,13 +81,12 @@ SweepRunSummary runSweepLocal(const SweepSpec& spec, const std::vector<SweepStud
       if (i < 0) break;
       running[startStudyProcess(book.study(i), book.studyDir(i), sum.studyThreads, run)] = {i, nowSeconds()};
     }
-    if (running.empty()) break;  // nothing left that can start
     if (gStop && !forwarded) {
       for (const auto& r : running) kill(r.first, SIGINT);
       forwarded = true;
       sum.stopped = true;
-      if (running.empty()) break;
     }
+    if (running.empty()) break;  // nothing left that can start
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);
     if (pid < 0) {
