@@ -32,6 +32,12 @@ const char* describe(tinyxml2::XMLError err) {
 }
 }  // namespace
 
+std::string resolvePath(const std::string& file, const std::string& p) {
+  namespace fs = std::filesystem;
+  if (p.empty() || fs::path(p).is_absolute()) return p;
+  return (fs::path(file).parent_path() / p).lexically_normal().string();
+}
+
 std::string readFile(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))

@@ -16,6 +16,8 @@ void loadFile(tinyxml2::XMLDocument& doc, const std::string& path);
 void parseText(tinyxml2::XMLDocument& doc, const std::string& text, const std::string& label);
 /// Contents of a regular file; throws InputError if it cannot be opened or is not a file.
 std::string readFile(const std::string& path);
+/// A path written inside the XML file `file`: absolute, or relative to that file's folder.
+std::string resolvePath(const std::string& file, const std::string& p);
 
 SourceLoc locOf(const std::string& file, const tinyxml2::XMLElement* e);
 

@@ -15,11 +15,6 @@ using tinyxml2::XMLElement;
 
 namespace {
 
-std::string resolve(const std::string& studyFile, const std::string& p) {
-  if (p.empty() || fs::path(p).is_absolute()) return p;
-  return (fs::path(studyFile).parent_path() / p).lexically_normal().string();
-}
-
 void flatten(const XMLElement* e, const std::string& prefix, PropertyMap& out) {
   for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
     std::string key = prefix + c->Name();
@@ -72,18 +67,18 @@ StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
   s.file = path;
   s.name = xml::nameAttr(root);
   if (s.name.empty()) s.name = fs::path(path).stem().string();
-  s.modelFile = resolve(path, xml::childText(root, "model"));
+  s.modelFile = xml::resolvePath(path, xml::childText(root, "model"));
   if (s.modelFile.empty()) s.modelFile = bundledModelPath();
   if (!fs::exists(s.modelFile)) {
     const XMLElement* m = xml::child(root, "model");
     throw InputError(m ? xml::locOf(path, m) : xml::locOf(path, root), "model file '" + s.modelFile + "' does not exist");
   }
-  s.outputDir = resolve(path, xml::childText(root, "output", "out/" + s.name));
+  s.outputDir = xml::resolvePath(path, xml::childText(root, "output", "out/" + s.name));
   s.outputLoc = xml::child(root, "output") ? xml::locOf(path, xml::child(root, "output")) : SourceLoc{path, 0, ""};
   if (const XMLElement* pl = xml::child(root, "plugins")) {
     requireKnown(path, pl, {"library"});
     for (const XMLElement* l = pl->FirstChildElement("library"); l; l = l->NextSiblingElement("library"))
-      s.pluginLibraries.push_back(resolve(path, xml::text(l)));
+      s.pluginLibraries.push_back(xml::resolvePath(path, xml::text(l)));
   }
   const XMLElement* planner = xml::requireChild(path, root, "planner");
   s.plannerLoc = xml::locOf(path, planner);

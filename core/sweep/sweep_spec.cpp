@@ -17,11 +17,6 @@ using tinyxml2::XMLElement;
 
 namespace {
 
-std::string resolve(const std::string& sweepFile, const std::string& p) {
-  if (p.empty() || fs::path(p).is_absolute()) return p;
-  return (fs::path(sweepFile).parent_path() / p).lexically_normal().string();
-}
-
 std::vector<std::string> words(const std::string& s) {
   std::istringstream is(s);
   std::vector<std::string> out;
@@ -102,7 +97,7 @@ SweepAxis readModels(const std::string& file, const XMLElement* e) {
   requireKnown(file, e, {"model"});
   for (const XMLElement* m = e->FirstChildElement("model"); m; m = m->NextSiblingElement("model")) {
     const SourceLoc loc = xml::locOf(file, m);
-    std::string path = resolve(file, xml::text(m));
+    std::string path = xml::resolvePath(file, xml::text(m));
     std::string label = xml::nameAttr(m);
     if (label.empty()) label = path.empty() ? "bundled" : fs::path(path).stem().string();
     if (!path.empty() && !fs::exists(path)) throw InputError(loc, "model file '" + path + "' does not exist");
@@ -162,10 +157,10 @@ SweepSpec readSweep(const std::string& path) {
   s.name = xml::nameAttr(root);
   if (s.name.empty()) s.name = fs::path(path).stem().string();
   const XMLElement* study = xml::requireChild(path, root, "study");
-  s.baseStudyFile = resolve(path, xml::text(study));
+  s.baseStudyFile = xml::resolvePath(path, xml::text(study));
   if (s.baseStudyFile.empty() || !fs::is_regular_file(s.baseStudyFile))
     throw InputError(xml::locOf(path, study), "base study '" + s.baseStudyFile + "' does not exist");
-  s.outputDir = resolve(path, xml::childText(root, "output", "out/" + s.name));
+  s.outputDir = xml::resolvePath(path, xml::childText(root, "output", "out/" + s.name));
   s.threads = static_cast<int>(xml::childDouble(path, root, "threads", 0));
   if (s.threads < 0) throw InputError(xml::locOf(path, xml::child(root, "threads")), "threads must be >= 0");
   const XMLElement* axes = xml::requireChild(path, root, "axes");
