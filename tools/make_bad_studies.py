@@ -120,6 +120,21 @@ bad("unknown_planner.xml", [('type="eipm"', 'type="lipm"')], "<planner", "unknow
 bad("negative_step_length.xml", [("<step_length>0.55<", "<step_length>-0.55<")], "<step_length>", "step_length")
 bad("parameter_not_a_number.xml", [("<x_hr>0.12</x_hr>", "<x_hr>0,12</x_hr>")], "<x_hr>0,12",
     "expected a number, got '0,12'")
+bad("vertical_profile_unknown.xml",
+    [("<vertical_amplitude>0.03</vertical_amplitude>", "<vertical_profile>sine</vertical_profile>")],
+    "<vertical_profile>", "vertical_profile must be constant, cosine or arc")
+bad("vertical_arc_without_radius.xml",
+    [("<vertical_amplitude>0.03</vertical_amplitude>", "<vertical_profile>arc</vertical_profile>")],
+    "<vertical_profile>", "vertical_profile arc needs vertical_radius")
+bad("vertical_arc_too_short.xml",
+    [("<vertical_amplitude>0.03</vertical_amplitude>",
+      "<vertical_profile>arc</vertical_profile><vertical_radius>0.1</vertical_radius>")],
+    "<vertical_radius>", "shorter than the COG's distance from the arc's apex")
+bad("vertical_amplitude_with_arc.xml",
+    [("<vertical_amplitude>0.03</vertical_amplitude>",
+      "<vertical_amplitude>0.03</vertical_amplitude><vertical_profile>arc</vertical_profile>"
+      "<vertical_radius>1.1</vertical_radius>")],
+    "<vertical_amplitude>", "vertical_amplitude applies to vertical_profile cosine only")
 bad("vertical_amplitude_too_large.xml", [("<vertical_amplitude>0.03<", "<vertical_amplitude>0.2<")],
     "<vertical_amplitude>", "vertical_amplitude must be in [0, 0.1) m")
 bad("no_planner.xml", [(BASE[BASE.index("  <planner"):BASE.index("  <sample_rate>")], "")], "<GaitStudy",

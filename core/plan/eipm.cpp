@@ -224,6 +224,8 @@ EipmSample sampleEipm(const EipmPlan& plan, double t) {
   EipmSample out;
   out.t = t;
   out.half = h;
+  out.tau = tau;
+  out.ankle = ankle;
   out.stage = i;
   out.support = i >= 2 ? EipmSupport::kDouble : (h ? EipmSupport::kLeft : EipmSupport::kRight);
   out.cog = {ankle + e.x, m * f.x, p.height};

@@ -82,6 +82,8 @@ struct EipmSample {
   Eigen::Vector3d ang_mom_rate;   // its rate = moment of the ground force about the COG, N m
   EipmSupport support = EipmSupport::kRight;
   int half = 0;                   // 0: right stance half cycle, 1: left stance
+  double tau = 0;                 // time within the half cycle, s
+  double ankle = 0;               // world x of the stance ankle of this half cycle, m
   int stage = 0;                  // sagittal stage 0..3 within the half cycle
 };
 

@@ -39,7 +39,8 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
   const PropertyMap& p = study.pipeline;
   rejectUnknownKeys(p,
                     {"foot.clearance", "foot.pitch_ic", "foot.pitch_to", "foot.l_s", "foot.half_width", "include_passive",
-                     "ik.kp", "ik.kd", "ik.posture_k", "ik.posture_d", "ik.adapt_sagittal_momentum"},
+                     "ik.kp", "ik.kd", "ik.posture_k", "ik.posture_d", "ik.adapt_sagittal_momentum",
+                     "ik.vertical_momentum_weight", "ik.vertical_momentum_hard", "ik.reg_weight"},
                     "<pipeline>");
   s.foot.clearance = p.getDouble("foot.clearance", s.foot.clearance);
   s.foot.pitch_ic = p.getDouble("foot.pitch_ic", s.foot.pitch_ic);
@@ -51,6 +52,9 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
   s.ik.kd = p.getDouble("ik.kd", s.ik.kd);
   s.ik.posture_k = p.getDouble("ik.posture_k", s.ik.posture_k);
   s.ik.posture_d = p.getDouble("ik.posture_d", s.ik.posture_d);
+  s.ik.vertical_momentum_weight = p.getDouble("ik.vertical_momentum_weight", s.ik.vertical_momentum_weight);
+  s.ik.vertical_momentum_hard = p.getBool("ik.vertical_momentum_hard", s.ik.vertical_momentum_hard);
+  s.ik.reg_weight = p.getDouble("ik.reg_weight", s.ik.reg_weight);
   s.adaptSagittalMomentum = p.getBool("ik.adapt_sagittal_momentum", s.adaptSagittalMomentum);
   return s;
 }

@@ -6,6 +6,7 @@
 
 #include "core/plan/eipm.h"
 #include "core/plan/planner.h"
+#include "core/plan/vertical_motion.h"
 
 namespace gaitapp {
 
@@ -14,13 +15,16 @@ namespace {
 // EIPM world (x forward, y left, z up) -> OpenSim ground (x forward, y up, z right).
 Eigen::Vector3d toGround(const Eigen::Vector3d& e) { return Eigen::Vector3d(e.x(), e.z(), -e.y()); }
 
-// [dep] A vertical COG excursion superposed on the EIPM's constant height H (docs/eipm.md,
-// "Vertical excursion"): z = H + A cos(2 pi (t - t_mss) / h), highest at mid single support
-// (t_mss), lowest in double support, A = 0 gives the paper's z = H. Kinematic only: the
-// vertical ground force follows it (m (g + z'')); the horizontal EIPM is unchanged.
+// [dep] A vertical COG motion on the EIPM's constant height H (core/plan/vertical_motion.h,
+// docs/eipm.md "Vertical COG motion"): the planned height z(t) and the angular momentum that
+// keeps the ground force at the EIPM's ZMP under that height. The constant profile is the
+// paper's EIPM, sampled in closed form.
 class EipmGaitPlan : public GaitPlan {
  public:
-  EipmGaitPlan(EipmPlan plan, double amplitude) : plan_(std::move(plan)), amplitude_(amplitude) {}
+  EipmGaitPlan(EipmPlan plan, const VerticalProfile& profile)
+      : plan_(std::move(plan)), vertical_(plan_, profile), varying_(profile.kind != VerticalProfile::Kind::kConstant) {}
+  EipmGaitPlan(const EipmGaitPlan&) = delete;
+  EipmGaitPlan& operator=(const EipmGaitPlan&) = delete;
   double cycleTime() const override { return plan_.cycle; }
   double speed() const override { return plan_.speed; }
   double stepLength() const override { return plan_.params.step_length; }
@@ -29,6 +33,17 @@ class EipmGaitPlan : public GaitPlan {
 
   void sample(double t, PlanSample& out) const override {
     EipmSample s = sampleEipm(plan_, t);
+    if (varying_) {
+      const HeightSample h = vertical_.height(s.tau, s.cog.x() - s.ankle, s.cog_vel.x(), s.cog_acc.x());
+      s.cog.z() = h.z;
+      s.cog_vel.z() = h.zd;
+      s.cog_acc.z() = h.zdd;
+      s.force.z() = plan_.params.mass * (plan_.params.gravity + h.zdd);
+      Eigen::Vector3d L, Ld;
+      vertical_.momentum(s.tau, s.half, L, Ld);
+      s.ang_mom.y() = L.y();
+      s.ang_mom_rate.y() = Ld.y();
+    }
     out.cog = toGround(s.cog);
     out.cogVel = toGround(s.cog_vel);
     out.cogAcc = toGround(s.cog_acc);
@@ -36,13 +51,6 @@ class EipmGaitPlan : public GaitPlan {
     out.force = toGround(s.force);
     out.angMom = toGround(s.ang_mom);
     out.angMomRate = toGround(s.ang_mom_rate);
-    if (amplitude_ != 0) {
-      const double h = plan_.half_cycle, w = 2 * M_PI / h, ph = w * (t - 0.5 * plan_.events[2]);
-      out.cog.y() += amplitude_ * std::cos(ph);
-      out.cogVel.y() += -amplitude_ * w * std::sin(ph);
-      out.cogAcc.y() += -amplitude_ * w * w * std::cos(ph);
-      out.force.y() = plan_.params.mass * (plan_.params.gravity + out.cogAcc.y());
-    }
     out.stance = {s.support != EipmSupport::kLeft, s.support != EipmSupport::kRight};
   }
 
@@ -70,8 +78,42 @@ class EipmGaitPlan : public GaitPlan {
 
  private:
   EipmPlan plan_;
-  double amplitude_;
+  VerticalMotion vertical_;
+  bool varying_;
 };
+
+// The vertical COG profile from the study: vertical_profile = constant | cosine | arc
+// (default: cosine when vertical_amplitude is given, else constant).
+VerticalProfile readVerticalProfile(const PropertyMap& props) {
+  VerticalProfile v;
+  const std::string kind = props.getString("vertical_profile", props.has("vertical_amplitude") ? "cosine" : "constant");
+  if (kind == "constant") {
+    v.kind = VerticalProfile::Kind::kConstant;
+  } else if (kind == "cosine") {
+    v.kind = VerticalProfile::Kind::kCosine;
+    v.amplitude = props.getDouble("vertical_amplitude", 0.0);
+    if (!(v.amplitude >= 0 && v.amplitude < 0.1))
+      throw InputError(props.locOf("vertical_amplitude"), "vertical_amplitude must be in [0, 0.1) m");
+  } else if (kind == "arc") {
+    v.kind = VerticalProfile::Kind::kArc;
+    if (!props.has("vertical_radius"))
+      throw InputError(props.locOf("vertical_profile"), "vertical_profile arc needs vertical_radius (m)");
+    v.radius = props.getDouble("vertical_radius", 0.0);
+    v.apex = props.getDouble("vertical_apex", 0.0);
+    if (!(v.radius > 0 && std::isfinite(v.radius)))
+      throw InputError(props.locOf("vertical_radius"), "vertical_radius must be > 0 m");
+    if (!std::isfinite(v.apex)) throw InputError(props.locOf("vertical_apex"), "vertical_apex must be finite");
+  } else {
+    throw InputError(props.locOf("vertical_profile"),
+                     "vertical_profile must be constant, cosine or arc, got '" + kind + "'");
+  }
+  if (v.kind != VerticalProfile::Kind::kCosine && props.has("vertical_amplitude"))
+    throw InputError(props.locOf("vertical_amplitude"), "vertical_amplitude applies to vertical_profile cosine only");
+  if (v.kind != VerticalProfile::Kind::kArc && (props.has("vertical_radius") || props.has("vertical_apex")))
+    throw InputError(props.locOf(props.has("vertical_radius") ? "vertical_radius" : "vertical_apex"),
+                     "vertical_radius and vertical_apex apply to vertical_profile arc only");
+  return v;
+}
 
 struct ParamDef {
   const char* name;
@@ -114,9 +156,7 @@ class EipmPlanner : public Planner {
  public:
   explicit EipmPlanner(const PropertyMap& props) {
     for (const auto& s : kSettings) base_.*s.field = props.getDouble(s.name, base_.*s.field);
-    amplitude_ = props.getDouble("vertical_amplitude", 0.0);
-    if (!(amplitude_ >= 0 && amplitude_ < 0.1))
-      throw InputError(props.locOf("vertical_amplitude"), "vertical_amplitude must be in [0, 0.1) m");
+    vertical_ = readVerticalProfile(props);
     for (const auto& d : kParams) {
       PlanParameter p{d.name, d.meaning, d.unit, props.getDouble(d.name, base_.*d.field), d.lower, d.upper};
       std::string bk = std::string("bounds.") + d.name;
@@ -153,12 +193,12 @@ class EipmPlanner : public Planner {
       throw InputError("eipm: expected " + std::to_string(params_.size()) + " parameters, got " + std::to_string(p.size()));
     EipmParams e = base_;
     for (size_t i = 0; i < params_.size(); ++i) e.*kParams[i].field = p[i];
-    return std::make_unique<EipmGaitPlan>(planEipm(e), amplitude_);
+    return std::make_unique<EipmGaitPlan>(planEipm(e), vertical_);
   }
 
  private:
   EipmParams base_;
-  double amplitude_ = 0;  // vertical COG excursion, m
+  VerticalProfile vertical_;  // planned COG height profile
   std::vector<PlanParameter> params_;
 };
 
@@ -170,8 +210,13 @@ void registerEipmPlanner(Registry& registry) {
   info.summary = "Enhanced Inverted Pendulum Model gait planner (Komura et al. A1-A2; docs/eipm.md)";
   EipmParams d;
   for (const auto& s : kSettings) info.params.push_back({s.name, s.meaning, s.unit, std::to_string(d.*s.field)});
-  info.params.push_back({"vertical_amplitude", "vertical COG excursion about H, highest at mid single support "
-                         "(0: the paper's constant height; docs/eipm.md)", "m", "0", 0, 0.1});
+  info.params.push_back({"vertical_profile", "planned COG height: constant (the paper's H), cosine or arc "
+                         "(docs/eipm.md, Vertical COG motion)", "-", "constant"});
+  info.params.push_back({"vertical_amplitude", "cosine profile: excursion about H, highest at mid single support",
+                         "m", "0", 0, 0.1});
+  info.params.push_back({"vertical_radius", "arc profile: radius of the single-support vault over the stance ankle "
+                         "(H is its top)", "m", "-"});
+  info.params.push_back({"vertical_apex", "arc profile: COG x (rel. stance ankle) at the top of the vault", "m", "0"});
   for (const auto& p : kParams)
     info.params.push_back({p.name, std::string("p: ") + p.meaning, p.unit, std::to_string(d.*p.field), p.lower, p.upper});
   registry.planners.add(info, [](const PropertyMap& props) { return std::unique_ptr<Planner>(new EipmPlanner(props)); });

@@ -1,0 +1,26 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The default normal gait of the bundled model (docs/study.md). -->
+<GaitStudy name="normal_gait">
+  <description>Normal gait from the EIPM parameters p (Komura et al. 2004).</description>
+  <!-- <model> omitted: the bundled models/osim/komura2004_29dof86.osim -->
+  <output>../../out/normal_gait</output>
+  <planner type="eipm">
+    <height>0.98</height>
+    <vertical_profile>arc</vertical_profile><vertical_radius>1.2</vertical_radius><vertical_apex>0.03</vertical_apex>
+    <step_length>0.55</step_length>
+    <pivot_height>0.15</pivot_height>
+    <!-- p: COG at OTO, HR, OIC (from the stance ankle), velocity at OTO, s, c_y -->
+    <x_oto>-0.12</x_oto>
+    <x_hr>0.12</x_hr>
+    <x_oic>0.26</x_oic>
+    <v_oto>1.2</v_oto>
+    <s>0.065</s>
+    <c_y>1.0</c_y>
+  </planner>
+  <sample_rate>100</sample_rate>
+  <cycles>2</cycles>  <!-- a run-in cycle, then the reported one (docs/whole_body_ik.md) -->
+  <pipeline><foot><l_s>0.45</l_s><pitch_to>-1.2</pitch_to></foot><foot><clearance>0.01</clearance></foot></pipeline>
+  <static_optimization>
+    <reserve_optimal_force>1</reserve_optimal_force>
+  </static_optimization>
+</GaitStudy>

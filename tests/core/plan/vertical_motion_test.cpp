@@ -1,0 +1,188 @@
+// VerticalMotion: the planned COG height profiles and the angular momentum that keeps the
+// ground force at the EIPM's ZMP under a varying height (core/plan/vertical_motion.h).
+#include "core/plan/vertical_motion.h"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "core/common/error.h"
+
+namespace gaitapp {
+namespace {
+
+// The default study's walk (examples/normal_gait/study.xml) on the 75 kg model.
+EipmParams walk() {
+  EipmParams p;
+  p.mass = 75.16;
+  p.height = 0.93;
+  p.step_length = 0.55;
+  p.heel = -0.039;
+  p.metatarsal = 0.094;
+  p.toe = 0.124;
+  p.x_oto = -0.12;
+  p.x_hr = 0.12;
+  p.x_oic = 0.26;
+  p.v_oto = 1.2;
+  return p;
+}
+
+VerticalProfile cosine(double A) {
+  VerticalProfile v;
+  v.kind = VerticalProfile::Kind::kCosine;
+  v.amplitude = A;
+  return v;
+}
+
+VerticalProfile arc(double R, double apex) {
+  VerticalProfile v;
+  v.kind = VerticalProfile::Kind::kArc;
+  v.radius = R;
+  v.apex = apex;
+  return v;
+}
+
+// Height at world time t (COG x taken relative to the stance ankle of t's half cycle).
+HeightSample heightAt(const EipmPlan& plan, const VerticalMotion& vm, double t) {
+  const EipmSample s = sampleEipm(plan, t);
+  return vm.height(s.tau, s.cog.x() - s.ankle, s.cog_vel.x(), s.cog_acc.x());
+}
+
+TEST(VerticalMotion, QuinticJoinMatchesBothEnds) {
+  const HeightSample a{0.95, -0.3, 2.0}, b{0.97, 0.15, -1.0};
+  const HeightSample s0 = quinticJoin(0.2, a, 0.35, b, 0.2), s1 = quinticJoin(0.2, a, 0.35, b, 0.35);
+  EXPECT_NEAR(s0.z, a.z, 1e-14);
+  EXPECT_NEAR(s0.zd, a.zd, 1e-12);
+  EXPECT_NEAR(s0.zdd, a.zdd, 1e-9);
+  EXPECT_NEAR(s1.z, b.z, 1e-14);
+  EXPECT_NEAR(s1.zd, b.zd, 1e-12);
+  EXPECT_NEAR(s1.zdd, b.zdd, 1e-9);
+  // Rates are the derivatives of the values (central differences inside).
+  const double t = 0.27, h = 1e-5;
+  const HeightSample m = quinticJoin(0.2, a, 0.35, b, t), p = quinticJoin(0.2, a, 0.35, b, t + h),
+                     q = quinticJoin(0.2, a, 0.35, b, t - h);
+  EXPECT_NEAR(m.zd, (p.z - q.z) / (2 * h), 1e-7);
+  EXPECT_NEAR(m.zdd, (p.zd - q.zd) / (2 * h), 1e-5);
+}
+
+// With a constant height the table must reproduce the EIPM's closed-form momentum, and the
+// closed form already integrates to zero (no double-support correction).
+TEST(VerticalMotion, ConstantHeightReproducesTheEipmMomentum) {
+  const EipmPlan plan = planEipm(walk());
+  const VerticalMotion vm(plan, VerticalProfile{});
+  double peak = 0, worst = 0;
+  for (double t = 0; t < plan.cycle; t += 0.0037) {
+    const EipmSample s = sampleEipm(plan, t);
+    Eigen::Vector3d L, Ld;
+    vm.momentum(s.tau, s.half, L, Ld);
+    peak = std::max(peak, s.ang_mom.norm());
+    worst = std::max(worst, (L - s.ang_mom).norm());
+    EXPECT_NEAR(Ld.y(), s.ang_mom_rate.y(), 1e-3) << t;
+    EXPECT_NEAR(Ld.x(), s.ang_mom_rate.x(), 1e-3) << t;
+  }
+  EXPECT_LT(worst, 1e-6 * peak);
+  EXPECT_LT(std::abs(vm.sagittalImbalance()), 1e-8);
+}
+
+// In single support the momentum rate is exactly the moment of m (x'', y'', g + z'') at the
+// planned ZMP about the COG at the planned height; the momentum is its integral and periodic.
+TEST(VerticalMotion, MomentIsGroundForceAtPlannedZmpUnderTheHeight) {
+  for (const VerticalProfile& prof : {cosine(0.03), arc(1.1, 0.03)}) {
+    const EipmPlan plan = planEipm(walk());
+    const VerticalMotion vm(plan, prof);
+    const EipmParams& p = plan.params;
+    EXPECT_GT(std::abs(vm.sagittalImbalance()), 1e-3);  // a varying height needs the correction
+    for (double t = 0.01; t < plan.cycle; t += 0.0113) {
+      const EipmSample s = sampleEipm(plan, t);
+      if (s.support == EipmSupport::kDouble) continue;
+      const HeightSample h = heightAt(plan, vm, t);
+      const Eigen::Vector3d cog(s.cog.x(), s.cog.y(), h.z), zmp(s.zmp.x(), s.zmp.y(), 0);
+      const Eigen::Vector3d F = p.mass * Eigen::Vector3d(s.cog_acc.x(), s.cog_acc.y(), p.gravity + h.zdd);
+      const Eigen::Vector3d M = (zmp - cog).cross(F);
+      Eigen::Vector3d L, Ld;
+      vm.momentum(s.tau, s.half, L, Ld);
+      EXPECT_NEAR(Ld.y(), M.y(), 0.02 + 1e-3 * std::abs(M.y())) << t;
+      EXPECT_NEAR(Ld.x(), M.x(), 0.02 + 1e-3 * std::abs(M.x())) << t;
+    }
+    // L is the integral of its rate (trapezoid over 1 ms), and periodic over the cycle with
+    // the frontal component continuous across the mirrored half cycles.
+    Eigen::Vector3d L0, Ld0, L1, Ld1;
+    double maxErr = 0, peak = 0;
+    for (double t = 0; t + 1e-3 < 2 * plan.cycle; t += 1e-3) {
+      const EipmSample a = sampleEipm(plan, t), b = sampleEipm(plan, t + 1e-3);
+      vm.momentum(a.tau, a.half, L0, Ld0);
+      vm.momentum(b.tau, b.half, L1, Ld1);
+      // The frontal rate jumps at OIC and TO (the ZMP changes its law): the trapezoid rule
+      // holds on the steps between them; L itself is continuous everywhere.
+      EXPECT_LT((L1 - L0).norm(), 1e-3 * std::max(Ld0.norm(), Ld1.norm()) * 1.05 + 1e-6) << t;
+      if (a.stage != b.stage || a.half != b.half) continue;
+      maxErr = std::max(maxErr, (L1 - L0 - 0.5e-3 * (Ld0 + Ld1)).norm());
+      peak = std::max(peak, L0.norm());
+    }
+    EXPECT_LT(maxErr, 1e-4 * peak + 1e-6);
+    EXPECT_GT(peak, 0.01);
+  }
+}
+
+// The correction lives in double support only and moves the ZMP the motion needs by less
+// than a centimetre there.
+TEST(VerticalMotion, PeriodicityCorrectionIsSmallAndInDoubleSupport) {
+  const EipmPlan plan = planEipm(walk());
+  const VerticalMotion vm(plan, arc(1.1, 0.03));
+  const EipmParams& p = plan.params;
+  double worstShift = 0;
+  for (double t = plan.events[2] + 1e-4; t < plan.half_cycle; t += 0.002) {
+    const EipmSample s = sampleEipm(plan, t);
+    const HeightSample h = heightAt(plan, vm, t);
+    Eigen::Vector3d L, Ld;
+    vm.momentum(s.tau, s.half, L, Ld);
+    // zmp_x the sagittal rate implies: M_y = m [(g + z'')(x - zmp) - z x''].
+    const double zmp = s.cog.x() - (Ld.y() / p.mass + h.z * s.cog_acc.x()) / (p.gravity + h.zdd);
+    worstShift = std::max(worstShift, std::abs(zmp - s.zmp.x()));
+  }
+  EXPECT_GT(worstShift, 1e-5);
+  EXPECT_LT(worstShift, 0.01);
+}
+
+TEST(VerticalMotion, HeightIsContinuousWithItsRates) {
+  for (const VerticalProfile& prof : {cosine(0.03), arc(1.1, 0.03), arc(0.9, -0.02)}) {
+    const EipmPlan plan = planEipm(walk());
+    const VerticalMotion vm(plan, prof);
+    // Across OIC, TO (= next OTO) and the cycle boundary: value, rate and acceleration.
+    for (double tb : {plan.events[2], plan.half_cycle, plan.half_cycle + plan.events[2], plan.cycle}) {
+      const HeightSample a = heightAt(plan, vm, tb - 1e-7), b = heightAt(plan, vm, tb + 1e-7);
+      EXPECT_NEAR(a.z, b.z, 1e-7) << tb;
+      EXPECT_NEAR(a.zd, b.zd, 1e-5) << tb;
+      EXPECT_NEAR(a.zdd, b.zdd, 1e-3) << tb;
+    }
+    // Rates by central differences at interior points of each phase.
+    for (double t : {0.05, 0.21, plan.events[2] + 0.03, plan.half_cycle + 0.1}) {
+      const double h = 1e-5;
+      const HeightSample m = heightAt(plan, vm, t), p = heightAt(plan, vm, t + h), q = heightAt(plan, vm, t - h);
+      EXPECT_NEAR(m.zd, (p.z - q.z) / (2 * h), 1e-6) << t;
+      EXPECT_NEAR(m.zdd, (p.zd - q.zd) / (2 * h), 1e-4) << t;
+    }
+  }
+}
+
+TEST(VerticalMotion, ArcTopIsTheHeightOverTheApex) {
+  const EipmPlan plan = planEipm(walk());
+  const VerticalMotion vm(plan, arc(1.0, 0.05));
+  EXPECT_NEAR(vm.height(0.1, 0.05, 1.2, 0.0).z, plan.params.height, 1e-14);
+  EXPECT_LT(vm.height(0.1, 0.2, 1.2, 0.0).z, plan.params.height - 0.01);
+  EXPECT_LT(vm.height(0.1, 0.05, 1.2, 0.0).zdd, -1.2 * 1.2 / 1.0 + 1e-9);  // -v^2/R at the top
+}
+
+TEST(VerticalMotion, ArcShorterThanTheCogTravelIsAnInputError) {
+  const EipmPlan plan = planEipm(walk());
+  try {
+    VerticalMotion vm(plan, arc(0.2, 0.0));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.loc().element, "eipm.vertical_radius");
+  }
+}
+
+}  // namespace
+}  // namespace gaitapp
