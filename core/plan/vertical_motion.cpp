@@ -122,7 +122,14 @@ VerticalMotion::VerticalMotion(const EipmPlan& plan, const VerticalProfile& prof
     const EipmSample s = sampleEipm(plan, std::clamp(tau, 0.0, half_ * (1 - 1e-12)));
     const HeightSample h = height(tau, s.cog.x(), s.cog_vel.x(), s.cog_acc.x());
     my = p.mass * ((p.gravity + h.zdd) * (s.cog.x() - s.zmp.x()) - h.z * s.cog_acc.x());
-    mx = p.mass * ((p.gravity + h.zdd) * (s.zmp.y() - s.cog.y()) + h.z * s.cog_acc.y());
+    // Frontal: the EIPM's rate, unless under this height it would put the ZMP farther than
+    // the limit from the stance foot's line in single support; then the ZMP sits at the limit.
+    mx = s.ang_mom_rate.x();
+    if (s.support != EipmSupport::kDouble) {
+      const double zmp = s.cog.y() + (mx / p.mass - h.z * s.cog_acc.y()) / (p.gravity + h.zdd);
+      const double lim = prof_.zmp_lateral_limit, c = std::clamp(zmp, s.zmp.y() - lim, s.zmp.y() + lim);
+      if (c != zmp) mx = p.mass * ((p.gravity + h.zdd) * (c - s.cog.y()) + h.z * s.cog_acc.y());
+    }
   };
   Ly_.assign(nodes, 0.0);
   Lx_.assign(nodes, 0.0);

@@ -9,8 +9,11 @@
 //
 // (the moment of F = m (x'', y'', g + z'') at the ZMP about the COG; with z = H they are the
 // EIPM's own). The sagittal M is given a small correction in double support so that it
-// integrates to zero over the half cycle (periodic momentum); the frontal one needs none
-// (the left half mirrors the right). Both are integrated once per plan into a table and
+// integrates to zero over the half cycle (periodic momentum). Frontally the EIPM's momentum is
+// kept (with c_y = 1 the ground force still passes through the COG) unless the ZMP it implies
+// under the varying height leaves the stance foot by more than a limit; there the ZMP is put
+// at the limit and M_x follows. The frontal one needs no periodicity correction (the left
+// half mirrors the right). Both are integrated once per plan into a table and
 // sampled by cubic Hermite interpolation, without allocation.
 #include <array>
 #include <vector>
@@ -31,6 +34,9 @@ struct VerticalProfile {
   double amplitude = 0;  // A (kCosine), m
   double radius = 0;     // R (kArc), m
   double apex = 0;       // COG x over the stance ankle at the top of the arc (kArc), m
+  // Frontal: the largest lateral distance of the ZMP from the stance foot's line in single
+  // support (0: the ZMP stays on the line; +inf: the EIPM's frontal momentum unchanged), m.
+  double zmp_lateral_limit = 0.03;
 };
 
 /// The planned height and its rates at one time.

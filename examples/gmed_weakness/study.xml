@@ -5,18 +5,18 @@
 <GaitStudy name="gmed_weakness">
   <output>../../out/gmed_weakness</output>
   <planner type="eipm">
-    <height>0.93</height>
-    <vertical_amplitude>0.03</vertical_amplitude>
+    <height>0.94</height>
+    <vertical_amplitude>0.02</vertical_amplitude>
     <step_length>0.55</step_length>
     <pivot_height>0.15</pivot_height>
-    <x_oto>-0.12</x_oto>
-    <x_hr>0.12</x_hr>
+    <x_oto>-0.17</x_oto>
+    <x_hr>0.10</x_hr>
     <x_oic>0.26</x_oic>
     <v_oto>1.2</v_oto>
     <s>0.065</s>
     <c_y>1.0</c_y>
     <bounds>
-      <x_oto>-0.18 -0.08</x_oto>
+      <x_oto>-0.22 -0.10</x_oto>
       <x_hr>0.08 0.16</x_hr>
       <x_oic>0.22 0.30</x_oic>
       <v_oto>1.05 1.35</v_oto>

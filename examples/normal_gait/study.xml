@@ -5,13 +5,13 @@
   <!-- <model> omitted: the bundled models/osim/komura2004_29dof86.osim -->
   <output>../../out/normal_gait</output>
   <planner type="eipm">
-    <height>0.93</height>
-    <vertical_amplitude>0.03</vertical_amplitude>
+    <height>0.94</height>
+    <vertical_amplitude>0.02</vertical_amplitude>
     <step_length>0.55</step_length>
     <pivot_height>0.15</pivot_height>
     <!-- p: COG at OTO, HR, OIC (from the stance ankle), velocity at OTO, s, c_y -->
-    <x_oto>-0.12</x_oto>
-    <x_hr>0.12</x_hr>
+    <x_oto>-0.17</x_oto>
+    <x_hr>0.10</x_hr>
     <x_oic>0.26</x_oic>
     <v_oto>1.2</v_oto>
     <s>0.065</s>

@@ -39,10 +39,7 @@ class EipmGaitPlan : public GaitPlan {
       s.cog_vel.z() = h.zd;
       s.cog_acc.z() = h.zdd;
       s.force.z() = plan_.params.mass * (plan_.params.gravity + h.zdd);
-      Eigen::Vector3d L, Ld;
-      vertical_.momentum(s.tau, s.half, L, Ld);
-      s.ang_mom.y() = L.y();
-      s.ang_mom_rate.y() = Ld.y();
+      vertical_.momentum(s.tau, s.half, s.ang_mom, s.ang_mom_rate);
     }
     out.cog = toGround(s.cog);
     out.cogVel = toGround(s.cog_vel);
@@ -107,6 +104,9 @@ VerticalProfile readVerticalProfile(const PropertyMap& props) {
     throw InputError(props.locOf("vertical_profile"),
                      "vertical_profile must be constant, cosine or arc, got '" + kind + "'");
   }
+  v.zmp_lateral_limit = props.getDouble("zmp_lateral_limit", v.zmp_lateral_limit);
+  if (!(v.zmp_lateral_limit >= 0))
+    throw InputError(props.locOf("zmp_lateral_limit"), "zmp_lateral_limit must be >= 0 m");
   if (v.kind != VerticalProfile::Kind::kCosine && props.has("vertical_amplitude"))
     throw InputError(props.locOf("vertical_amplitude"), "vertical_amplitude applies to vertical_profile cosine only");
   if (v.kind != VerticalProfile::Kind::kArc && (props.has("vertical_radius") || props.has("vertical_apex")))
@@ -217,6 +217,8 @@ void registerEipmPlanner(Registry& registry) {
   info.params.push_back({"vertical_radius", "arc profile: radius of the single-support vault over the stance ankle "
                          "(H is its top)", "m", "-"});
   info.params.push_back({"vertical_apex", "arc profile: COG x (rel. stance ankle) at the top of the vault", "m", "0"});
+  info.params.push_back({"zmp_lateral_limit", "varying height: largest lateral ZMP offset from the stance foot's line "
+                         "in single support (docs/eipm.md)", "m", "0.03", 0, 1e300});
   for (const auto& p : kParams)
     info.params.push_back({p.name, std::string("p: ") + p.meaning, p.unit, std::to_string(d.*p.field), p.lower, p.upper});
   registry.planners.add(info, [](const PropertyMap& props) { return std::unique_ptr<Planner>(new EipmPlanner(props)); });

@@ -28,19 +28,26 @@ EipmParams walk() {
   return p;
 }
 
-VerticalProfile cosine(double A) {
+VerticalProfile cosine(double A, double lateral = 0.03) {
   VerticalProfile v;
   v.kind = VerticalProfile::Kind::kCosine;
   v.amplitude = A;
+  v.zmp_lateral_limit = lateral;
   return v;
 }
 
-VerticalProfile arc(double R, double apex) {
+VerticalProfile arc(double R, double apex, double lateral = 0.03) {
   VerticalProfile v;
   v.kind = VerticalProfile::Kind::kArc;
   v.radius = R;
   v.apex = apex;
+  v.zmp_lateral_limit = lateral;
   return v;
+}
+
+// The lateral ZMP (EIPM world) that the frontal rate Mx implies under the planned height.
+double frontalZmp(const EipmParams& p, const EipmSample& s, const HeightSample& h, double Mx) {
+  return s.cog.y() + (Mx / p.mass - h.z * s.cog_acc.y()) / (p.gravity + h.zdd);
 }
 
 // Height at world time t (COG x taken relative to the stance ankle of t's half cycle).
@@ -86,9 +93,10 @@ TEST(VerticalMotion, ConstantHeightReproducesTheEipmMomentum) {
 }
 
 // In single support the momentum rate is exactly the moment of m (x'', y'', g + z'') at the
-// planned ZMP about the COG at the planned height; the momentum is its integral and periodic.
+// planned ZMP about the COG at the planned height (frontal: with a zero lateral limit); the
+// momentum is its integral and periodic.
 TEST(VerticalMotion, MomentIsGroundForceAtPlannedZmpUnderTheHeight) {
-  for (const VerticalProfile& prof : {cosine(0.03), arc(1.1, 0.03)}) {
+  for (const VerticalProfile& prof : {cosine(0.03, 0.0), arc(1.1, 0.03, 0.0), cosine(0.03), arc(1.1, 0.03)}) {
     const EipmPlan plan = planEipm(walk());
     const VerticalMotion vm(plan, prof);
     const EipmParams& p = plan.params;
@@ -103,7 +111,7 @@ TEST(VerticalMotion, MomentIsGroundForceAtPlannedZmpUnderTheHeight) {
       Eigen::Vector3d L, Ld;
       vm.momentum(s.tau, s.half, L, Ld);
       EXPECT_NEAR(Ld.y(), M.y(), 0.02 + 1e-3 * std::abs(M.y())) << t;
-      EXPECT_NEAR(Ld.x(), M.x(), 0.02 + 1e-3 * std::abs(M.x())) << t;
+      if (prof.zmp_lateral_limit == 0) EXPECT_NEAR(Ld.x(), M.x(), 0.02 + 1e-3 * std::abs(M.x())) << t;
     }
     // L is the integral of its rate (trapezoid over 1 ms), and periodic over the cycle with
     // the frontal component continuous across the mirrored half cycles.
@@ -120,7 +128,7 @@ TEST(VerticalMotion, MomentIsGroundForceAtPlannedZmpUnderTheHeight) {
       maxErr = std::max(maxErr, (L1 - L0 - 0.5e-3 * (Ld0 + Ld1)).norm());
       peak = std::max(peak, L0.norm());
     }
-    EXPECT_LT(maxErr, 1e-4 * peak + 1e-6);
+    EXPECT_LT(maxErr, 1e-3 * peak + 1e-6);  // the clamp puts kinks inside 1 ms steps
     EXPECT_GT(peak, 0.01);
   }
 }
@@ -143,6 +151,30 @@ TEST(VerticalMotion, PeriodicityCorrectionIsSmallAndInDoubleSupport) {
   }
   EXPECT_GT(worstShift, 1e-5);
   EXPECT_LT(worstShift, 0.01);
+}
+
+// Frontally the EIPM's momentum is kept while the ZMP it implies stays within the lateral
+// limit of the stance foot's line, and the ZMP is held at the limit otherwise.
+TEST(VerticalMotion, FrontalZmpStaysWithinTheLateralLimit) {
+  const EipmPlan plan = planEipm(walk());
+  const EipmParams& p = plan.params;
+  const VerticalMotion keep(plan, cosine(0.03, HUGE_VAL)), lim(plan, cosine(0.03, 0.03));
+  double worstFree = 0, worstLim = 0, maxKeepErr = 0;
+  for (double t = 0.005; t < plan.cycle; t += 0.0071) {
+    const EipmSample s = sampleEipm(plan, t);
+    const HeightSample h = heightAt(plan, keep, t);
+    Eigen::Vector3d L, Ld, L2, Ld2;
+    keep.momentum(s.tau, s.half, L, Ld);
+    lim.momentum(s.tau, s.half, L2, Ld2);
+    maxKeepErr = std::max(maxKeepErr, std::abs(Ld.x() - s.ang_mom_rate.x()));
+    if (s.support == EipmSupport::kDouble) continue;
+    worstFree = std::max(worstFree, std::abs(frontalZmp(p, s, h, Ld.x()) - s.zmp.y()));
+    worstLim = std::max(worstLim, std::abs(frontalZmp(p, s, h, Ld2.x()) - s.zmp.y()));
+  }
+  EXPECT_LT(maxKeepErr, 1e-3);     // unlimited: the EIPM's frontal rate
+  EXPECT_GT(worstFree, 0.05);      // which, under the cosine's z'' = -5.5 m/s^2, leaves the foot
+  EXPECT_LT(worstLim, 0.03 + 1e-3);  // the limit holds it (Hermite interpolation error < 1 mm)
+  EXPECT_GT(worstLim, 0.029);
 }
 
 TEST(VerticalMotion, HeightIsContinuousWithItsRates) {

@@ -86,13 +86,13 @@ TEST(SweepContinuation, BadFlagIsALocatedError) {
 TEST(SweepContinuation, SeedingSetsExactValuesClampedToTheBounds) {
   const auto studies =
       expandSweep(readSweep(writeSweep("sweep_cont_seed", "<strength continuation=\"true\">1 0.5</strength>")));
-  // s inside its bounds [0.03, 0.12] (a value with all 17 digits), x_oto below [-0.18, -0.08],
+  // s inside its bounds [0.03, 0.12] (a value with all 17 digits), x_oto below [-0.22, -0.10],
   // c_y above [0.5, 2.5].
   const double s = 0.071234567890123456;
   const std::string xml = seededStudyXml(studies[1].studyXml, {{"s", s}, {"x_oto", -0.3}, {"c_y", 9.0}});
   StudySpec spec = readText(xml, "sweep_cont_seed");
   EXPECT_EQ(spec.planner.getDouble("s", 0), s);
-  EXPECT_EQ(spec.planner.getDouble("x_oto", 0), -0.18);
+  EXPECT_EQ(spec.planner.getDouble("x_oto", 0), -0.22);
   EXPECT_EQ(spec.planner.getDouble("c_y", 0), 2.5);
   EXPECT_EQ(spec.planner.getDouble("v_oto", 0), 1.2);  // not in p: the base value
   EXPECT_EQ(seededStudyXml(studies[1].studyXml, {}), studies[1].studyXml);
