@@ -15,13 +15,19 @@ std::array<FootContact, 2> defaultFootContacts(const Model& model, double halfWi
   std::array<FootContact, 2> out;
   const char* side[2] = {"r", "l"};
   for (int s = 0; s < 2; ++s) {
-    FootGeometry g = footGeometryFromModel(model, side[s]);
-    // Lateral direction of the flat foot in the body frame: ground z mapped into calcn.
-    Eigen::Vector3d lat = g.R_flat.transpose() * Eigen::Vector3d::UnitZ();
-    out[s].body = g.body;
-    out[s].corners = {g.heel - halfWidth * lat, g.heel + halfWidth * lat, g.toe - halfWidth * lat,
-                      g.toe + halfWidth * lat};
-    out[s].center = 0.5 * (g.heel + g.toe);
+    const FootGeometry g = footGeometryFromModel(model, side[s]);
+    // Lateral direction of the flat foot in the calcn frame: ground z mapped into calcn.
+    const Eigen::Vector3d lat = g.R_flat.transpose() * Eigen::Vector3d::UnitZ();
+    // Along the mtp line on the ground, scaled to advance 1 along ground z; in the toes frame.
+    Eigen::Vector3d d(g.axis.x(), 0, g.axis.z());
+    d /= d.z();
+    const Eigen::Vector3d dt = g.R_toes_flat.transpose() * d;
+    FootContact& f = out[s];
+    f.corners = {BodyPoint{g.body, g.heel - halfWidth * lat}, BodyPoint{g.body, g.heel + halfWidth * lat},
+                 BodyPoint{g.toes, g.ballInToes - halfWidth * dt}, BodyPoint{g.toes, g.ballInToes + halfWidth * dt},
+                 BodyPoint{g.toes, g.tip - halfWidth * dt},        BodyPoint{g.toes, g.tip + halfWidth * dt}};
+    f.center = BodyPoint{g.body, 0.5 * (g.heel + g.ball)};
+    f.toesCenter = BodyPoint{g.toes, 0.5 * (g.ballInToes + g.tip)};
   }
   return out;
 }
@@ -116,41 +122,50 @@ bool ContactSplitter::solve(ModelData& data, const Eigen::VectorXd& udot, const 
   inverseDynamics(model_, data, id_, udot, {}, tau0_);
   for (int s = 0; s < 2; ++s) {
     const FootContact& f = feet_[s];
-    const SimTK::MobilizedBody& mb = matter.getMobilizedBody(model_.bodies()[f.body].mobod);
-    const SimTK::Transform& X = mb.getBodyTransform(data.state);
-    for (int k = 0; k < 4; ++k) cornersG_[s][k] = toEigen(X * toVec3(f.corners[k]));
-    centerG_[s] = toEigen(X * toVec3(f.center));
-    centerG_[s].y() = 0;  // horizontal forces act at ground level
+    auto ground = [&](const BodyPoint& bp) {
+      const SimTK::MobilizedBody& mb = matter.getMobilizedBody(model_.bodies()[bp.body].mobod);
+      return toEigen(mb.getBodyTransform(data.state) * toVec3(bp.point));
+    };
+    for (int k = 0; k < kCorners; ++k) cornersG_[s][k] = ground(f.corners[k]);
     // The lowest corners can push when the foot is in stance.
     double lowest = 1e9;
-    for (int k = 0; k < 4; ++k) lowest = std::min(lowest, cornersG_[s][k].y());
+    for (int k = 0; k < kCorners; ++k) lowest = std::min(lowest, cornersG_[s][k].y());
     const int base = s * kPerFoot;
-    for (int k = 0; k < 4; ++k) {
-      bool active = stance[s] && cornersG_[s][k].y() <= std::max(lowest, 0.0) + settings_.contactHeight;
+    bool heelDown = false;
+    for (int k = 0; k < kCorners; ++k) {
+      const bool active = stance[s] && cornersG_[s][k].y() <= std::max(lowest, 0.0) + settings_.contactHeight;
+      if (active && f.corners[k].body == f.center.body) heelDown = true;
       lb_[base + k] = 0;
       ub_[base + k] = active ? SimTK::Infinity : 0;
     }
-    for (int k = 4; k < kPerFoot; ++k) {
+    for (int k = kCorners; k < kPerFoot; ++k) {
       lb_[base + k] = stance[s] ? -SimTK::Infinity : 0;
       ub_[base + k] = stance[s] ? SimTK::Infinity : 0;
     }
-    // Columns: generalized force of each unit contact force (J^T F).
-    auto column = [&](int k, const Eigen::Vector3d& point, const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
+    // Horizontal forces and the free moment act at ground level under the loaded part's centre.
+    const BodyPoint& cb = heelDown ? f.center : f.toesCenter;
+    centerBody_[s] = cb.body;
+    centerG_[s] = ground(cb);
+    centerG_[s].y() = 0;
+    // Columns: generalized force of each unit contact force (J^T F) on its body.
+    auto column = [&](int k, int body, const Eigen::Vector3d& point, const Eigen::Vector3d& force,
+                      const Eigen::Vector3d& torque) {
+      const SimTK::MobilizedBody& mb = matter.getMobilizedBody(model_.bodies()[body].mobod);
       bodyForces_.setToZero();
-      SimTK::Vec3 o = X.p();
+      const SimTK::Vec3 o = mb.getBodyOriginLocation(data.state);
       bodyForces_[mb.getMobilizedBodyIndex()] =
           SimTK::SpatialVec((toVec3(point) - o) % toVec3(force) + toVec3(torque), toVec3(force));
       matter.multiplyBySystemJacobianTranspose(data.state, bodyForces_, mobility_);
       for (int c = 0; c < nc; ++c) B_(c, base + k) = forceScale_ * mobility_[model_.coordinates()[c].uIndex];
     };
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < kCorners; ++k) {
       Eigen::Vector3d p = cornersG_[s][k];
       p.y() = std::max(p.y(), 0.0);
-      column(k, p, Eigen::Vector3d::UnitY(), Eigen::Vector3d::Zero());
+      column(k, f.corners[k].body, p, Eigen::Vector3d::UnitY(), Eigen::Vector3d::Zero());
     }
-    column(4, centerG_[s], Eigen::Vector3d::UnitX(), Eigen::Vector3d::Zero());
-    column(5, centerG_[s], Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero());
-    column(6, centerG_[s], Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY());
+    column(kCorners, cb.body, centerG_[s], Eigen::Vector3d::UnitX(), Eigen::Vector3d::Zero());
+    column(kCorners + 1, cb.body, centerG_[s], Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero());
+    column(kCorners + 2, cb.body, centerG_[s], Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY());
   }
   H_.noalias() = B_.transpose() * w_.asDiagonal() * B_;
   H_.diagonal().array() += settings_.forceRegularization;
@@ -165,23 +180,23 @@ bool ContactSplitter::solve(ModelData& data, const Eigen::VectorXd& udot, const 
     FootLoad& l = loads[s];
     double fy = 0;
     Eigen::Vector3d cop = Eigen::Vector3d::Zero();
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < kCorners; ++k) {
       fy += x_[base + k];
       cop += x_[base + k] * cornersG_[s][k];
     }
-    l.force = Eigen::Vector3d(x_[base + 4], fy, x_[base + 5]);
-    l.freeMoment = x_[base + 6];
+    l.force = Eigen::Vector3d(x_[base + kCorners], fy, x_[base + kCorners + 1]);
+    l.freeMoment = x_[base + kCorners + 2];
     l.loaded = fy > 1e-6;
     l.cop = l.loaded ? Eigen::Vector3d(cop.x() / fy, 0.0, cop.z() / fy) : Eigen::Vector3d::Zero();
     if (!stance[s]) continue;
-    for (int k = 0; k < 4; ++k)
+    for (int k = 0; k < kCorners; ++k)
       if (x_[base + k] > 0) {
         Eigen::Vector3d p = cornersG_[s][k];
         p.y() = std::max(p.y(), 0.0);
-        bodyLoads_.push_back(BodyLoad{feet_[s].body, Eigen::Vector3d(0, x_[base + k], 0), p, Eigen::Vector3d::Zero()});
+        bodyLoads_.push_back(BodyLoad{feet_[s].corners[k].body, Eigen::Vector3d(0, x_[base + k], 0), p, Eigen::Vector3d::Zero()});
       }
-    bodyLoads_.push_back(BodyLoad{feet_[s].body, Eigen::Vector3d(x_[base + 4], 0, x_[base + 5]), centerG_[s],
-                                  Eigen::Vector3d(0, x_[base + 6], 0)});
+    bodyLoads_.push_back(BodyLoad{centerBody_[s], Eigen::Vector3d(x_[base + kCorners], 0, x_[base + kCorners + 1]),
+                                  centerG_[s], Eigen::Vector3d(0, x_[base + kCorners + 2], 0)});
   }
   x_ /= forceScale_;  // back to the solver's units (warm start)
   return ok;

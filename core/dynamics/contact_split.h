@@ -5,13 +5,15 @@
 // (heavily weighted) pelvis residuals near zero — with each foot's vertical force >= 0 and its
 // centre of pressure inside the foot. Derivation in docs/gait_pipeline.md.
 //
-// Each stance foot carries a vertical force >= 0 at each of four corners on the ground
-// (heel and toe line, medial and lateral: the centre of pressure is then inside the convex
-// hull), two horizontal forces and a vertical free moment at its centre. With tau0 the
-// inverse dynamics without ground loads and B the generalized forces of unit contact forces,
-// tau = tau0 - B f, and
+// Each stance foot carries a vertical force >= 0 at each of six corners on the ground (heel,
+// ball and toe tip, medial and lateral; the heel corners on calcn, the ball and tip corners on
+// the toes, so the centre of pressure is inside the convex hull of the corners touching the
+// ground -- in push-off, with the heel up, the toes' footprint from the mtp line to the tip),
+// two horizontal forces and a vertical free moment at the centre of the loaded part (calcn,
+// or the toes when the heel is up). With tau0 the inverse dynamics without ground loads and B
+// the generalized forces of unit contact forces, tau = tau0 - B f, and
 //     minimize 1/2 (tau0 - B f)' W (tau0 - B f) + 1/2 eps |f|^2   subject to bounds on f,
-// a 14-unknown bound-constrained least-squares problem solved exactly by a primal
+// an 18-unknown bound-constrained least-squares problem solved exactly by a primal
 // active-set method (the unknowns are scaled to body weights).
 #include <array>
 
@@ -22,11 +24,19 @@
 
 namespace gaitapp {
 
-/// Where a foot touches the ground, in its body's frame.
+/// A point fixed on a body.
+struct BodyPoint {
+  int body = -1;                                    // index into Model::bodies()
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // in the body frame, m
+};
+
+/// Where a foot touches the ground.
 struct FootContact {
-  int body = -1;                          // index into Model::bodies() (calcn)
-  std::array<Eigen::Vector3d, 4> corners; // heel medial/lateral, toe medial/lateral, body frame, m
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // where horizontal forces act, body frame, m
+  static constexpr int kCorners = 6;
+  // Heel medial/lateral (calcn), ball medial/lateral, toe tip medial/lateral (toes).
+  std::array<BodyPoint, kCorners> corners;
+  BodyPoint center;      // horizontal forces act under it when the heel corners touch (calcn)
+  BodyPoint toesCenter;  // ... and under this one when only the toes touch (toes)
 };
 
 struct ContactSplitSettings {
@@ -61,7 +71,8 @@ class ContactSplitter {
   const std::vector<BodyLoad>& bodyLoads() const { return bodyLoads_; }
 
  private:
-  static constexpr int kPerFoot = 7;  // 4 vertical corners, 2 horizontal, 1 free moment
+  static constexpr int kCorners = FootContact::kCorners;
+  static constexpr int kPerFoot = kCorners + 3;  // vertical corners, 2 horizontal, 1 free moment
   const Model& model_;
   std::array<FootContact, 2> feet_;
   ContactSplitSettings settings_;
@@ -75,13 +86,16 @@ class ContactSplitter {
   double forceScale_ = 1;  // contact unknowns are f / forceScale_ (body weight, N)
   SimTK::Vector_<SimTK::SpatialVec> bodyForces_;
   SimTK::Vector mobility_;
-  std::array<std::array<Eigen::Vector3d, 4>, 2> cornersG_;  // corner positions in ground
-  std::array<Eigen::Vector3d, 2> centerG_;
+  std::array<std::array<Eigen::Vector3d, kCorners>, 2> cornersG_;  // corner positions in ground
+  std::array<Eigen::Vector3d, 2> centerG_;                          // where the horizontal forces act, ground
+  std::array<int, 2> centerBody_ = {-1, -1};                        // body carrying them
   std::vector<BodyLoad> bodyLoads_;
 };
 
-/// The bundled-model (gait2392-style) feet: corners from the heel point and the toe pivot
-/// of core/kinematics/foot_trajectory's FootGeometry, half width `halfWidth`.
+/// The bundled-model (gait2392-style) feet from core/kinematics/foot_trajectory's FootGeometry:
+/// heel corners at the heel point +-halfWidth laterally, ball corners on the mtp line (the
+/// ground line under the oblique mtp axis) and tip corners on the parallel line through the toe
+/// tip, both spanning +-halfWidth laterally.
 std::array<FootContact, 2> defaultFootContacts(const Model& model, double halfWidth = 0.04);
 
 }  // namespace gaitapp

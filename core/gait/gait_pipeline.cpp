@@ -130,7 +130,9 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
     TaskErrors te = wholeBodyTaskErrors(model_, ikw, targets, t, q, u);
     r.comMaxError = std::max(r.comMaxError, te.cog.norm());
     for (int s = 0; s < 2; ++s)
-      if (wm.stance[k][s]) r.stanceFootMaxSlip = std::max(r.stanceFootMaxSlip, te.foot_pos[s].norm());
+      // Slip of the contact body: the heel point, or the toe tip in push-off.
+      if (wm.stance[k][s])
+        r.stanceFootMaxSlip = std::max(r.stanceFootMaxSlip, (ikw.targets.feet[s].toes ? te.toes_pos[s] : te.foot_pos[s]).norm());
     r.angMom.row(i) = (ps.angMom + te.ang_mom).transpose();
     r.cog.row(i) = (ps.cog + te.cog).transpose();
     setCoordinatesAndSpeeds(model_, data, q, u);

@@ -13,10 +13,11 @@ FootMeasures measureFoot(const Model& model) {
   const auto& calcn = model.matter().getMobilizedBody(model.bodies()[g.body].mobod);
   const auto& tal = model.matter().getMobilizedBody(model.bodies()[talus].mobod);
   auto at = [&](const Eigen::Vector3d& p) { return calcn.findStationLocationInGround(d.state, SimTK::Vec3(p.x(), p.y(), p.z())); };
-  const SimTK::Vec3 heel = at(g.heel), toe = at(g.toe), ankle = tal.getBodyOriginLocation(d.state);
+  const SimTK::Vec3 heel = at(g.heel), ball = at(g.ball), tip = at(g.tipInCalcn), ankle = tal.getBodyOriginLocation(d.state);
   FootMeasures m;
   m.heel = heel[0] - ankle[0];
-  m.toe = toe[0] - ankle[0];
+  m.ball = ball[0] - ankle[0];
+  m.tip = tip[0] - ankle[0];
   m.lateral = heel[2] - ankle[2];
   m.ankleHeight = ankle[1] - heel[1];
   return m;

@@ -13,11 +13,13 @@
 namespace gaitapp {
 
 /// The model's foot measured from its ankle (talus origin) at the default pose, in ground
-/// along the walking direction: heel point, toe pivot (mtp line) and the lateral offset of
-/// the heel point from the ankle. Used to set the planner's foot geometry.
+/// along the walking direction: heel point, ball (ground point under the mtp joint centre),
+/// toe tip and the lateral offset of the heel point from the ankle. Used to set the planner's
+/// foot geometry.
 struct FootMeasures {
   double heel = 0;     // heel point x - ankle x, m
-  double toe = 0;      // toe pivot x - ankle x, m
+  double ball = 0;     // ball (mtp line, mid-foot) x - ankle x, m
+  double tip = 0;      // toe tip x - ankle x, m
   double lateral = 0;  // heel point z - ankle z (right foot), m
   double ankleHeight = 0;  // ankle above the ground, m
 };

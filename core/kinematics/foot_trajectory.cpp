@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "core/common/error.h"
 #include "core/model/model_data.h"
 
@@ -36,28 +38,64 @@ Eigen::Matrix3d rotZ(double th) {
 
 std::string phaseName(int k) { return "stance phase " + std::to_string(k); }
 
+// Rotation by th about the unit axis n.
+Eigen::Matrix3d rotAbout(const Eigen::Vector3d& n, double th) { return Eigen::AngleAxisd(th, n).toRotationMatrix(); }
+
+Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+Eigen::Matrix3d toEigen(const SimTK::Rotation& R) {
+  Eigen::Matrix3d out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out(i, j) = R[i][j];
+  return out;
+}
+
 }  // namespace
 
-FootGeometry footGeometryFromModel(const Model& model, const std::string& side) {
+FootGeometry footGeometryFromModel(const Model& model, const std::string& side, double toeLength) {
+  const SourceLoc loc{"", 0, "foot geometry"};
   FootGeometry g;
   g.body = model.bodyIndex("calcn_" + side);
-  const int toes = model.bodyIndex("toes_" + side);
-  if (g.body < 0 || toes < 0) throw InputError("foot geometry: model has no calcn_" + side + "/toes_" + side);
+  g.toes = model.bodyIndex("toes_" + side);
+  if (g.body < 0 || g.toes < 0) throw InputError("foot geometry: model has no calcn_" + side + "/toes_" + side);
+  for (int c = 0; c < model.ncoord(); ++c)
+    if (model.coordinates()[c].body == g.toes) {
+      GAITAPP_THROW_UNLESS(g.mtp < 0, loc, "toes_" + side + " must have one coordinate (a pin mtp joint)");
+      g.mtp = c;
+    }
+  GAITAPP_THROW_UNLESS(g.mtp >= 0, loc, "toes_" + side + " has no coordinate (locked or welded mtp joint)");
+  const CoordinateInfo& ci = model.coordinates()[g.mtp];
+  g.mtpMin = ci.rangeMin;
+  g.mtpMax = ci.rangeMax;
   ModelData data(model);
-  setCoordinates(model, data, model.defaultCoordinates());
-  const SimTK::State& s = data.state;
+  Eigen::VectorXd q = model.defaultCoordinates();
+  q[g.mtp] = 0;
+  setCoordinates(model, data, q);
   const SimTK::MobilizedBody& calcn = model.matter().getMobilizedBody(model.bodies()[g.body].mobod);
-  const SimTK::MobilizedBody& toe = model.matter().getMobilizedBody(model.bodies()[toes].mobod);
+  const SimTK::MobilizedBody& toe = model.matter().getMobilizedBody(model.bodies()[g.toes].mobod);
+  const SimTK::Vec3 o = toe.getBodyOriginLocation(data.state);
+  g.R_flat = toEigen(calcn.getBodyRotation(data.state));
+  g.R_toes_flat = toEigen(toe.getBodyRotation(data.state));
   // Project the calcn origin and the mtp joint centre (toes origin) to the ground plane y = 0.
-  SimTK::Vec3 h = calcn.getBodyOriginLocation(s), t = toe.getBodyOriginLocation(s);
+  SimTK::Vec3 h = calcn.getBodyOriginLocation(data.state), b = o;
   h[1] = 0;
-  t[1] = 0;
-  const SimTK::Vec3 hb = calcn.findStationAtGroundPoint(s, h), tb = calcn.findStationAtGroundPoint(s, t);
-  g.heel = {hb[0], hb[1], hb[2]};
-  g.toe = {tb[0], tb[1], tb[2]};
-  const SimTK::Rotation& R = calcn.getBodyRotation(s);
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) g.R_flat(i, j) = R[i][j];
+  b[1] = 0;
+  g.heel = toEigen(calcn.findStationAtGroundPoint(data.state, h));
+  g.ball = toEigen(calcn.findStationAtGroundPoint(data.state, b));
+  g.mtpCentre = toEigen(calcn.findStationAtGroundPoint(data.state, o));
+  g.ballInToes = toEigen(toe.findStationAtGroundPoint(data.state, b));
+  const SimTK::Vec3 tip = b + SimTK::Vec3(toeLength, 0, 0);
+  g.tip = toEigen(toe.findStationAtGroundPoint(data.state, tip));
+  g.tipInCalcn = toEigen(calcn.findStationAtGroundPoint(data.state, tip));
+  // The mtp axis in ground: the toes' rotation per unit mtp angle (a pin about the toes origin).
+  const double eps = 1e-6;
+  q[g.mtp] = eps;
+  setCoordinates(model, data, q);
+  const Eigen::AngleAxisd d(Eigen::Matrix3d(toEigen(toe.getBodyRotation(data.state)) * g.R_toes_flat.transpose()));
+  const Eigen::Vector3d a = d.axis() * (d.angle() / eps);
+  GAITAPP_THROW_UNLESS(std::abs(a.norm() - 1) < 1e-6 && (toEigen(toe.getBodyOriginLocation(data.state)) - toEigen(o)).norm() < 1e-9,
+                       loc, "mtp_" + side + " must be a pin joint about the toes origin");
+  g.axis = a.z() < 0 ? a : Eigen::Vector3d(-a);
+  g.mtpSign = -g.axis.dot(a);
   return g;
 }
 
@@ -67,23 +105,46 @@ FootTrajectory::FootTrajectory(FootGeometry geometry, FootMotionParams params, s
   GAITAPP_THROW_UNLESS(!phases_.empty(), loc, "no stance phases");
   GAITAPP_THROW_UNLESS(par_.pitch_ic > 0, loc, "pitch_ic must be > 0 (toes up), got " + std::to_string(par_.pitch_ic));
   GAITAPP_THROW_UNLESS(par_.pitch_to < 0, loc, "pitch_to must be < 0 (heel up), got " + std::to_string(par_.pitch_to));
-  heelToToe_ = geom_.R_flat * (geom_.toe - geom_.heel);
-  GAITAPP_THROW_UNLESS(heelToToe_.x() > 0, loc, "toe pivot must lie in front of the heel");
+  GAITAPP_THROW_UNLESS(par_.mtp_to >= 0 && par_.mtp_to <= -par_.pitch_to, loc,
+                       "mtp_to must lie in [0, |pitch_to|], got " + std::to_string(par_.mtp_to));
+  GAITAPP_THROW_UNLESS(par_.tip_roll > 0 && par_.tip_roll < 1, loc,
+                       "tip_roll must lie in (0, 1), got " + std::to_string(par_.tip_roll));
+  GAITAPP_THROW_UNLESS(par_.mtp_return > 0 && par_.mtp_return <= 1, loc,
+                       "mtp_return must lie in (0, 1], got " + std::to_string(par_.mtp_return));
+  const double qmtp = geom_.mtpSign * par_.mtp_to;
+  GAITAPP_THROW_UNLESS(qmtp >= geom_.mtpMin && qmtp <= geom_.mtpMax, loc,
+                       "mtp_to = " + std::to_string(par_.mtp_to) + " rad puts the mtp coordinate outside its range [" +
+                           std::to_string(geom_.mtpMin) + ", " + std::to_string(geom_.mtpMax) + "]");
+  heelToBall_ = geom_.R_flat * (geom_.ball - geom_.heel);
+  heelToMtp_ = geom_.R_flat * (geom_.mtpCentre - geom_.heel);
+  heelToTip_ = geom_.R_flat * (geom_.tipInCalcn - geom_.heel);
+  GAITAPP_THROW_UNLESS(heelToBall_.x() > 0 && heelToTip_.x() > heelToBall_.x(), loc,
+                       "ball and toe tip must lie in front of the heel, in that order");
+  psi_to_ = -par_.pitch_to - par_.mtp_to;
+  const bool roll = psi_to_ > 1e-12;
   rate_to_.assign(phases_.size(), 0.0);
+  phid_to_.assign(phases_.size(), 0.0);
+  psid_to_.assign(phases_.size(), 0.0);
   for (size_t k = 0; k < phases_.size(); ++k) {
     const StancePhase& p = phases_[k];
     GAITAPP_THROW_UNLESS(p.t_ic < p.t_ff && p.t_ff <= p.t_hr && p.t_hr < p.t_to, loc,
                          phaseName(k) + ": keyframe times must satisfy t_ic < t_ff <= t_hr < t_to");
     if (k + 1 < phases_.size())
       GAITAPP_THROW_UNLESS(p.t_to < phases_[k + 1].t_ic, loc, phaseName(k) + ": toe off after the next contact");
-    // Pitch rate at TO such that the heel's forward speed is l_s / T_swing (rotation about the toe).
+    // Rotation rate at TO such that the heel's forward speed is l_s / T_swing. The last
+    // rotation acting (the tip roll, or the mtp when there is none) takes it; the other ends at rest.
     const double Tsw = k + 1 < phases_.size() ? phases_[k + 1].t_ic - p.t_to : 0.4;
-    const Eigen::Vector3d r = rotZ(par_.pitch_to) * (-heelToToe_);  // heel relative to the toe pivot
     const double v0 = par_.l_s / Tsw;
-    rate_to_[k] = -v0 / r.y();
-    GAITAPP_THROW_UNLESS(std::abs(rate_to_[k]) * (p.t_to - p.t_hr) < 3 * std::abs(par_.pitch_to), loc,
+    FootState unit;
+    pushOff(Eigen::Vector3d::Zero(), par_.mtp_to, roll ? 0.0 : 1.0, 0, psi_to_, roll ? 1.0 : 0.0, 0, unit);
+    const double rate = v0 / unit.v.x();
+    const double angle = roll ? psi_to_ : par_.mtp_to, span = (roll ? par_.tip_roll : 1.0) * (p.t_to - p.t_hr);
+    GAITAPP_THROW_UNLESS(rate > 0 && rate * span < 3 * angle, loc,
                          phaseName(k) + ": lift-off speed l_s/T_swing = " + std::to_string(v0) +
-                             " m/s is too fast for the heel-rise rotation (lower l_s or pitch_to)");
+                             " m/s is too fast for the " + (roll ? "toe-tip roll" : "heel rise") +
+                             " (lower l_s, or raise |pitch_to| - mtp_to or tip_roll)");
+    (roll ? psid_to_[k] : phid_to_[k]) = rate;
+    rate_to_[k] = rate;
   }
 }
 
@@ -99,9 +160,53 @@ void FootTrajectory::pitchAbout(const Eigen::Vector3d& pivot, const Eigen::Vecto
   out.alpha = Eigen::Vector3d(0, 0, thdd);
 }
 
+void FootTrajectory::pushOff(const Eigen::Vector3d& heelFlat, double phi, double phid, double phidd, double psi,
+                             double psid, double psidd, FootState& out) const {
+  // R_calcn = A B R_flat, A = rotation psi about m = -z through the tip T0, B = rotation phi
+  // about the mtp axis n through the mtp centre O0 (docs/whole_body_ik.md section 2).
+  const Eigen::Vector3d m(0, 0, -1);
+  const Eigen::Vector3d O0 = heelFlat + heelToMtp_, T0 = heelFlat + heelToTip_;
+  const Eigen::Matrix3d A = rotZ(-psi), B = rotAbout(geom_.axis, phi);
+  const Eigen::Vector3d n = A * geom_.axis;  // the mtp axis, turned with the toes
+  // Heel relative to the (moved) mtp centre and to the toe tip.
+  const Eigen::Vector3d s1 = A * (B * (heelFlat - O0));
+  const Eigen::Vector3d s2 = A * (O0 - T0) + s1;
+  out.w = psid * m + phid * n;
+  out.alpha = psidd * m + phidd * n + phid * psid * m.cross(n);
+  out.p = T0 + s2;
+  out.v = psid * m.cross(s2) + phid * n.cross(s1);
+  const Eigen::Vector3d s1d = out.w.cross(s1);
+  out.a = psidd * m.cross(s2) + psid * m.cross(out.v) + phidd * n.cross(s1) + phid * (psid * m.cross(n)).cross(s1) +
+          phid * n.cross(s1d);
+  out.R = A * B * geom_.R_flat;
+  out.mtp = geom_.mtpSign * phi;
+  out.mtp_v = geom_.mtpSign * phid;
+  out.mtp_a = geom_.mtpSign * phidd;
+  // The toes turn only with the tip roll, about a line through the tip: the tip stays put.
+  out.toes = true;
+  out.tp = T0;
+  out.tv.setZero();
+  out.ta.setZero();
+  out.tR = A * geom_.R_toes_flat;
+  out.tw = psid * m;
+  out.talpha = psidd * m;
+}
+
+void FootTrajectory::pushOffAngles(const StancePhase& ph, int k, double t, double* phi, double* psi) const {
+  // phi: mtp dorsiflexion over [HR, TO]; psi: toe-tip roll over [t_sw, TO]; cubic Hermite, at rest at the start.
+  hermite(ph.t_hr, 0, 0, ph.t_to, par_.mtp_to, phid_to_[k], t, phi[0], phi[1], phi[2]);
+  const double tsw = tipRollStart(ph);
+  if (psi_to_ > 1e-12 && t > tsw)
+    hermite(tsw, 0, 0, ph.t_to, psi_to_, psid_to_[k], t, psi[0], psi[1], psi[2]);
+  else
+    psi[0] = psi[1] = psi[2] = 0;
+}
+
 void FootTrajectory::evalStance(const StancePhase& ph, int k, double t, FootState& out) const {
   const Eigen::Vector3d heel(ph.x, par_.ground, ph.z);
   out.stance = true;
+  out.toes = false;
+  out.mtp = out.mtp_v = out.mtp_a = 0;
   double s, sd, sdd;
   if (t < ph.t_ff) {
     // Heel strike to foot flat: rotate about the heel from pitch_ic to 0.
@@ -110,10 +215,10 @@ void FootTrajectory::evalStance(const StancePhase& ph, int k, double t, FootStat
   } else if (t < ph.t_hr) {
     pitchAbout(heel, heel, 0, 0, 0, out);
   } else {
-    // Heel rise to toe off: rotate about the toe line, ending with the lift-off pitch rate.
-    double th, thd, thdd;
-    hermite(ph.t_hr, 0, 0, ph.t_to, par_.pitch_to, rate_to_[k], t, th, thd, thdd);
-    pitchAbout(heel + heelToToe_, heel, th, thd, thdd, out);
+    // Heel rise to toe off: calcn about the mtp axis (toes flat), then the foot about the toe tip.
+    double phi[3], psi[3];
+    pushOffAngles(ph, k, t, phi, psi);
+    pushOff(heel, phi[0], phi[1], phi[2], psi[0], psi[1], psi[2], out);
   }
 }
 
@@ -125,18 +230,32 @@ void FootTrajectory::evalSwing(int k, double t, FootState& out) const {
   evalStance(a, k, a.t_to, to);
   const double tm = 0.5 * (a.t_to + b.t_ic);
   const double yApex = std::max(to.p.y(), par_.ground) + par_.clearance;
-  double th, thd, thdd;
   hermite(a.t_to, to.p.x(), to.v.x(), b.t_ic, b.x, 0, t, out.p.x(), out.v.x(), out.a.x());
   hermite(a.t_to, to.p.z(), to.v.z(), b.t_ic, b.z, 0, t, out.p.z(), out.v.z(), out.a.z());
   if (t < tm)
     hermite(a.t_to, to.p.y(), to.v.y(), tm, yApex, 0, t, out.p.y(), out.v.y(), out.a.y());
   else
     hermite(tm, yApex, 0, b.t_ic, par_.ground, 0, t, out.p.y(), out.v.y(), out.a.y());
-  hermite(a.t_to, par_.pitch_to, rate_to_[k], b.t_ic, par_.pitch_ic, 0, t, th, thd, thdd);
-  out.R = rotZ(th) * geom_.R_flat;
-  out.w = Eigen::Vector3d(0, 0, thd);
-  out.alpha = Eigen::Vector3d(0, 0, thdd);
+  // Orientation R = Rz(th) Rn(be) R_flat, continuing the push-off's A B R_flat: the mtp part
+  // be about the axis n unwinds while the pitch th about ground z goes from -psi_to to pitch_ic.
+  const Eigen::Vector3d& n = geom_.axis;
+  double th, thd, thdd, be, bed, bedd;
+  hermite(a.t_to, -psi_to_, -psid_to_[k], b.t_ic, par_.pitch_ic, 0, t, th, thd, thdd);
+  hermite(a.t_to, par_.mtp_to, phid_to_[k], b.t_ic, 0, 0, t, be, bed, bedd);
+  const Eigen::Matrix3d Rz = rotZ(th);
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ(), wn = Rz * n;
+  out.R = Rz * rotAbout(n, be) * geom_.R_flat;
+  out.w = thd * z + bed * wn;
+  out.alpha = thdd * z + bedd * wn + thd * bed * z.cross(wn);
+  // The mtp returns from its toe-off angle to 0 in the first mtp_return of the swing.
+  const double tr = a.t_to + par_.mtp_return * (b.t_ic - a.t_to);
+  double ph = 0, phd = 0, phdd = 0;
+  if (t < tr) hermite(a.t_to, par_.mtp_to, phid_to_[k], tr, 0, 0, t, ph, phd, phdd);
+  out.mtp = geom_.mtpSign * ph;
+  out.mtp_v = geom_.mtpSign * phd;
+  out.mtp_a = geom_.mtpSign * phdd;
   out.stance = false;
+  out.toes = false;
 }
 
 void FootTrajectory::eval(double t, FootState& out) const {

@@ -23,8 +23,10 @@ Eigen::Vector3d rotationError(const Eigen::Matrix3d& R_ref, const Eigen::Matrix3
 
 // Row of the vertical angular momentum (ground y) in the hard task set, or -1.
 int verticalRow(const WholeBodyIkData& w) { return w.settings.vertical_momentum_hard ? 5 : -1; }
+// Rows per foot: 6-D contact-body frame (calcn heel point, or the toe tip in push-off), mtp.
+constexpr int kFootRows = 7;
 // First row of foot s.
-int footRow(const WholeBodyIkData& w, int s) { return (w.settings.vertical_momentum_hard ? 6 : 5) + 6 * s; }
+int footRow(const WholeBodyIkData& w, int s) { return (w.settings.vertical_momentum_hard ? 6 : 5) + kFootRows * s; }
 
 // Names the task whose rows dominate the near-null direction of the scaled Schur complement.
 std::string dominantTask(const WholeBodyIkData& w, const Eigen::MatrixXd& Ss) {
@@ -47,6 +49,7 @@ std::string taskRowName(const WholeBodyIkData& w, int row) {
   if (row == 4) return "angular_momentum.z (sagittal)";
   if (row == verticalRow(w)) return "angular_momentum.y (vertical)";
   const int s = row >= footRow(w, 1) ? 1 : 0, k = row - footRow(w, s);
+  if (k == 6) return std::string(kFootName[s]) + ".mtp";
   return std::string(kFootName[s]) + (k < 3 ? ".angular." : ".linear.") + axis[k % 3];
 }
 
@@ -76,7 +79,7 @@ WholeBodyIkData::WholeBodyIkData(const Model& model, const WholeBodyIkSettings& 
     const int i = model.coordinateIndex(name);
     if (i >= 0) kStiff[i] = dDamp[i] = 0;
   }
-  m = (s.vertical_momentum_hard ? 6 : 5) + 12;
+  m = (s.vertical_momentum_hard ? 6 : 5) + 2 * kFootRows;
   J.setZero(m, n);
   r.setZero(m);
   Jf.setZero(6, n);
@@ -148,25 +151,39 @@ void assemble(const Model& model, WholeBodyIkData& w, const WholeBodyTargets& ta
     w.J.row(3 + k) = c.A.row(comp[k]);
     w.r[3 + k] = acc ? hdot[comp[k]] : hRef[comp[k]];
   }
-  // Feet, 6-D each (eq. 19): angular rows then linear rows of the heel-point frame.
+  // Feet (eq. 19): the 6-D frame of the contact body -- calcn at the heel point, or in
+  // push-off the toes at the toe tip (the calcn then follows through the mtp row) -- angular
+  // rows then linear rows; then the mtp coordinate on its prescribed trajectory.
   for (int side = 0; side < 2; ++side) {
     const FootGeometry& g = w.feet[side];
     const FootState& ft = tg.feet[side];
+    const int body = ft.toes ? g.toes : g.body;
+    const Eigen::Vector3d& point = ft.toes ? g.tip : g.heel;
     Eigen::Matrix<double, 6, 1> bias;
-    pointFrameJacobian(model, w.md, c, g.body, g.heel, w.Jf, bias);
+    pointFrameJacobian(model, w.md, c, body, point, w.Jf, bias);
     const int r0 = footRow(w, side);
     w.J.middleRows<6>(r0) = w.Jf;
+    w.J.row(r0 + 6).setZero();
+    w.J(r0 + 6, g.mtp) = 1;
+    const Eigen::Vector3d& pRef = ft.toes ? ft.tp : ft.p;
+    const Eigen::Vector3d& vRef = ft.toes ? ft.tv : ft.v;
+    const Eigen::Vector3d& aRef = ft.toes ? ft.ta : ft.a;
+    const Eigen::Matrix3d& RRef = ft.toes ? ft.tR : ft.R;
+    const Eigen::Vector3d& wRef = ft.toes ? ft.tw : ft.w;
+    const Eigen::Vector3d& alRef = ft.toes ? ft.talpha : ft.alpha;
     if (acc) {
       Eigen::Vector3d p;
       Eigen::Matrix3d R;
-      pointFramePose(model, w.md, g.body, g.heel, p, R);
+      pointFramePose(model, w.md, body, point, p, R);
       Eigen::Matrix<double, 6, 1> twist;
       twist.noalias() = w.Jf * u;
-      w.r.segment<3>(r0) = ft.alpha + s.kd * (ft.w - twist.head<3>()) + s.kp * rotationError(ft.R, R) - bias.head<3>();
-      w.r.segment<3>(r0 + 3) = ft.a + s.kd * (ft.v - twist.tail<3>()) + s.kp * (ft.p - p) - bias.tail<3>();
+      w.r.segment<3>(r0) = alRef + s.kd * (wRef - twist.head<3>()) + s.kp * rotationError(RRef, R) - bias.head<3>();
+      w.r.segment<3>(r0 + 3) = aRef + s.kd * (vRef - twist.tail<3>()) + s.kp * (pRef - p) - bias.tail<3>();
+      w.r[r0 + 6] = ft.mtp_a + s.kd * (ft.mtp_v - u[g.mtp]) + s.kp * (ft.mtp - q[g.mtp]);
     } else {
-      w.r.segment<3>(r0) = ft.w;
-      w.r.segment<3>(r0 + 3) = ft.v;
+      w.r.segment<3>(r0) = wRef;
+      w.r.segment<3>(r0 + 3) = vRef;
+      w.r[r0 + 6] = ft.mtp_v;
     }
   }
   // Objective: weighted distance to the posture springs (eq. 21) / minimum norm speeds (eq. 22).
@@ -257,8 +274,17 @@ TaskErrors wholeBodyTaskErrors(const Model& model, WholeBodyIkData& w) {
     Eigen::Vector3d p;
     Eigen::Matrix3d R;
     pointFramePose(model, w.md, w.feet[side].body, w.feet[side].heel, p, R);
-    e.foot_pos[side] = p - w.targets.feet[side].p;
-    e.foot_rot[side] = -rotationError(w.targets.feet[side].R, R);
+    const FootState& ft = w.targets.feet[side];
+    e.foot_pos[side] = p - ft.p;
+    e.foot_rot[side] = -rotationError(ft.R, R);
+    e.mtp[side] = w.md.state.getQ()[model.coordinates()[w.feet[side].mtp].qIndex] - ft.mtp;
+    e.toes_pos[side].setZero();
+    e.toes_rot[side].setZero();
+    if (ft.toes) {
+      pointFramePose(model, w.md, w.feet[side].toes, w.feet[side].tip, p, R);
+      e.toes_pos[side] = p - ft.tp;
+      e.toes_rot[side] = -rotationError(ft.tR, R);
+    }
   }
   return e;
 }
@@ -289,7 +315,7 @@ void wholeBodyInitialState(const Model& model, WholeBodyIkData& w, const WholeBo
   q[itz] += tg.cog.z() - c0[2];
   // Gauss-Newton with weighted minimum-norm steps on [COG; foot_r; foot_l] poses; only the
   // pelvis and the legs (hip, knee, ankle, subtalar) move.
-  const int mp = 15;
+  const int mp = 17;
   Eigen::MatrixXd Jp(mp, n), Jf(6, n), Y, S;
   Eigen::VectorXd e(mp), W = Eigen::VectorXd::Constant(n, 1e6), dq(n);
   for (const CoordinateInfo& ci : model.coordinates()) {
@@ -298,6 +324,7 @@ void wholeBodyInitialState(const Model& model, WholeBodyIkData& w, const WholeBo
         nm.rfind("ankle", 0) == 0 || nm.rfind("subtalar", 0) == 0)
       W[model.coordinateIndex(nm)] = 1;
   }
+  for (const FootGeometry& g : w.feet) W[g.mtp] = 1;
   // Keep the upright-posture coordinates near zero unless the legs cannot do it.
   for (int i : w.posture) W[i] = 1e3;
   double worst = 0;
@@ -316,6 +343,11 @@ void wholeBodyInitialState(const Model& model, WholeBodyIkData& w, const WholeBo
       pointFramePose(model, w.md, w.feet[side].body, w.feet[side].heel, p, R);
       e.segment<3>(3 + 6 * side) = rotationError(tg.feet[side].R, R);
       e.segment<3>(6 + 6 * side) = tg.feet[side].p - p;
+      // The mtp coordinate on its target (the trailing foot may start in push-off).
+      const int im = w.feet[side].mtp;
+      Jp.row(15 + side).setZero();
+      Jp(15 + side, im) = 1;
+      e[15 + side] = tg.feet[side].mtp - q[im];
     }
     Eigen::Index row;
     worst = e.cwiseAbs().maxCoeff(&row);
@@ -332,7 +364,8 @@ void wholeBodyInitialState(const Model& model, WholeBodyIkData& w, const WholeBo
     q += dq;
   }
   if (!(worst < 1e3 * w.settings.newton_tol)) {
-    static const char* const names[5] = {"cog", "foot_r.angular", "foot_r.linear", "foot_l.angular", "foot_l.linear"};
+    static const char* const names[6] = {"cog",           "foot_r.angular", "foot_r.linear",
+                                         "foot_l.angular", "foot_l.linear", "mtp"};
     std::ostringstream os;
     os << "initial posture does not converge: residual " << worst << " in " << names[worstRow / 3]
        << " (is the target reachable? COG above the leg length or feet too far apart)";

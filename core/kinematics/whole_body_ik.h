@@ -1,7 +1,8 @@
 #pragma once
 // Whole-body motion from centroidal and foot targets (Komura et al. A3, eq. 17-22).
 // At each time a QP on the accelerations udot: equality tasks for the COG acceleration, the
-// rate of the centroidal angular momentum and the 6-D accelerations of both feet, with
+// rate of the centroidal angular momentum, the 6-D accelerations of both feet (the calcn, or
+// in push-off the toes, which stay flat on the ground) and both mtp coordinates, with
 // task-space PD feedback so that the integration does not drift; the objective keeps the
 // upright posture (pelvis rotations and lumbar angles) with springs and dampers (eq. 21) and
 // weakly regularises every other coordinate. Solved through the KKT system (Schur complement).
@@ -34,7 +35,8 @@ struct TaskTargets {
   Eigen::Vector3d cog_acc = Eigen::Vector3d::Zero();       // m/s^2
   Eigen::Vector3d ang_mom = Eigen::Vector3d::Zero();       // angular momentum about the COG, kg m^2/s
   Eigen::Vector3d ang_mom_rate = Eigen::Vector3d::Zero();  // its rate, N m
-  std::array<FootState, 2> feet;                           // 0 = right, 1 = left: heel-point pose, twist, acc
+  std::array<FootState, 2> feet;                           // 0 = right, 1 = left: heel-point pose, twist, acc,
+                                                           // mtp, and the toes frame in push-off
 };
 
 /// Source of the targets (the EIPM planner plus the foot trajectories, or a synthetic plan).
@@ -101,6 +103,10 @@ struct TaskErrors {
   Eigen::Vector3d ang_mom = Eigen::Vector3d::Zero();  // kg m^2/s
   std::array<Eigen::Vector3d, 2> foot_pos;            // m
   std::array<Eigen::Vector3d, 2> foot_rot;            // rotation vector, rad
+  std::array<double, 2> mtp = {0, 0};                 // mtp coordinate, rad
+  // Toes frame at the toe tip, in push-off (FootState::toes); zero otherwise.
+  std::array<Eigen::Vector3d, 2> toes_pos;            // m
+  std::array<Eigen::Vector3d, 2> toes_rot;            // rotation vector, rad
 };
 
 /// Per-evaluation workspace: sized once, reused by every step (no allocation per step).

@@ -79,9 +79,15 @@ void checkTasks(const Model& model, WholeBodyIkData& w, double t) {
   if (e.cog.norm() > s.max_position_error) fail("cog", e.cog.norm());
   const char* pos[2] = {"foot_r.position", "foot_l.position"};
   const char* rot[2] = {"foot_r.orientation", "foot_l.orientation"};
+  const char* tpos[2] = {"toes_r.position", "toes_l.position"};
+  const char* trot[2] = {"toes_r.orientation", "toes_l.orientation"};
+  const char* mtp[2] = {"mtp_r", "mtp_l"};
   for (int k = 0; k < 2; ++k) {
     if (e.foot_pos[k].norm() > s.max_position_error) fail(pos[k], e.foot_pos[k].norm());
     if (e.foot_rot[k].norm() > s.max_orientation_error) fail(rot[k], e.foot_rot[k].norm());
+    if (e.toes_pos[k].norm() > s.max_position_error) fail(tpos[k], e.toes_pos[k].norm());
+    if (e.toes_rot[k].norm() > s.max_orientation_error) fail(trot[k], e.toes_rot[k].norm());
+    if (std::abs(e.mtp[k]) > s.max_orientation_error) fail(mtp[k], std::abs(e.mtp[k]));
   }
 }
 

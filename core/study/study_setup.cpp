@@ -17,8 +17,8 @@ std::unique_ptr<Planner> makeStudyPlanner(const StudySpec& study, const Model& m
     // The planned ZMP stays 1 cm inside the foot's contact corners (heel point, toe pivot),
     // so the centre of pressure the motion needs can be realized.
     setDefault("heel", fm.heel + 0.01);
-    setDefault("toe", fm.toe - 0.01);
-    setDefault("metatarsal", fm.toe - 0.04);
+    setDefault("toe", fm.ball - 0.01);
+    setDefault("metatarsal", fm.ball - 0.04);
   }
   std::unique_ptr<Planner> planner = registry.planners.create(study.plannerType, study.plannerLoc, props);
   // The study's own settings must be ones the planner declares (gaitapp plugins lists them),
@@ -38,12 +38,16 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
   s.muscleStrength = strength;
   const PropertyMap& p = study.pipeline;
   rejectUnknownKeys(p,
-                    {"foot.clearance", "foot.pitch_ic", "foot.pitch_to", "foot.l_s", "foot.half_width", "include_passive",
+                    {"foot.clearance", "foot.pitch_ic", "foot.pitch_to", "foot.mtp_to", "foot.tip_roll", "foot.mtp_return",
+                     "foot.l_s", "foot.half_width", "include_passive",
                      "ik.kp", "ik.kd", "ik.posture_k", "ik.posture_d", "ik.adapt_sagittal_momentum"},
                     "<pipeline>");
   s.foot.clearance = p.getDouble("foot.clearance", s.foot.clearance);
   s.foot.pitch_ic = p.getDouble("foot.pitch_ic", s.foot.pitch_ic);
   s.foot.pitch_to = p.getDouble("foot.pitch_to", s.foot.pitch_to);
+  s.foot.mtp_to = p.getDouble("foot.mtp_to", s.foot.mtp_to);
+  s.foot.tip_roll = p.getDouble("foot.tip_roll", s.foot.tip_roll);
+  s.foot.mtp_return = p.getDouble("foot.mtp_return", s.foot.mtp_return);
   s.foot.l_s = p.getDouble("foot.l_s", s.foot.l_s);
   s.footHalfWidth = p.getDouble("foot.half_width", s.footHalfWidth);
   s.includePassive = p.getBool("include_passive", s.includePassive);

@@ -1,11 +1,13 @@
 // Foot trajectories: continuity at the keyframes, derivatives equal finite differences, the
-// pivot (heel, then toe line) does not slip during stance, bad keyframes are rejected.
+// pivot (heel, then the flat toes, then the toe tip) does not slip during stance, the calcn,
+// toes and mtp targets agree with the model's mtp joint, bad keyframes are rejected.
 #include "core/kinematics/foot_trajectory.h"
 
 #include <Eigen/Geometry>
 
 #include "core/common/error.h"
 #include "core/common/registry.h"
+#include "core/model/model_data.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -21,7 +23,17 @@ struct FootTrajectoryTest : ::testing::Test {
   static std::vector<StancePhase> phases() {
     return {{0.0, 0.08, 0.35, 0.66, 0.2, 0.08}, {1.1, 1.18, 1.45, 1.76, 1.2, 0.08}};
   }
-  FootTrajectory make() const { return FootTrajectory(footGeometryFromModel(*model, "r"), {}, phases()); }
+  // Push-off with a visible mtp part and toe-tip roll.
+  static FootMotionParams params() {
+    FootMotionParams p;
+    p.pitch_to = -0.7;
+    p.mtp_to = 0.4;
+    p.tip_roll = 0.4;
+    return p;
+  }
+  FootTrajectory make(const std::string& side = "r") const {
+    return FootTrajectory(footGeometryFromModel(*model, side), params(), phases());
+  }
 };
 Model* FootTrajectoryTest::model = nullptr;
 
@@ -32,10 +44,29 @@ Eigen::Vector3d rotVec(const Eigen::Matrix3d& R) {
 
 TEST_F(FootTrajectoryTest, GeometryPointsLieOnTheGroundAtTheDefaultPose) {
   const FootGeometry g = footGeometryFromModel(*model, "r");
-  const Eigen::Vector3d d = g.R_flat * (g.toe - g.heel);
+  const Eigen::Vector3d d = g.R_flat * (g.ball - g.heel), dt = g.R_flat * (g.tipInCalcn - g.heel);
   EXPECT_NEAR(d.y(), 0, 1e-12);       // both on y = 0
-  EXPECT_GT(d.x(), 0.12);             // the toe line is well in front of the heel
+  EXPECT_NEAR(dt.y(), 0, 1e-12);
+  EXPECT_GT(d.x(), 0.12);             // the ball is well in front of the heel
   EXPECT_LT(d.x(), 0.25);
+  EXPECT_NEAR(dt.x() - d.x(), 0.06, 1e-12);  // the tip 6 cm ahead of the ball
+  // The same tip point seen from the toes frame.
+  EXPECT_LT((g.R_toes_flat * g.tip - g.R_flat * g.tipInCalcn + g.R_toes_flat * g.ballInToes - g.R_flat * g.ball).norm(),
+            1e-12);
+}
+
+// The mtp axis measured by finite rotation equals the one in the .osim file (toes frame
+// (-0.5809544, 0, 0.81393611) on the right, (0.5809544, 0, 0.81393611) on the left), signed
+// so that a positive rotation raises the heel, with a positive mtp angle being dorsiflexion.
+TEST_F(FootTrajectoryTest, MtpAxisMatchesTheModelFile) {
+  for (const char* side : {"r", "l"}) {
+    const FootGeometry g = footGeometryFromModel(*model, side);
+    const double sx = side[0] == 'r' ? -1 : 1;
+    const Eigen::Vector3d file = g.R_toes_flat * Eigen::Vector3d(sx * 0.5809544, 0, 0.81393611);
+    EXPECT_LT((g.axis + file).norm(), 1e-6) << side;  // n = -file axis (n.z < 0)
+    EXPECT_EQ(g.mtpSign, 1.0) << side;
+    EXPECT_NEAR(g.mtpMax, 1.57079633, 1e-8);
+  }
 }
 
 TEST_F(FootTrajectoryTest, DerivativesEqualFiniteDifferences) {
@@ -51,6 +82,12 @@ TEST_F(FootTrajectoryTest, DerivativesEqualFiniteDifferences) {
     worstA = std::max(worstA, ((sp.v - sm.v) / (2 * h) - s.a).norm());
     worstW = std::max(worstW, (rotVec(sp.R * sm.R.transpose()) / (2 * h) - s.w).norm());
     worstAl = std::max(worstAl, ((sp.w - sm.w) / (2 * h) - s.alpha).norm());
+    worstV = std::max(worstV, std::abs((sp.mtp - sm.mtp) / (2 * h) - s.mtp_v));
+    worstA = std::max(worstA, std::abs((sp.mtp_v - sm.mtp_v) / (2 * h) - s.mtp_a));
+    if (s.toes && sp.toes && sm.toes) {
+      worstW = std::max(worstW, (rotVec(sp.tR * sm.tR.transpose()) / (2 * h) - s.tw).norm());
+      worstAl = std::max(worstAl, ((sp.tw - sm.tw) / (2 * h) - s.talpha).norm());
+    }
   }
   EXPECT_LT(worstV, 1e-6);
   EXPECT_LT(worstA, 1e-4);
@@ -61,8 +98,10 @@ TEST_F(FootTrajectoryTest, DerivativesEqualFiniteDifferences) {
 TEST_F(FootTrajectoryTest, PoseAndVelocityAreContinuousAtKeyframes) {
   const FootTrajectory ft = make();
   const double e = 1e-9;
+  int n = 0;
   for (const StancePhase& p : phases())
-    for (double tk : {p.t_ic, p.t_ff, p.t_hr, p.t_to}) {
+    for (double tk : {p.t_ic, p.t_ff, p.t_hr, ft.tipRollStart(p), p.t_to, p.t_to + 0.5 * (1.1 - 0.66)}) {
+      if (tk > 1.76) continue;
       FootState a, b;
       ft.eval(std::max(tk - e, 0.0), a);
       ft.eval(std::min(tk + e, 1.76), b);
@@ -70,35 +109,113 @@ TEST_F(FootTrajectoryTest, PoseAndVelocityAreContinuousAtKeyframes) {
       EXPECT_LT((a.v - b.v).norm(), 1e-6) << "t = " << tk;
       EXPECT_LT((a.R - b.R).norm(), 1e-7) << "t = " << tk;
       EXPECT_LT((a.w - b.w).norm(), 1e-6) << "t = " << tk;
+      EXPECT_LT(std::abs(a.mtp - b.mtp), 1e-7) << "t = " << tk;
+      EXPECT_LT(std::abs(a.mtp_v - b.mtp_v), 1e-6) << "t = " << tk;
+      ++n;
+    }
+  EXPECT_EQ(n, 11);
+}
+
+// Velocities by finite differences over a wide step across each switch (heel rise, start of
+// the toe-tip roll, toe off): the one-sided differences on both sides agree to O(h).
+TEST_F(FootTrajectoryTest, FiniteDifferenceVelocitiesContinuousAcrossPushOffSwitches) {
+  const FootTrajectory ft = make();
+  const double h = 1e-4;
+  for (const StancePhase& p : phases())
+    for (double tk : {p.t_hr, ft.tipRollStart(p), p.t_to}) {
+      if (tk + 2 * h > 1.76) continue;
+      FootState m2, m1, c, p1, p2;
+      ft.eval(tk - 2 * h, m2);
+      ft.eval(tk - h, m1);
+      ft.eval(tk, c);
+      ft.eval(tk + h, p1);
+      ft.eval(tk + 2 * h, p2);
+      // Second-order one-sided differences at tk from the left and from the right.
+      const Eigen::Vector3d vl = (3 * c.p - 4 * m1.p + m2.p) / (2 * h), vr = (-3 * c.p + 4 * p1.p - p2.p) / (2 * h);
+      const Eigen::Vector3d wl = (4 * rotVec(c.R * m1.R.transpose()) - rotVec(c.R * m2.R.transpose())) / (2 * h);
+      const Eigen::Vector3d wr = (4 * rotVec(p1.R * c.R.transpose()) - rotVec(p2.R * c.R.transpose())) / (2 * h);
+      EXPECT_LT((vl - vr).norm(), 2e-3) << "t = " << tk;
+      EXPECT_LT((wl - wr).norm(), 2e-2) << "t = " << tk;
+      EXPECT_LT((vl - c.v).norm(), 2e-3) << "t = " << tk;
+      EXPECT_LT(std::abs((3 * c.mtp - 4 * m1.mtp + m2.mtp) - (-3 * c.mtp + 4 * p1.mtp - p2.mtp)) / (2 * h), 2e-2);
     }
 }
 
-TEST_F(FootTrajectoryTest, StanceRotatesAboutHeelThenToeAndSwingArrivesAtRest) {
+TEST_F(FootTrajectoryTest, StanceRotatesAboutHeelThenToesThenTipAndSwingArrivesAtRest) {
   const FootTrajectory ft = make();
   const FootGeometry& g = ft.geometry();
   const StancePhase p = phases()[0];
-  const Eigen::Vector3d heel(p.x, 0, p.z), toe = heel + g.R_flat * (g.toe - g.heel);
+  const double tsw = ft.tipRollStart(p);
+  const Eigen::Vector3d heel(p.x, 0, p.z), tip = heel + g.R_flat * (g.tipInCalcn - g.heel);
+  const Eigen::Vector3d ball = heel + g.R_flat * (g.ball - g.heel);
   FootState s;
-  double slip = 0;
-  for (double t = p.t_ic; t <= p.t_to; t += 0.01) {
+  double slip = 0, toesTurn = 0, ballLift = 0;
+  for (double t = p.t_ic; t <= p.t_to; t += 0.005) {
     ft.eval(t, s);
     EXPECT_TRUE(s.stance);
-    const Eigen::Vector3d toeNow = s.p + s.R * (g.toe - g.heel);
-    slip = std::max(slip, t < p.t_hr ? (s.p - heel).norm() : (toeNow - toe).norm());
+    EXPECT_EQ(s.toes, t >= p.t_hr);
+    if (t < p.t_hr) {
+      slip = std::max(slip, (s.p - heel).norm());
+      continue;
+    }
+    // Push-off: the tip never moves; before the roll the toes are flat and the ball stays down.
+    slip = std::max(slip, (s.tp - tip).norm());
+    const Eigen::Vector3d ballNow = s.tp + s.tR * (g.ballInToes - g.tip);
+    if (t <= tsw) {
+      toesTurn = std::max(toesTurn, rotVec(s.tR * g.R_toes_flat.transpose()).norm());
+      ballLift = std::max(ballLift, (ballNow - ball).norm());
+    } else {
+      EXPECT_GT(ballNow.y(), 0) << t;  // the toes lift behind the tip
+    }
   }
   EXPECT_LT(slip, 1e-12);
-  // Pitched up at contact, pitched down at toe off, flat in between.
+  EXPECT_LT(toesTurn, 1e-12);
+  EXPECT_LT(ballLift, 1e-12);
+  // Pitched up at contact; at toe off the toes pitched by |pitch_to| - mtp_to, the mtp at mtp_to.
   ft.eval(p.t_ic, s);
   EXPECT_NEAR(std::atan2(s.R(1, 0), s.R(0, 0)) - std::atan2(g.R_flat(1, 0), g.R_flat(0, 0)), 0.25, 1e-12);
   ft.eval(p.t_to, s);
-  EXPECT_NEAR(std::atan2(s.R(1, 0), s.R(0, 0)) - std::atan2(g.R_flat(1, 0), g.R_flat(0, 0)), -0.6, 1e-12);
+  EXPECT_NEAR(rotVec(s.tR * g.R_toes_flat.transpose()).z(), -(0.7 - 0.4), 1e-12);
+  EXPECT_NEAR(s.mtp, 0.4, 1e-12);
   // Lift-off forward speed l_s / T_swing, contact at rest.
   EXPECT_NEAR(s.v.x(), 0.2 / (1.1 - 0.66), 1e-12);
   ft.eval(0.9, s);
   EXPECT_FALSE(s.stance);
   EXPECT_GT(s.p.y(), 0.05);
   ft.eval(1.1, s);
-  EXPECT_LT(s.v.norm() + s.w.norm(), 1e-12);
+  EXPECT_LT(s.v.norm() + s.w.norm() + std::abs(s.mtp) + std::abs(s.mtp_v), 1e-12);
+}
+
+// The three push-off targets (calcn heel frame, toes tip frame, mtp angle) are one pose of the
+// model: with the mtp coordinate at its target, the model's calcn-to-toes transform carries the
+// calcn target onto the toes target (Simbody forward kinematics, an independent path).
+TEST_F(FootTrajectoryTest, PushOffTargetsAgreeWithTheMtpJoint) {
+  for (const char* side : {"r", "l"}) {
+    const FootTrajectory ft = make(side);
+    const FootGeometry& g = ft.geometry();
+    ModelData d(*model);
+    Eigen::VectorXd q = model->defaultCoordinates();
+    const auto& calcn = model->matter().getMobilizedBody(model->bodies()[g.body].mobod);
+    const auto& toes = model->matter().getMobilizedBody(model->bodies()[g.toes].mobod);
+    double worstR = 0, worstP = 0;
+    for (double t = 0.35; t <= 0.66; t += 0.01) {
+      FootState s;
+      ft.eval(t, s);
+      q[g.mtp] = s.mtp;
+      setCoordinates(*model, d, q);
+      // Toes relative to calcn, and the tip in the calcn frame, at this mtp angle.
+      const SimTK::Rotation Rct = ~calcn.getBodyRotation(d.state) * toes.getBodyRotation(d.state);
+      const SimTK::Vec3 tipG = toes.findStationLocationInGround(d.state, SimTK::Vec3(g.tip.x(), g.tip.y(), g.tip.z()));
+      const SimTK::Vec3 tipC = calcn.findStationAtGroundPoint(d.state, tipG);
+      Eigen::Matrix3d R;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) R(i, j) = Rct[i][j];
+      worstR = std::max(worstR, rotVec((s.R * R) * s.tR.transpose()).norm());
+      worstP = std::max(worstP, (s.p + s.R * (Eigen::Vector3d(tipC[0], tipC[1], tipC[2]) - g.heel) - s.tp).norm());
+    }
+    EXPECT_LT(worstR, 1e-9) << side;
+    EXPECT_LT(worstP, 1e-9) << side;
+  }
 }
 
 TEST_F(FootTrajectoryTest, RejectsBadKeyframesAndTimes) {
@@ -106,6 +223,15 @@ TEST_F(FootTrajectoryTest, RejectsBadKeyframesAndTimes) {
   std::vector<StancePhase> bad = phases();
   bad[0].t_hr = 0.01;  // heel rise before foot flat
   EXPECT_THROW(FootTrajectory(g, {}, bad), InputError);
+  FootMotionParams mtp;
+  mtp.mtp_to = 0.7;  // more than |pitch_to|
+  EXPECT_THROW(FootTrajectory(g, mtp, phases()), InputError);
+  mtp.pitch_to = -2.0;
+  mtp.mtp_to = 1.8;  // past the model's mtp range (+-90 deg)
+  EXPECT_THROW(FootTrajectory(g, mtp, phases()), InputError);
+  mtp = FootMotionParams{};
+  mtp.tip_roll = 1.0;
+  EXPECT_THROW(FootTrajectory(g, mtp, phases()), InputError);
   FootMotionParams fast;
   fast.l_s = 5.0;  // lift-off speed the toe rotation cannot reach
   EXPECT_THROW(FootTrajectory(g, fast, phases()), InputError);

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <Eigen/Geometry>
+
 #include "core/common/error.h"
 #include "core/common/registry.h"
 #include "test_support.h"
@@ -21,7 +23,7 @@ struct SyntheticTargets : WholeBodyTargets {
   double rise = 0;            // COG vertical speed (0: constant height), m/s
   std::unique_ptr<FootTrajectory> feet[2];
 
-  SyntheticTargets(const Model& model, double height) : H(height) {
+  SyntheticTargets(const Model& model, double height, const FootMotionParams& fp = {}) : H(height) {
     const double C = 2 * Ts;
     const double x0 = 0.2;  // right heel at the first contact
     std::vector<StancePhase> right, left;
@@ -33,8 +35,8 @@ struct SyntheticTargets : WholeBodyTargets {
       const double ic = k * C + Ts - Td;
       left.push_back({ic, ic + 0.08, ic + 0.35, k * C + C, x0 + (2 * k + 1) * L, -halfWidth});
     }
-    feet[0] = std::make_unique<FootTrajectory>(footGeometryFromModel(model, "r"), FootMotionParams{}, right);
-    feet[1] = std::make_unique<FootTrajectory>(footGeometryFromModel(model, "l"), FootMotionParams{}, left);
+    feet[0] = std::make_unique<FootTrajectory>(footGeometryFromModel(model, "r"), fp, right);
+    feet[1] = std::make_unique<FootTrajectory>(footGeometryFromModel(model, "l"), fp, left);
   }
 
   void eval(double t, TaskTargets& out) const override {
@@ -101,6 +103,55 @@ TEST_F(WholeBodyIkTest, FollowsSyntheticWalkingTargets) {
   EXPECT_LT(stanceErr, 1e-3);
   EXPECT_LT(swingErr, 1e-3);
   EXPECT_LT(rotErr, 1e-3);
+}
+
+// Push-off with 0.4 rad of mtp dorsiflexion: from heel rise to the toe-tip roll the toes
+// segment of the solved motion (forward kinematics of q, not the task errors) lies flat and
+// still on the ground; during the roll its tip stays put; the mtp reaches its toe-off angle.
+TEST_F(WholeBodyIkTest, ToesStayFlatAndStillInPushOff) {
+  FootMotionParams fp;
+  fp.pitch_to = -0.7;
+  fp.mtp_to = 0.4;
+  fp.tip_roll = 0.35;
+  const SyntheticTargets tg(*model, 0.91, fp);
+  const WholeBodyMotion mo = solveWholeBodyMotion(*model, tg, 0.0, 0.6);
+  const FootTrajectory& ft = *tg.feet[0];
+  const FootGeometry& g = ft.geometry();
+  const StancePhase& ph = ft.phases()[0];  // right stance: heel rise 0.24 s, toe off 0.55 s
+  const double tsw = ft.tipRollStart(ph);
+  FootState flat;
+  ft.eval(ph.t_hr, flat);  // toes pose at heel rise
+  ModelData d(*model);
+  const auto& toes = model->matter().getMobilizedBody(model->bodies()[g.toes].mobod);
+  double flatRot = 0, flatPos = 0, rollPos = 0, mtpAtTo = 0;
+  int nFlat = 0, nRoll = 0;
+  for (int k = 0; k < mo.time.size(); ++k) {
+    const double t = mo.time[k];
+    if (t < ph.t_hr || t > ph.t_to + 1e-9) continue;
+    setCoordinates(*model, d, mo.q.row(k).transpose());
+    Eigen::Matrix3d R;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) R(i, j) = toes.getBodyRotation(d.state)[i][j];
+    const SimTK::Vec3 tip = toes.findStationLocationInGround(d.state, SimTK::Vec3(g.tip.x(), g.tip.y(), g.tip.z()));
+    const double pos = (Eigen::Vector3d(tip[0], tip[1], tip[2]) - flat.tp).norm();
+    if (t <= tsw) {
+      flatRot = std::max(flatRot, Eigen::AngleAxisd(Eigen::Matrix3d(R * g.R_toes_flat.transpose())).angle());
+      flatPos = std::max(flatPos, pos);
+      ++nFlat;
+    } else {
+      rollPos = std::max(rollPos, pos);
+      ++nRoll;
+    }
+    if (std::abs(t - ph.t_to) < 1e-9) mtpAtTo = mo.q(k, g.mtp);
+  }
+  std::printf("push-off: toes flat phase %d samples, rotation %.3g rad, tip %.3g m; toe-tip roll %d samples, tip %.3g m; "
+              "mtp at toe off %.4f rad\n", nFlat, flatRot, flatPos, nRoll, rollPos, mtpAtTo);
+  EXPECT_GT(nFlat, 5);
+  EXPECT_GT(nRoll, 5);
+  EXPECT_LT(flatRot, 1e-3);
+  EXPECT_LT(flatPos, 1e-3);
+  EXPECT_LT(rollPos, 1e-3);
+  EXPECT_NEAR(mtpAtTo, g.mtpSign * fp.mtp_to, 1e-3);
 }
 
 TEST_F(WholeBodyIkTest, UnreachableInitialCogIsANamedError) {
