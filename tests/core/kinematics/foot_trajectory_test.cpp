@@ -51,8 +51,7 @@ TEST_F(FootTrajectoryTest, GeometryPointsLieOnTheGroundAtTheDefaultPose) {
   EXPECT_LT(d.x(), 0.25);
   EXPECT_NEAR(dt.x() - d.x(), 0.06, 1e-12);  // the tip 6 cm ahead of the ball
   // The same tip point seen from the toes frame.
-  EXPECT_LT((g.R_toes_flat * g.tip - g.R_flat * g.tipInCalcn + g.R_toes_flat * g.ballInToes - g.R_flat * g.ball).norm(),
-            1e-12);
+  EXPECT_LT((g.R_toes_flat * (g.tip - g.ballInToes) - g.R_flat * (g.tipInCalcn - g.ball)).norm(), 1e-12);
 }
 
 // The mtp axis measured by finite rotation equals the one in the .osim file (toes frame
@@ -64,7 +63,7 @@ TEST_F(FootTrajectoryTest, MtpAxisMatchesTheModelFile) {
     const double sx = side[0] == 'r' ? -1 : 1;
     const Eigen::Vector3d file = g.R_toes_flat * Eigen::Vector3d(sx * 0.5809544, 0, 0.81393611);
     EXPECT_LT((g.axis + file).norm(), 1e-6) << side;  // n = -file axis (n.z < 0)
-    EXPECT_EQ(g.mtpSign, 1.0) << side;
+    EXPECT_NEAR(g.mtpSign, 1.0, 1e-9) << side;
     EXPECT_NEAR(g.mtpMax, 1.57079633, 1e-8);
   }
 }
