@@ -1,5 +1,6 @@
 #include "core/kinematics/foot_trajectory.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -109,6 +110,8 @@ FootTrajectory::FootTrajectory(FootGeometry geometry, FootMotionParams params, s
                        "mtp_to must lie in [0, |pitch_to|], got " + std::to_string(par_.mtp_to));
   GAITAPP_THROW_UNLESS(par_.tip_roll > 0 && par_.tip_roll < 1, loc,
                        "tip_roll must lie in (0, 1), got " + std::to_string(par_.tip_roll));
+  GAITAPP_THROW_UNLESS(par_.apex_time > 0 && par_.apex_time < 1, loc,
+                       "apex_time must lie in (0, 1), got " + std::to_string(par_.apex_time));
   GAITAPP_THROW_UNLESS(par_.mtp_return > 0 && par_.mtp_return <= 1, loc,
                        "mtp_return must lie in (0, 1], got " + std::to_string(par_.mtp_return));
   const double qmtp = geom_.mtpSign * par_.mtp_to;
@@ -146,6 +149,54 @@ FootTrajectory::FootTrajectory(FootGeometry geometry, FootMotionParams params, s
     (roll ? psid_to_[k] : phid_to_[k]) = rate;
     rate_to_[k] = rate;
   }
+  // Swing apex heights (need the toe-off rates above).
+  apex_.assign(phases_.size(), 0.0);
+  for (size_t k = 0; k + 1 < phases_.size(); ++k) apex_[k] = swingApex(static_cast<int>(k));
+}
+
+double FootTrajectory::lowestPointAbove(int k, double t) const {
+  // Orientation and mtp of the swing at t (as in evalSwing), then the lowest of heel point,
+  // ball and toe tip relative to the heel point.
+  const StancePhase& a = phases_[k];
+  const StancePhase& b = phases_[k + 1];
+  double th, thd, thdd, be, bed, bedd;
+  hermite(a.t_to, -psi_to_, -psid_to_[k], b.t_ic, par_.pitch_ic, 0, t, th, thd, thdd);
+  hermite(a.t_to, par_.mtp_to, phid_to_[k], b.t_ic, 0, 0, t, be, bed, bedd);
+  const Eigen::Matrix3d R = rotZ(th) * rotAbout(geom_.axis, be) * geom_.R_flat;
+  const double tr = swingMtpReturnTime(k);
+  double ph = 0, phd = 0, phdd = 0;
+  if (t < tr) hermite(a.t_to, par_.mtp_to, phid_to_[k], tr, 0, 0, t, ph, phd, phdd);
+  // The toes turn by -phi about the mtp axis relative to calcn (a +phi calcn turn with the toes
+  // still raises the heel).
+  const Eigen::Vector3d nc = geom_.R_flat.transpose() * geom_.axis;
+  const Eigen::Vector3d tip = geom_.mtpCentre + rotAbout(nc, -ph) * (geom_.tipInCalcn - geom_.mtpCentre);
+  return std::min({0.0, (R * (geom_.ball - geom_.heel)).y(), (R * (tip - geom_.heel)).y()});
+}
+
+double FootTrajectory::swingApex(int k) const {
+  const StancePhase& a = phases_[k];
+  const StancePhase& b = phases_[k + 1];
+  FootState to;
+  evalStance(a, k, a.t_to, to);
+  if (!par_.toe_clearance) return std::max(to.p.y(), par_.ground) + par_.clearance;
+  // Minimum foot clearance: the lowest foot point `clearance` above the ground at mid swing,
+  // and raised further if some point would go below the ground elsewhere in the swing. The
+  // heel height is linear in the apex (Hermite end-value basis), so each sample gives a bound.
+  const double tm = swingApexTime(k);
+  double apex = par_.ground + par_.clearance - lowestPointAbove(k, tm);
+  for (int i = 1; i < 40; ++i) {
+    const double t = a.t_to + (b.t_ic - a.t_to) * i / 40.0;
+    double y0, v, acc, basis, dummy;
+    if (t < tm) {
+      hermite(a.t_to, to.p.y(), to.v.y(), tm, 0, 0, t, y0, v, acc);  // apex-free part
+      hermite(a.t_to, 0, 0, tm, 1, 0, t, basis, dummy, dummy);       // d y / d apex
+    } else {
+      hermite(tm, 0, 0, b.t_ic, par_.ground, 0, t, y0, v, acc);
+      hermite(tm, 1, 0, b.t_ic, 0, 0, t, basis, dummy, dummy);
+    }
+    if (basis > 0.05) apex = std::max(apex, (par_.ground - lowestPointAbove(k, t) - y0) / basis);
+  }
+  return apex;
 }
 
 void FootTrajectory::pitchAbout(const Eigen::Vector3d& pivot, const Eigen::Vector3d& heelFlat, double th,
@@ -228,8 +279,8 @@ void FootTrajectory::evalSwing(int k, double t, FootState& out) const {
   // Toe-off state (end of the stance rotation) and the next contact pose.
   FootState to;
   evalStance(a, k, a.t_to, to);
-  const double tm = 0.5 * (a.t_to + b.t_ic);
-  const double yApex = std::max(to.p.y(), par_.ground) + par_.clearance;
+  const double tm = swingApexTime(k);
+  const double yApex = apex_[k];
   hermite(a.t_to, to.p.x(), to.v.x(), b.t_ic, b.x, 0, t, out.p.x(), out.v.x(), out.a.x());
   hermite(a.t_to, to.p.z(), to.v.z(), b.t_ic, b.z, 0, t, out.p.z(), out.v.z(), out.a.z());
   if (t < tm)
@@ -248,7 +299,7 @@ void FootTrajectory::evalSwing(int k, double t, FootState& out) const {
   out.w = thd * z + bed * wn;
   out.alpha = thdd * z + bedd * wn + thd * bed * z.cross(wn);
   // The mtp returns from its toe-off angle to 0 in the first mtp_return of the swing.
-  const double tr = a.t_to + par_.mtp_return * (b.t_ic - a.t_to);
+  const double tr = swingMtpReturnTime(k);
   double ph = 0, phd = 0, phdd = 0;
   if (t < tr) hermite(a.t_to, par_.mtp_to, phid_to_[k], tr, 0, 0, t, ph, phd, phdd);
   out.mtp = geom_.mtpSign * ph;

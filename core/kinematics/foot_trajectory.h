@@ -61,9 +61,14 @@ struct FootMotionParams {
   double pitch_ic = 0.25;   // foot pitched up (toes up) at initial contact, rad (> 0)
   double pitch_to = -0.6;   // -(mtp dorsiflexion + toe-tip pitch) at toe off (heel up), rad (< 0)
   double mtp_to = 0.1;      // mtp dorsiflexion at toe off, rad, 0..|pitch_to|; the rest is pitched about the toe tip
-  double tip_roll = 0.7;    // fraction of HR->TO at its end in which the foot rolls about the toe tip, (0, 1)
+  double tip_roll = 0.5;    // fraction of HR->TO at its end in which the foot rolls about the toe tip, (0, 1)
   double mtp_return = 0.5;  // fraction of the swing in which the mtp returns to 0, (0, 1]
-  double clearance = 0.06;  // heel height above the higher end point at mid swing, m
+  double clearance = 0.06;  // minimum foot clearance: the lowest of heel point, ball and toe tip
+                            // above the ground at the heel's apex (and nothing below the ground
+                            // in the swing), m (toe_clearance = false: the heel above the higher
+                            // end point, the session-2 rule)
+  bool toe_clearance = true;
+  double apex_time = 0.2;   // when the heel passes its apex, fraction of the swing, (0, 1)
   double l_s = 0.20;        // lift-off length: forward heel speed at TO = l_s / T_swing, m
 };
 
@@ -97,6 +102,14 @@ class FootTrajectory {
   /// Rate of the rotation that ends the push-off at TO of a phase (the toe-tip pitch, or the mtp
   /// without one), rad/s (> 0 heel up).
   double pitchRateAtToeOff(int phase) const { return rate_to_[phase]; }
+  /// Time of the heel's apex in the swing after phase k (t_to + apex_time (next t_ic - t_to)), s.
+  double swingApexTime(int k) const {
+    return phases_[k].t_to + par_.apex_time * (phases_[k + 1].t_ic - phases_[k].t_to);
+  }
+  /// Time at which the mtp is back at 0 in the swing after phase k, s.
+  double swingMtpReturnTime(int k) const {
+    return phases_[k].t_to + par_.mtp_return * (phases_[k + 1].t_ic - phases_[k].t_to);
+  }
   /// Start of the toe-tip roll of a phase (t_to - tip_roll (t_to - t_hr)), s.
   double tipRollStart(const StancePhase& ph) const { return ph.t_to - par_.tip_roll * (ph.t_to - ph.t_hr); }
 
@@ -109,6 +122,10 @@ class FootTrajectory {
   // Push-off: calcn rotated by phi about the mtp axis, the whole foot by psi about the toe-tip line (-z).
   void pushOff(const Eigen::Vector3d& heelFlat, double phi, double phid, double phidd, double psi, double psid,
                double psidd, FootState& out) const;
+  // Lowest of heel point, ball and toe tip minus the heel point's height, swing k at t, m.
+  double lowestPointAbove(int k, double t) const;
+  // Heel height at mid swing k (the minimum-foot-clearance rule, or the session-2 one), m.
+  double swingApex(int k) const;
   // mtp dorsiflexion phi and toe-tip roll psi of phase k at t in [t_hr, t_to].
   void pushOffAngles(const StancePhase& ph, int k, double t, double* phi, double* psi) const;
 
@@ -118,6 +135,7 @@ class FootTrajectory {
   std::vector<double> rate_to_;      // calcn rotation rate at each TO, rad/s
   std::vector<double> phid_to_, psid_to_;  // mtp and tip-roll rates at each TO, rad/s
   double psi_to_ = 0;                // toe-tip pitch at TO, |pitch_to| - mtp_to, rad
+  std::vector<double> apex_;         // heel height at mid swing after phase k, m
   Eigen::Vector3d heelToBall_;       // ball - heel in ground when flat, m
   Eigen::Vector3d heelToMtp_;        // mtp joint centre - heel in ground when flat, m
   Eigen::Vector3d heelToTip_;        // toe tip - heel in ground when flat, m

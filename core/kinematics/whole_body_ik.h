@@ -60,7 +60,7 @@ struct WholeBodyIkSettings {
   // Vertical (ground y) angular momentum: a hard task when true, otherwise a soft task of
   // this weight in the objective (the EIPM plans only the sagittal and frontal components).
   bool vertical_momentum_hard = false;
-  double vertical_momentum_weight = 0.1;  // (rad/s^2)^2 per (N m)^2
+  double vertical_momentum_weight = 0.15;  // (rad/s^2)^2 per (N m)^2
   // Sagittal (ground z) angular momentum constant (docs/whole_body_ik.md, "Periodic motion"):
   // only its rate enters the dynamics, so the target is L_ref + c with c free. c starts at
   // sagittal_offset; when sagittal_period > 0 it is re-estimated at t0 + k period so that the

@@ -14,11 +14,13 @@ std::unique_ptr<Planner> makeStudyPlanner(const StudySpec& study, const Model& m
   setDefault("gravity", model.spec().gravity.norm());
   if (model.bodyIndex("calcn_r") >= 0 && model.bodyIndex("talus_r") >= 0) {
     const FootMeasures fm = measureFoot(model);
-    // The planned ZMP stays 1 cm inside the foot's contact corners (heel point, toe pivot),
-    // so the centre of pressure the motion needs can be realized.
+    // The planned ZMP stays inside the part of the foot on the ground: 1 cm ahead of the heel
+    // point at OTO; at HR (heel rise starts) 5 mm ahead of the ball line, which both the flat
+    // foot and the toes' footprint contain; at OIC, heel up, a quarter of the toe length ahead
+    // of the ball (docs/whole_body_ik.md, push-off).
     setDefault("heel", fm.heel + 0.01);
-    setDefault("toe", fm.ball - 0.01);
-    setDefault("metatarsal", fm.ball - 0.04);
+    setDefault("toe", fm.ball + 0.25 * (fm.tip - fm.ball));
+    setDefault("metatarsal", fm.ball + 0.005);
   }
   std::unique_ptr<Planner> planner = registry.planners.create(study.plannerType, study.plannerLoc, props);
   // The study's own settings must be ones the planner declares (gaitapp plugins lists them),
@@ -39,7 +41,7 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
   const PropertyMap& p = study.pipeline;
   rejectUnknownKeys(p,
                     {"foot.clearance", "foot.pitch_ic", "foot.pitch_to", "foot.mtp_to", "foot.tip_roll", "foot.mtp_return",
-                     "foot.l_s", "foot.half_width", "include_passive",
+                     "foot.l_s", "foot.half_width", "foot.toe_clearance", "foot.apex_time", "include_passive",
                      "ik.kp", "ik.kd", "ik.posture_k", "ik.posture_d", "ik.adapt_sagittal_momentum",
                      "ik.vertical_momentum_weight", "ik.vertical_momentum_hard", "ik.reg_weight"},
                     "<pipeline>");
@@ -50,6 +52,8 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
   s.foot.tip_roll = p.getDouble("foot.tip_roll", s.foot.tip_roll);
   s.foot.mtp_return = p.getDouble("foot.mtp_return", s.foot.mtp_return);
   s.foot.l_s = p.getDouble("foot.l_s", s.foot.l_s);
+  s.foot.toe_clearance = p.getBool("foot.toe_clearance", s.foot.toe_clearance);
+  s.foot.apex_time = p.getDouble("foot.apex_time", s.foot.apex_time);
   s.footHalfWidth = p.getDouble("foot.half_width", s.footHalfWidth);
   s.includePassive = p.getBool("include_passive", s.includePassive);
   s.ik.kp = p.getDouble("ik.kp", s.ik.kp);

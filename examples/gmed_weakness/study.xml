@@ -9,9 +9,9 @@
     <vertical_amplitude>0.02</vertical_amplitude>
     <step_length>0.55</step_length>
     <pivot_height>0.15</pivot_height>
-    <x_oto>-0.17</x_oto>
-    <x_hr>0.10</x_hr>
-    <x_oic>0.26</x_oic>
+    <x_oto>-0.15</x_oto>
+    <x_hr>0.12</x_hr>
+    <x_oic>0.28</x_oic>
     <v_oto>1.2</v_oto>
     <s>0.065</s>
     <c_y>1.0</c_y>
@@ -21,7 +21,7 @@
       <x_oic>0.22 0.30</x_oic>
       <v_oto>1.05 1.35</v_oto>
       <s>0.03 0.12</s>
-      <c_y>0.5 2.5</c_y>
+      <c_y>0.45 2.5</c_y>
     </bounds>
   </planner>
   <sample_rate>100</sample_rate>

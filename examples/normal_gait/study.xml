@@ -10,9 +10,9 @@
     <step_length>0.55</step_length>
     <pivot_height>0.15</pivot_height>
     <!-- p: COG at OTO, HR, OIC (from the stance ankle), velocity at OTO, s, c_y -->
-    <x_oto>-0.17</x_oto>
-    <x_hr>0.10</x_hr>
-    <x_oic>0.26</x_oic>
+    <x_oto>-0.15</x_oto>
+    <x_hr>0.12</x_hr>
+    <x_oic>0.28</x_oic>
     <v_oto>1.2</v_oto>
     <s>0.065</s>
     <c_y>1.0</c_y>

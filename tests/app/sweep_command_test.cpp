@@ -43,7 +43,7 @@ std::string tinySweep(const std::string& tag, const std::string& extraAxis = "")
   std::ofstream(dir + "/sweep.xml") << "<GaitSweep name=\"tiny\">\n  <study>study.xml</study>\n  <axes>\n"
                                        "    <strength>1 0.5 0</strength>\n"
                                        "    <setting path=\"planner/vertical_amplitude\">"
-                                    << (extraAxis.empty() ? "0.03 0.02" : extraAxis)
+                                    << (extraAxis.empty() ? "0.02 0.015" : extraAxis)
                                     << "</setting>\n  </axes>\n</GaitSweep>\n";
   return dir;
 }

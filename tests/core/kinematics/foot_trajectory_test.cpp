@@ -185,6 +185,45 @@ TEST_F(FootTrajectoryTest, StanceRotatesAboutHeelThenToesThenTipAndSwingArrivesA
   EXPECT_LT(s.v.norm() + s.w.norm() + std::abs(s.mtp) + std::abs(s.mtp_v), 1e-12);
 }
 
+// Minimum foot clearance: at the heel's apex the lowest of heel point, ball and toe tip is at
+// least `clearance` above the ground, no point goes below the ground during the swing, and the
+// apex is no higher than one of the two needs (the toes turned about the mtp axis by the dorsiflexion: a positive
+// calcn rotation about n with the toes still raises the heel, so the toes turn by -phi about n
+// relative to calcn).
+TEST_F(FootTrajectoryTest, MinimumFootClearanceAtMidSwingAndNothingBelowTheGround) {
+  FootMotionParams par = params();
+  par.clearance = 0.015;
+  const FootTrajectory ft(footGeometryFromModel(*model, "r"), par, phases());
+  const FootGeometry& g = ft.geometry();
+  const Eigen::Vector3d nc = g.R_flat.transpose() * g.axis;  // mtp axis in the calcn frame
+  auto lowest = [&](const FootState& s) {
+    const double phi = s.mtp / g.mtpSign;
+    const Eigen::Vector3d tip = g.mtpCentre + Eigen::AngleAxisd(-phi, nc) * (g.tipInCalcn - g.mtpCentre);
+    return std::min({s.p.y(), (s.p + s.R * (g.ball - g.heel)).y(), (s.p + s.R * (tip - g.heel)).y()});
+  };
+  FootState s;
+  const double tm = ft.swingApexTime(0);
+  EXPECT_NEAR(tm, phases()[0].t_to + par.apex_time * (phases()[1].t_ic - phases()[0].t_to), 1e-15);
+  ft.eval(tm, s);
+  EXPECT_NEAR(s.v.y(), 0.0, 1e-12);  // the heel's apex
+  const double atMid = lowest(s);
+  EXPECT_GE(atMid, 0.015 - 1e-12);
+  double worst = 1;
+  for (double t = phases()[0].t_to + 0.005; t < phases()[1].t_ic; t += 0.005) {
+    ft.eval(t, s);
+    worst = std::min(worst, lowest(s));
+  }
+  EXPECT_GT(worst, -1e-3);  // the apex bound is taken at 40 samples of the swing
+  EXPECT_LT(std::min(atMid - 0.015, worst), 1e-3);
+  // The session-2 rule: the heel `clearance` above the higher end point.
+  par.toe_clearance = false;
+  const FootTrajectory old(footGeometryFromModel(*model, "r"), par, phases());
+  FootState to;
+  old.eval(phases()[0].t_to, to);
+  old.eval(tm, s);
+  EXPECT_NEAR(s.p.y(), to.p.y() + 0.015, 1e-12);
+}
+
 // The three push-off targets (calcn heel frame, toes tip frame, mtp angle) are one pose of the
 // model: with the mtp coordinate at its target, the model's calcn-to-toes transform carries the
 // calcn target onto the toes target (Simbody forward kinematics, an independent path).

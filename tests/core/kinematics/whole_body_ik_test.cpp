@@ -188,13 +188,13 @@ TEST_F(WholeBodyIkTest, SampledSpeedsAndAccelerationsAreDerivatives) {
   WholeBodyIkSettings s;
   s.sample_rate = 1000;
   const WholeBodyMotion mo = solveWholeBodyMotion(*model, tg, 0.0, 0.3, s);
-  // Foot keyframes and mid swings, where the target accelerations jump.
+  // Foot keyframes, toe-tip roll starts, swing apexes and mtp returns: target accelerations jump.
   std::vector<double> jumps;
   for (const auto& f : tg.feet) {
     const std::vector<StancePhase>& ph = f->phases();
     for (size_t i = 0; i < ph.size(); ++i) {
-      jumps.insert(jumps.end(), {ph[i].t_ic, ph[i].t_ff, ph[i].t_hr, ph[i].t_to});
-      if (i + 1 < ph.size()) jumps.push_back(0.5 * (ph[i].t_to + ph[i + 1].t_ic));
+      jumps.insert(jumps.end(), {ph[i].t_ic, ph[i].t_ff, ph[i].t_hr, ph[i].t_to, f->tipRollStart(ph[i])});
+      if (i + 1 < ph.size()) jumps.insert(jumps.end(), {f->swingApexTime(static_cast<int>(i)), f->swingMtpReturnTime(static_cast<int>(i))});
     }
   }
   auto nearJump = [&](double t) {
