@@ -98,13 +98,32 @@ const Registry& builtinRegistry() {
 #include <sys/wait.h>
 
 namespace gaitapp::test {
-namespace {
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto p = s.find(from);
+  EXPECT_NE(p, std::string::npos) << from;
+  if (p != std::string::npos) s.replace(p, from.size(), to);
+  return s;
+}
+
+int occurrences(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+std::string gaitappExe() {
+  const char* exe = std::getenv("GAITAPP_EXE");
+  return exe ? exe : std::string(GAITAPP_BINARY_DIR) + "/app/gaitapp";
+}
+
+namespace {
 std::string quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -113,10 +132,8 @@ std::string quote(const std::string& s) {
 }  // namespace
 
 RunResult runGaitapp(const std::vector<std::string>& args) {
-  const char* exe = std::getenv("GAITAPP_EXE");
-  std::string bin = exe ? exe : std::string(GAITAPP_BINARY_DIR) + "/app/gaitapp";
   std::string dir = tempDir("run");
-  std::string cmd = quote(bin);
+  std::string cmd = quote(gaitappExe());
   for (const auto& a : args) cmd += " " + quote(a);
   cmd += " >" + dir + "/out 2>" + dir + "/err";
   int st = std::system(cmd.c_str());

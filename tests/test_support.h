@@ -42,6 +42,15 @@ struct RunResult {
 };
 /// Runs the gaitapp executable (GAITAPP_EXE, set by ctest) with shell-quoted args.
 RunResult runGaitapp(const std::vector<std::string>& args);
+/// The gaitapp executable: GAITAPP_EXE (set by ctest), else the build tree's app/gaitapp.
+std::string gaitappExe();
+/// A file's whole contents, byte for byte ("" if it cannot be opened).
+std::string slurp(const std::string& path);
+/// `s` with the first occurrence of `from` replaced by `to`; a test failure naming `from`
+/// (and `s` unchanged) when it does not occur.
+std::string replaced(std::string s, const std::string& from, const std::string& to);
+/// How many times `what` occurs in `text` (overlapping occurrences counted).
+int occurrences(const std::string& text, const std::string& what);
 }  // namespace gaitapp::test
 
 namespace gaitapp::test {

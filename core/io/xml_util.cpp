@@ -92,6 +92,15 @@ const XMLElement* requireChild(const std::string& file, const XMLElement* e, con
   return c;
 }
 
+void requireKnown(const std::string& file, const XMLElement* e, const std::set<std::string>& known) {
+  for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
+    if (!known.count(c->Name())) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw InputError(locOf(file, c), std::string("unknown element in <") + e->Name() + "> (expected one of: " + list + ")");
+    }
+}
+
 std::string childText(const XMLElement* e, const char* name, const std::string& fallback) {
   const XMLElement* c = child(e, name);
   return c ? text(c) : fallback;

@@ -1,6 +1,7 @@
 #pragma once
 // Small helpers over tinyxml2 that attach file:line:element context to every error.
 // Only the readers (core/model/osim_reader, study and IO readers) include this.
+#include <set>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ const tinyxml2::XMLElement* child(const tinyxml2::XMLElement* e, const char* nam
 /// Child element that must exist.
 const tinyxml2::XMLElement* requireChild(const std::string& file, const tinyxml2::XMLElement* e,
                                          const char* name);
+/// Throws InputError at the first child element of `e` whose name is not in `known`, listing
+/// the names that are allowed there.
+void requireKnown(const std::string& file, const tinyxml2::XMLElement* e, const std::set<std::string>& known);
 /// Text of a child (or fallback if absent).
 std::string childText(const tinyxml2::XMLElement* e, const char* name, const std::string& fallback = "");
 /// Finite double from a child's text, fallback if absent.

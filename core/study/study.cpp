@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <set>
 #include <sstream>
 
 #include "core/io/table.h"
@@ -21,15 +20,6 @@ void flatten(const XMLElement* e, const std::string& prefix, PropertyMap& out) {
     if (c->FirstChildElement()) flatten(c, key + ".", out);
     else out.values[key] = PropertyValue{xml::text(c), c->GetLineNum()};
   }
-}
-
-void requireKnown(const std::string& file, const XMLElement* e, const std::set<std::string>& known) {
-  for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
-    if (!known.count(c->Name())) {
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw InputError(xml::locOf(file, c), std::string("unknown element in <") + e->Name() + "> (expected one of: " + list + ")");
-    }
 }
 
 // A whole-number setting in [lo, hi] (fallback if absent); checked as a double first, since
@@ -61,8 +51,8 @@ StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
   const XMLElement* root = doc.RootElement();
   if (std::string(root->Name()) != "GaitStudy")
     throw InputError(xml::locOf(path, root), "not a gaitapp study (root element must be GaitStudy)");
-  requireKnown(path, root, {"model", "output", "plugins", "planner", "sample_rate", "cycles", "static_optimization",
-                            "pipeline", "weakness", "objectives", "optimizer", "description"});
+  xml::requireKnown(path, root, {"model", "output", "plugins", "planner", "sample_rate", "cycles", "static_optimization",
+                                 "pipeline", "weakness", "objectives", "optimizer", "description"});
   StudySpec s;
   s.file = path;
   s.name = xml::nameAttr(root);
@@ -76,7 +66,7 @@ StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
   s.outputDir = xml::resolvePath(path, xml::childText(root, "output", "out/" + s.name));
   s.outputLoc = xml::child(root, "output") ? xml::locOf(path, xml::child(root, "output")) : SourceLoc{path, 0, ""};
   if (const XMLElement* pl = xml::child(root, "plugins")) {
-    requireKnown(path, pl, {"library"});
+    xml::requireKnown(path, pl, {"library"});
     for (const XMLElement* l = pl->FirstChildElement("library"); l; l = l->NextSiblingElement("library"))
       s.pluginLibraries.push_back(xml::resolvePath(path, xml::text(l)));
   }
@@ -90,7 +80,7 @@ StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
     throw InputError(xml::locOf(path, xml::child(root, "sample_rate")), "sample_rate must be in [10, 2000] Hz");
   s.cycles = childInt(path, root, "cycles", 1, 1, 20);
   if (const XMLElement* so = xml::child(root, "static_optimization")) {
-    requireKnown(path, so, {"reserve_optimal_force", "reserve_limit_fraction"});
+    xml::requireKnown(path, so, {"reserve_optimal_force", "reserve_limit_fraction"});
     s.reserveOptimalForce = xml::childDouble(path, so, "reserve_optimal_force", s.reserveOptimalForce);
     s.reserveLimitFraction = xml::childDouble(path, so, "reserve_limit_fraction", s.reserveLimitFraction);
     if (!(s.reserveOptimalForce > 0)) throw InputError(xml::locOf(path, so), "reserve_optimal_force must be > 0");
@@ -100,7 +90,7 @@ StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
     flatten(p, "", s.pipeline);
   }
   if (const XMLElement* w = xml::child(root, "weakness")) {
-    requireKnown(path, w, {"muscles", "mode", "strength"});
+    xml::requireKnown(path, w, {"muscles", "mode", "strength"});
     s.hasWeakness = true;
     s.weakness.loc = xml::locOf(path, w);
     std::istringstream is(xml::text(xml::requireChild(path, w, "muscles")));
@@ -116,7 +106,7 @@ StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
                        "strength must be in (0, 1], got " + std::to_string(s.weakness.strength));
   }
   if (const XMLElement* os = xml::child(root, "objectives")) {
-    requireKnown(path, os, {"objective"});
+    xml::requireKnown(path, os, {"objective"});
     for (const XMLElement* o = os->FirstChildElement("objective"); o; o = o->NextSiblingElement("objective")) {
       ObjectiveSpec spec;
       spec.loc = xml::locOf(path, o);
@@ -132,7 +122,7 @@ StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
     }
   }
   if (const XMLElement* op = xml::child(root, "optimizer")) {
-    requireKnown(path, op, {"max_iterations", "tolerance", "objective_threshold", "finite_difference_step", "threads"});
+    xml::requireKnown(path, op, {"max_iterations", "tolerance", "objective_threshold", "finite_difference_step", "threads"});
     s.optimize = true;
     s.optimizer.loc = xml::locOf(path, op);
     s.optimizer.maxIterations = childInt(path, op, "max_iterations", s.optimizer.maxIterations, 0, 100000);

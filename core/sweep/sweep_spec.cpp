@@ -25,21 +25,12 @@ std::vector<std::string> words(const std::string& s) {
   return out;
 }
 
-void requireKnown(const std::string& file, const XMLElement* e, const std::set<std::string>& known) {
-  for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
-    if (!known.count(c->Name())) {
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw InputError(xml::locOf(file, c), std::string("unknown element in <") + e->Name() + "> (expected one of: " + list + ")");
-    }
-}
-
 // <weakness><group name="gmed">glut_med*_r glut_med*_l</group>...</weakness>
 SweepAxis readMuscles(const std::string& file, const XMLElement* e) {
   SweepAxis a;
   a.kind = SweepAxis::Kind::Muscles;
   a.name = "muscles";
-  requireKnown(file, e, {"group"});
+  xml::requireKnown(file, e, {"group"});
   for (const XMLElement* g = e->FirstChildElement("group"); g; g = g->NextSiblingElement("group")) {
     const SourceLoc loc = xml::locOf(file, g);
     std::string label = xml::nameAttr(g), text = xml::text(g);
@@ -94,7 +85,7 @@ SweepAxis readModels(const std::string& file, const XMLElement* e) {
   SweepAxis a;
   a.kind = SweepAxis::Kind::Model;
   a.name = "model";
-  requireKnown(file, e, {"model"});
+  xml::requireKnown(file, e, {"model"});
   for (const XMLElement* m = e->FirstChildElement("model"); m; m = m->NextSiblingElement("model")) {
     const SourceLoc loc = xml::locOf(file, m);
     std::string path = xml::resolvePath(file, xml::text(m));
@@ -122,7 +113,7 @@ SweepAxis readSetting(const std::string& file, const XMLElement* e) {
     if (a.path == top || a.path.rfind(std::string(top) + "/", 0) == 0)
       throw InputError(loc, std::string("setting path '") + a.path + "': use the <models> axis or the sweep's own <output>");
   if (e->FirstChildElement()) {
-    requireKnown(file, e, {"value"});
+    xml::requireKnown(file, e, {"value"});
     for (const XMLElement* v = e->FirstChildElement("value"); v; v = v->NextSiblingElement("value")) {
       std::string t = xml::text(v), label = t;
       for (char& c : label)
@@ -150,7 +141,7 @@ SweepSpec readSweep(const std::string& path) {
   const XMLElement* root = doc.RootElement();
   if (std::string(root->Name()) != "GaitSweep")
     throw InputError(xml::locOf(path, root), "not a gaitapp sweep (root element must be GaitSweep)");
-  requireKnown(path, root, {"study", "output", "threads", "axes", "description"});
+  xml::requireKnown(path, root, {"study", "output", "threads", "axes", "description"});
   SweepSpec s;
   s.file = path;
   s.loc = xml::locOf(path, root);
@@ -164,7 +155,7 @@ SweepSpec readSweep(const std::string& path) {
   s.threads = static_cast<int>(xml::childDouble(path, root, "threads", 0));
   if (s.threads < 0) throw InputError(xml::locOf(path, xml::child(root, "threads")), "threads must be >= 0");
   const XMLElement* axes = xml::requireChild(path, root, "axes");
-  requireKnown(path, axes, {"weakness", "strength", "models", "setting"});
+  xml::requireKnown(path, axes, {"weakness", "strength", "models", "setting"});
   std::set<std::string> seen;
   for (const XMLElement* e = axes->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();

@@ -39,13 +39,6 @@ std::string outDir() {
                                    "the gmed_report fixture makes the report)";               \
   [[maybe_unused]] const std::string dir = out + "/report"
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 int luma(const uint8_t* p) { return (77 * p[0] + 150 * p[1] + 29 * p[2]) >> 8; }
 int distance(const uint8_t* p, const Rgba& c) {
   return std::abs(p[0] - static_cast<int>(c.r * 255)) + std::abs(p[1] - static_cast<int>(c.g * 255)) +
@@ -85,7 +78,7 @@ const Video& video(const std::string& out) {
   auto it = cache.find(out);
   if (it != cache.end()) return it->second;
   Video& v = cache[out];
-  const auto summary = nlohmann::json::parse(slurp(out + "/summary.json"));
+  const auto summary = nlohmann::json::parse(test::slurp(out + "/summary.json"));
   v.periodNormal = summary["normal"]["cycle_time_s"].get<double>();
   v.periodPathological = summary["pathological"]["cycle_time_s"].get<double>();
   // Two walking times in the first cycle of both gaits: 20 % and 60 % of 0.9 x the shorter period.
@@ -223,7 +216,7 @@ TEST(GmedReport, PlotFilesAreValidPngAndSvg) {
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string(), ext = e.path().extension().string();
     if (ext == ".png") {
-      const std::string s = slurp(e.path().string());
+      const std::string s = test::slurp(e.path().string());
       ASSERT_GT(s.size(), 24u) << name;
       EXPECT_EQ(s.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << name;
       EXPECT_EQ(s.substr(12, 4), "IHDR") << name;
@@ -248,7 +241,7 @@ TEST(GmedReport, PlotFilesAreValidPngAndSvg) {
 // Every src= and href= of index.html names a file that exists (relative to the report).
 TEST(GmedReport, IndexHtmlLinksOnlyExistingFiles) {
   GAITAPP_REQUIRE_GMED_REPORT();
-  const std::string html = slurp(dir + "/index.html");
+  const std::string html = test::slurp(dir + "/index.html");
   const std::regex ref("(src|href|poster)=\"([^\"]*)\"");
   int links = 0;
   for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator(); ++it) {
@@ -268,11 +261,11 @@ TEST(GmedReport, IndexHtmlLinksOnlyExistingFiles) {
 // The README shows a frame of the report: a PNG of the report's frame size.
 TEST(GmedReport, ReadmeFrameIsAReportFrame) {
   GAITAPP_REQUIRE_GMED_REPORT();
-  const std::string readme = slurp(test::sourceDir() + "/README.md");
+  const std::string readme = test::slurp(test::sourceDir() + "/README.md");
   const std::string image = "docs/images/gmed_weakness_frame.png";
   ASSERT_NE(readme.find("](" + image + ")"), std::string::npos);
-  const std::string s = slurp(test::sourceDir() + "/" + image);
-  const std::string poster = slurp(dir + "/poster.png");
+  const std::string s = test::slurp(test::sourceDir() + "/" + image);
+  const std::string poster = test::slurp(dir + "/poster.png");
   ASSERT_GT(s.size(), 24u);
   ASSERT_GT(poster.size(), 24u);
   EXPECT_EQ(s.substr(0, 8), poster.substr(0, 8));

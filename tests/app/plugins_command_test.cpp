@@ -34,14 +34,8 @@ RunResult runGaitapp(const std::string& args) {
   RunResult r;
   const int raw = std::system(cmd.c_str());
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  auto slurp = [](const std::string& p) {
-    std::ifstream f(p);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-  };
-  r.out = slurp(dir + "/out");
-  r.err = slurp(dir + "/err");
+  r.out = test::slurp(dir + "/out");
+  r.err = test::slurp(dir + "/err");
   return r;
 }
 

@@ -17,13 +17,6 @@ namespace fs = std::filesystem;
 
 const std::string kStudy = test::sourceDir() + "/examples/normal_gait/study.xml";
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 TEST(StudyCommand, DefaultStudyWritesEveryOutput) {
   std::string out = test::tempDir("study");
   auto r = test::runGaitapp({kStudy, "--out", out});
@@ -39,7 +32,7 @@ TEST(StudyCommand, DefaultStudyWritesEveryOutput) {
   EXPECT_EQ(forces.ncol(), 86);
   EXPECT_EQ(forces.nrow(), mot.nrow());
 
-  auto j = nlohmann::json::parse(slurp(out + "/summary.json"));
+  auto j = nlohmann::json::parse(test::slurp(out + "/summary.json"));
   const auto& n = j["normal"];
   for (const char* k : {"speed_m_s", "cycle_time_s", "step_length_m", "step_width_m", "stance_fraction",
                         "hip_flexion_range_deg", "knee_peak_flexion_deg", "ankle_range_deg", "pelvis_list_range_deg",
@@ -64,7 +57,7 @@ TEST(StudyCommand, DefaultStudyWritesEveryOutput) {
 // A copy of the default study with one substitution, in its own folder.
 std::string badStudy(const std::string& tag, const std::string& from, const std::string& to) {
   std::string dir = test::tempDir(tag);
-  std::string s = slurp(kStudy);
+  std::string s = test::slurp(kStudy);
   auto p = s.find(from);
   EXPECT_NE(p, std::string::npos) << from;
   if (p != std::string::npos) s.replace(p, from.size(), to);
@@ -133,7 +126,7 @@ TEST(StudyCommand, EmptyGroupOfKnownSettingsIsAccepted) {
 
 TEST(StudyBadInput, UnknownObjectiveSetting) {
   std::string dir = test::tempDir("s_objsetting");
-  std::string s = slurp(test::sourceDir() + "/examples/gmed_weakness/study.xml");
+  std::string s = test::slurp(test::sourceDir() + "/examples/gmed_weakness/study.xml");
   const std::string from = "<objective type=\"muscle_force_integral\" weight=\"1\"/>";
   ASSERT_NE(s.find(from), std::string::npos);
   s.replace(s.find(from), from.size(),
@@ -167,11 +160,11 @@ TEST(StudyCommand, TwoRunsGiveByteIdenticalDataFiles) {
   int files = 0;
   for (const auto& e : fs::directory_iterator(a + "/normal")) {
     const std::string name = e.path().filename().string();
-    EXPECT_EQ(slurp(e.path().string()), slurp(b + "/normal/" + name)) << name;
+    EXPECT_EQ(test::slurp(e.path().string()), test::slurp(b + "/normal/" + name)) << name;
     ++files;
   }
   EXPECT_EQ(files, 6);
-  auto ja = nlohmann::json::parse(slurp(a + "/summary.json")), jb = nlohmann::json::parse(slurp(b + "/summary.json"));
+  auto ja = nlohmann::json::parse(test::slurp(a + "/summary.json")), jb = nlohmann::json::parse(test::slurp(b + "/summary.json"));
   for (auto* j : {&ja, &jb}) {
     j->erase("wall_s");
     (*j)["normal"].erase("wall_s");

@@ -1,8 +1,6 @@
 // `gaitapp sweep` end to end on a small sweep (6 studies of a one-iteration GMED study):
 // the same sweep.tsv rows with 1 and 2 threads and under mpirun; a sweep killed halfway
 // completes only the missing studies when rerun; a failing study is a row, not a stop.
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sweep_test_support.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -18,27 +17,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-  auto p = s.find(from);
-  EXPECT_NE(p, std::string::npos) << from;
-  if (p != std::string::npos) s.replace(p, from.size(), to);
-  return s;
-}
-
 // A tiny sweep in a fresh folder: the GMED study cut to one optimizer iteration at 50 Hz,
 // k = 1, 0.5, 0 x two vertical amplitudes (6 studies: 2 healthy, 2 weakened, 2 deactivated).
 std::string tinySweep(const std::string& tag, const std::string& extraAxis = "") {
   const std::string dir = test::tempDir(tag);
-  std::string study = slurp(test::sourceDir() + "/examples/gmed_weakness/study.xml");
-  study = replaced(study, "<max_iterations>25</max_iterations>", "<max_iterations>1</max_iterations>");
-  study = replaced(study, "<sample_rate>100</sample_rate>", "<sample_rate>50</sample_rate>");
+  std::string study = test::slurp(test::sourceDir() + "/examples/gmed_weakness/study.xml");
+  study = test::replaced(study, "<max_iterations>25</max_iterations>", "<max_iterations>1</max_iterations>");
+  study = test::replaced(study, "<sample_rate>100</sample_rate>", "<sample_rate>50</sample_rate>");
   std::ofstream(dir + "/study.xml") << study;
   std::ofstream(dir + "/sweep.xml") << "<GaitSweep name=\"tiny\">\n  <study>study.xml</study>\n  <axes>\n"
                                        "    <strength>1 0.5 0</strength>\n"
@@ -48,28 +33,14 @@ std::string tinySweep(const std::string& tag, const std::string& extraAxis = "")
   return dir;
 }
 
-// sweep.tsv without the wall_s column (the last): what must not depend on threads or ranks.
-std::string rowsWithoutTimes(const std::string& tsv) {
-  std::istringstream in(slurp(tsv));
-  std::string out;
-  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind('\t')) + "\n";
-  return out;
-}
-
-int count(const std::string& text, const std::string& what) {
-  int n = 0;
-  for (size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
-  return n;
-}
-
 // The rows of a clean 1-thread run, computed once for the tests below.
 const std::string& referenceRows() {
   static const std::string rows = [] {
     const std::string dir = tinySweep("sweep_ref");
     auto r = test::runGaitapp({"sweep", dir + "/sweep.xml", "--out", dir + "/out", "--threads", "1"});
     EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
-    EXPECT_EQ(count(r.out, "ran: "), 6) << r.out;
-    return rowsWithoutTimes(dir + "/out/sweep.tsv");
+    EXPECT_EQ(test::occurrences(r.out, "ran: "), 6) << r.out;
+    return test::sweepRowsWithoutTimes(dir + "/out/sweep.tsv");
   }();
   return rows;
 }
@@ -77,13 +48,13 @@ const std::string& referenceRows() {
 TEST(SweepCommand, OneAndTwoThreadsGiveTheSameRows) {
   const std::string& ref = referenceRows();
   // Header + 6 rows, every study ok, the deactivated ones with less GMED force than normal.
-  EXPECT_EQ(count(ref, "\n"), 7) << ref;
-  EXPECT_EQ(count(ref, "\tok\t"), 6) << ref;
+  EXPECT_EQ(test::occurrences(ref, "\n"), 7) << ref;
+  EXPECT_EQ(test::occurrences(ref, "\tok\t"), 6) << ref;
   const std::string dir = tinySweep("sweep_t2");
   auto r = test::runGaitapp({"sweep", dir + "/sweep.xml", "--out", dir + "/out", "--threads", "2"});
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("2 at a time, 1 thread each"), std::string::npos) << r.out;
-  EXPECT_EQ(rowsWithoutTimes(dir + "/out/sweep.tsv"), ref);
+  EXPECT_EQ(test::sweepRowsWithoutTimes(dir + "/out/sweep.tsv"), ref);
   // Every study has its own folder with its study file, log and summary.
   int folders = 0;
   for (const auto& e : fs::directory_iterator(dir + "/out"))
@@ -99,35 +70,28 @@ TEST(SweepCommand, OneAndTwoThreadsGiveTheSameRows) {
 }
 
 TEST(SweepCommand, MpiRanksGiveTheSameRows) {
-  if (std::system("command -v mpirun >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "mpirun is not installed (Debian: openmpi-bin)";
-  const char* exe = std::getenv("GAITAPP_EXE");
-  const std::string bin = exe ? exe : std::string(GAITAPP_BINARY_DIR) + "/app/gaitapp";
+  if (!test::mpirunAvailable()) GTEST_SKIP() << "mpirun is not installed (Debian: openmpi-bin)";
   const std::string dir = tinySweep("sweep_mpi");
-  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
-                          "mpirun -np 3 --oversubscribe '" + bin + "' sweep '" + dir + "/sweep.xml' --out '" + dir +
-                          "/out' >'" + dir + "/log' 2>&1";
-  const int rc = std::system(cmd.c_str());
-  const std::string log = slurp(dir + "/log");
+  const auto r = test::mpirunSweep(dir);
+  const std::string& log = r.out;
   if (log.find("built without MPI") != std::string::npos) GTEST_SKIP() << "gaitapp was built without MPI (GAITAPP_MPI)";
-  ASSERT_EQ(WEXITSTATUS(rc), 0) << log;
+  ASSERT_EQ(r.exitCode, 0) << log;
   EXPECT_NE(log.find("on 2 MPI worker ranks"), std::string::npos) << log;
-  EXPECT_EQ(count(log, "ran: "), 6) << log;
-  EXPECT_EQ(rowsWithoutTimes(dir + "/out/sweep.tsv"), referenceRows());
+  EXPECT_EQ(test::occurrences(log, "ran: "), 6) << log;
+  EXPECT_EQ(test::sweepRowsWithoutTimes(dir + "/out/sweep.tsv"), referenceRows());
 }
 
 TEST(SweepCommand, KilledSweepCompletesOnlyTheMissingStudies) {
   const std::string dir = tinySweep("sweep_kill");
-  const char* exe = std::getenv("GAITAPP_EXE");
-  const std::string bin = exe ? exe : std::string(GAITAPP_BINARY_DIR) + "/app/gaitapp";
+  const std::string bin = test::gaitappExe();
   // Start with 1 thread, SIGKILL once two studies are done (their study processes die too).
   const std::string cmd = "'" + bin + "' sweep '" + dir + "/sweep.xml' --out '" + dir + "/out' --threads 1 >'" + dir +
                           "/log1' 2>&1 & pid=$!; for i in $(seq 1 600); do [ $(grep -c '^ran: ' '" + dir +
                           "/log1') -ge 2 ] && break; sleep 0.05; done; kill -KILL $pid; wait $pid 2>/dev/null; true";
   std::ofstream(dir + "/kill.sh") << cmd << "\n";
   ASSERT_EQ(std::system(("bash '" + dir + "/kill.sh'").c_str()), 0);
-  const std::string log1 = slurp(dir + "/log1");
-  const int first = count(log1, "ran: ");
+  const std::string log1 = test::slurp(dir + "/log1");
+  const int first = test::occurrences(log1, "ran: ");
   ASSERT_GE(first, 2) << log1;
   ASSERT_LT(first, 6) << "the sweep finished before it was killed: " << log1;
   // What the killed run left complete, judged from the folders.
@@ -139,12 +103,12 @@ TEST(SweepCommand, KilledSweepCompletesOnlyTheMissingStudies) {
   auto r = test::runGaitapp({"sweep", dir + "/sweep.xml", "--out", dir + "/out", "--threads", "2"});
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   EXPECT_NE(r.out.find(std::to_string(complete) + " complete, 0 failed kept"), std::string::npos) << r.out;
-  EXPECT_EQ(count(r.out, "ran: "), 6 - complete) << r.out;
-  EXPECT_EQ(rowsWithoutTimes(dir + "/out/sweep.tsv"), referenceRows());
+  EXPECT_EQ(test::occurrences(r.out, "ran: "), 6 - complete) << r.out;
+  EXPECT_EQ(test::sweepRowsWithoutTimes(dir + "/out/sweep.tsv"), referenceRows());
   // A third run has nothing left to do.
   auto again = test::runGaitapp({"sweep", dir + "/sweep.xml", "--out", dir + "/out"});
   EXPECT_EQ(again.exitCode, 0);
-  EXPECT_EQ(count(again.out, "ran: "), 0) << again.out;
+  EXPECT_EQ(test::occurrences(again.out, "ran: "), 0) << again.out;
 }
 
 TEST(SweepCommand, FailingStudyIsARowAndIsRetriedOnRequest) {
@@ -156,19 +120,19 @@ TEST(SweepCommand, FailingStudyIsARowAndIsRetriedOnRequest) {
                                        "  </axes>\n</GaitSweep>\n";
   auto r = test::runGaitapp({"sweep", dir + "/sweep.xml", "--out", dir + "/out", "--threads", "2"});
   EXPECT_EQ(r.exitCode, 3) << r.out << r.err;
-  const std::string tsv = slurp(dir + "/out/sweep.tsv");
-  EXPECT_EQ(count(tsv, "\tok\t"), 1) << tsv;
-  EXPECT_EQ(count(tsv, "\tfailed\t"), 1) << tsv;
+  const std::string tsv = test::slurp(dir + "/out/sweep.tsv");
+  EXPECT_EQ(test::occurrences(tsv, "\tok\t"), 1) << tsv;
+  EXPECT_EQ(test::occurrences(tsv, "\tfailed\t"), 1) << tsv;
   EXPECT_NE(tsv.find("exit 2: gaitapp: error: "), std::string::npos) << tsv;
   EXPECT_NE(tsv.find("step_length"), std::string::npos) << tsv;
   // A rerun keeps the failure; --retry-failed runs it (and only it) again.
   auto kept = test::runGaitapp({"sweep", dir + "/sweep.xml", "--out", dir + "/out"});
   EXPECT_EQ(kept.exitCode, 3);
-  EXPECT_EQ(count(kept.out, "ran: "), 0) << kept.out;
-  EXPECT_EQ(slurp(dir + "/out/sweep.tsv"), tsv);
+  EXPECT_EQ(test::occurrences(kept.out, "ran: "), 0) << kept.out;
+  EXPECT_EQ(test::slurp(dir + "/out/sweep.tsv"), tsv);
   auto retry = test::runGaitapp({"sweep", dir + "/sweep.xml", "--out", dir + "/out", "--retry-failed"});
   EXPECT_EQ(retry.exitCode, 3);
-  EXPECT_EQ(count(retry.out, "ran: "), 1) << retry.out;
+  EXPECT_EQ(test::occurrences(retry.out, "ran: "), 1) << retry.out;
 }
 
 TEST(SweepCommand, BadSweepFileIsOneLocatedLine) {
@@ -179,7 +143,7 @@ TEST(SweepCommand, BadSweepFileIsOneLocatedLine) {
   auto r = test::runGaitapp({"sweep", dir + "/sweep.xml", "--out", dir + "/out"});
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("sweep.xml:4"), std::string::npos) << r.err;
-  EXPECT_EQ(count(r.err, "\n"), 1) << r.err;
+  EXPECT_EQ(test::occurrences(r.err, "\n"), 1) << r.err;
   EXPECT_FALSE(fs::exists(dir + "/out/sweep.tsv"));
 }
 

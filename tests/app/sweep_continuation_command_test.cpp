@@ -2,8 +2,6 @@
 // examples/gmed_sweep cut to one optimizer iteration at 50 Hz): each study starts from the
 // previous k's optimum p (read back from both summary.json files), MPI ranks give the same
 // rows, and a sweep killed after the first study resumes to the rows of a clean run.
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "sweep_test_support.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -19,25 +18,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-  auto p = s.find(from);
-  EXPECT_NE(p, std::string::npos) << from;
-  if (p != std::string::npos) s.replace(p, from.size(), to);
-  return s;
-}
-
 std::string chainSweep(const std::string& tag) {
   const std::string dir = test::tempDir(tag);
-  std::string study = slurp(test::sourceDir() + "/examples/gmed_sweep/study.xml");
-  study = replaced(study, "<max_iterations>25</max_iterations>", "<max_iterations>1</max_iterations>");
-  study = replaced(study, "<sample_rate>100</sample_rate>", "<sample_rate>50</sample_rate>");
+  std::string study = test::slurp(test::sourceDir() + "/examples/gmed_sweep/study.xml");
+  study = test::replaced(study, "<max_iterations>25</max_iterations>", "<max_iterations>1</max_iterations>");
+  study = test::replaced(study, "<sample_rate>100</sample_rate>", "<sample_rate>50</sample_rate>");
   std::ofstream(dir + "/study.xml") << study;
   std::ofstream(dir + "/sweep.xml") << "<GaitSweep name=\"chain\">\n  <study>study.xml</study>\n  <axes>\n"
                                        "    <strength from=\"1\" to=\"0\" step=\"0.5\" continuation=\"true\"/>\n"
@@ -45,22 +30,9 @@ std::string chainSweep(const std::string& tag) {
   return dir;
 }
 
-std::string rowsWithoutTimes(const std::string& tsv) {
-  std::istringstream in(slurp(tsv));
-  std::string out;
-  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind('\t')) + "\n";
-  return out;
-}
-
-int count(const std::string& text, const std::string& what) {
-  int n = 0;
-  for (size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
-  return n;
-}
-
 // The study folders in chain order (k = 1, 0.5, 0), from sweep.tsv's id column.
 std::vector<std::string> studyDirs(const std::string& out) {
-  std::istringstream in(slurp(out + "/sweep.tsv"));
+  std::istringstream in(test::slurp(out + "/sweep.tsv"));
   std::vector<std::string> dirs;
   std::string line;
   std::getline(in, line);
@@ -68,7 +40,7 @@ std::vector<std::string> studyDirs(const std::string& out) {
   return dirs;
 }
 
-nlohmann::json summary(const std::string& dir) { return nlohmann::json::parse(slurp(dir + "/summary.json")); }
+nlohmann::json summary(const std::string& dir) { return nlohmann::json::parse(test::slurp(dir + "/summary.json")); }
 
 // A clean run, once for the tests below: its output folder and its rows.
 struct Reference {
@@ -80,17 +52,17 @@ const Reference& reference() {
     const std::string dir = chainSweep("sweep_chain_ref");
     auto r = test::runGaitapp({"sweep", dir + "/sweep.xml", "--out", dir + "/out", "--threads", "2"});
     EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
-    EXPECT_EQ(count(r.out, "ran: "), 3) << r.out;
+    EXPECT_EQ(test::occurrences(r.out, "ran: "), 3) << r.out;
     // One chain: one study at a time, with both threads.
     EXPECT_NE(r.out.find("1 at a time, 2 threads each"), std::string::npos) << r.out;
-    return Reference{dir + "/out", rowsWithoutTimes(dir + "/out/sweep.tsv")};
+    return Reference{dir + "/out", test::sweepRowsWithoutTimes(dir + "/out/sweep.tsv")};
   }();
   return ref;
 }
 
 TEST(SweepContinuationCommand, EachStudyStartsFromThePreviousOptimum) {
   const Reference& ref = reference();
-  EXPECT_EQ(count(ref.rows, "\tok\t"), 3) << ref.rows;
+  EXPECT_EQ(test::occurrences(ref.rows, "\tok\t"), 3) << ref.rows;
   const auto dirs = studyDirs(ref.out);
   ASSERT_EQ(dirs.size(), 3u);
   for (const auto& d : dirs) EXPECT_NE(d.find("c-"), std::string::npos) << d;  // continuation ids
@@ -105,34 +77,27 @@ TEST(SweepContinuationCommand, EachStudyStartsFromThePreviousOptimum) {
 }
 
 TEST(SweepContinuationCommand, MpiRanksGiveTheSameRows) {
-  if (std::system("command -v mpirun >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "mpirun is not installed (Debian: openmpi-bin)";
-  const char* exe = std::getenv("GAITAPP_EXE");
-  const std::string bin = exe ? exe : std::string(GAITAPP_BINARY_DIR) + "/app/gaitapp";
+  if (!test::mpirunAvailable()) GTEST_SKIP() << "mpirun is not installed (Debian: openmpi-bin)";
   const std::string dir = chainSweep("sweep_chain_mpi");
   // Two worker ranks, one chain: one rank waits while the other runs the chain in order.
-  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
-                          "mpirun -np 3 --oversubscribe '" + bin + "' sweep '" + dir + "/sweep.xml' --out '" + dir +
-                          "/out' >'" + dir + "/log' 2>&1";
-  const int rc = std::system(cmd.c_str());
-  const std::string log = slurp(dir + "/log");
+  const auto r = test::mpirunSweep(dir);
+  const std::string& log = r.out;
   if (log.find("built without MPI") != std::string::npos) GTEST_SKIP() << "gaitapp was built without MPI (GAITAPP_MPI)";
-  ASSERT_EQ(WEXITSTATUS(rc), 0) << log;
-  EXPECT_EQ(count(log, "ran: "), 3) << log;
-  EXPECT_EQ(rowsWithoutTimes(dir + "/out/sweep.tsv"), reference().rows);
+  ASSERT_EQ(r.exitCode, 0) << log;
+  EXPECT_EQ(test::occurrences(log, "ran: "), 3) << log;
+  EXPECT_EQ(test::sweepRowsWithoutTimes(dir + "/out/sweep.tsv"), reference().rows);
 }
 
 TEST(SweepContinuationCommand, KilledChainResumesToTheSameRows) {
   const std::string dir = chainSweep("sweep_chain_kill");
-  const char* exe = std::getenv("GAITAPP_EXE");
-  const std::string bin = exe ? exe : std::string(GAITAPP_BINARY_DIR) + "/app/gaitapp";
+  const std::string bin = test::gaitappExe();
   // SIGKILL once the first study is done (the running second one dies too).
   const std::string cmd = "'" + bin + "' sweep '" + dir + "/sweep.xml' --out '" + dir + "/out' --threads 1 >'" + dir +
                           "/log1' 2>&1 & pid=$!; for i in $(seq 1 1200); do [ $(grep -c '^ran: ' '" + dir +
                           "/log1') -ge 1 ] && break; sleep 0.05; done; kill -KILL $pid; wait $pid 2>/dev/null; true";
   std::ofstream(dir + "/kill.sh") << cmd << "\n";
   ASSERT_EQ(std::system(("bash '" + dir + "/kill.sh'").c_str()), 0);
-  const int first = count(slurp(dir + "/log1"), "ran: ");
+  const int first = test::occurrences(test::slurp(dir + "/log1"), "ran: ");
   ASSERT_GE(first, 1);
   ASSERT_LT(first, 3) << "the sweep finished before it was killed";
   // The rerun reuses what is complete (its p_final read back from summary.json) and ends
@@ -140,12 +105,12 @@ TEST(SweepContinuationCommand, KilledChainResumesToTheSameRows) {
   auto r = test::runGaitapp({"sweep", dir + "/sweep.xml", "--out", dir + "/out", "--threads", "2"});
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   EXPECT_NE(r.out.find(std::to_string(first) + " complete, 0 failed kept"), std::string::npos) << r.out;
-  EXPECT_EQ(count(r.out, "ran: "), 3 - first) << r.out;
-  EXPECT_EQ(rowsWithoutTimes(dir + "/out/sweep.tsv"), reference().rows);
+  EXPECT_EQ(test::occurrences(r.out, "ran: "), 3 - first) << r.out;
+  EXPECT_EQ(test::sweepRowsWithoutTimes(dir + "/out/sweep.tsv"), reference().rows);
   // Nothing left: a third run reuses all three (the seeded study files match).
   auto again = test::runGaitapp({"sweep", dir + "/sweep.xml", "--out", dir + "/out"});
   EXPECT_EQ(again.exitCode, 0);
-  EXPECT_EQ(count(again.out, "ran: "), 0) << again.out;
+  EXPECT_EQ(test::occurrences(again.out, "ran: "), 0) << again.out;
 }
 
 }  // namespace

@@ -26,18 +26,11 @@ std::vector<std::string> inputs(const std::string& target) {
   return out;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // Runs f; only the two expected error types may escape it.
 template <class F>
 void expectNoCrash(const std::string& path, F f) {
   try {
-    f(slurp(path));
+    f(test::slurp(path));
   } catch (const InputError& e) {
     // The builder's backstop for escaped SimTK exceptions means a validation is missing.
     EXPECT_NE(e.message().rfind("Simbody rejected this element: ", 0), 0u) << path << ": " << e.what();

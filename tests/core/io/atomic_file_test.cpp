@@ -16,17 +16,10 @@ namespace fs = std::filesystem;
 namespace gaitapp {
 namespace {
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(AtomicFile, WritesContent) {
   std::string d = test::tempDir("atomic");
   writeTextAtomically(d + "/a.txt", "hello\n");
-  EXPECT_EQ(slurp(d + "/a.txt"), "hello\n");
+  EXPECT_EQ(test::slurp(d + "/a.txt"), "hello\n");
 }
 
 TEST(AtomicFile, ThrowingWriterLeavesOldFileAndNoTemporary) {
@@ -38,7 +31,7 @@ TEST(AtomicFile, ThrowingWriterLeavesOldFileAndNoTemporary) {
                                      throw InputError("writer failed half-way");
                                    }),
                InputError);
-  EXPECT_EQ(slurp(d + "/a.txt"), "old\n");
+  EXPECT_EQ(test::slurp(d + "/a.txt"), "old\n");
   int files = 0;
   for (auto& e : fs::directory_iterator(d)) files += 1, (void)e;
   EXPECT_EQ(files, 1);

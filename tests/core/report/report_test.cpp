@@ -13,18 +13,12 @@
 #include "core/render/mp4_writer.h"
 #include "core/render/render_fixture.h"
 #include "synthetic_gait.h"
+#include "test_support.h"
 
 namespace gaitapp {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // 320 x 180, 8 fps, 0.5 s title + 1 s walk: 12 frames.
 ReportOptions smallOptions() {
@@ -86,7 +80,7 @@ TEST(Report, SmallReportHasVideoPlotsAndIndex) {
   // Plots: PNG and SVG of each figure, non-trivial, SVG parses as XML.
   const std::vector<std::string> stems{"fig4_cog_zmp", "fig5_angular_momentum", "fig6_support_leg_forces", "fig7_gmed",
                                        "trunk_tilt"};
-  const std::string html = slurp(dir + "/index.html");
+  const std::string html = test::slurp(dir + "/index.html");
   for (const std::string& s : stems) {
     EXPECT_GT(fs::file_size(dir + "/" + s + ".png"), 10000u) << s;
     EXPECT_GT(fs::file_size(dir + "/" + s + ".svg"), 10000u) << s;
@@ -161,7 +155,7 @@ TEST(Report, NormalGaitAloneMakesATwoViewReport) {
   const ReportStats stats = writeReport(in, out);
   EXPECT_EQ(probeVideo(out + "/report/gait.mp4").frames, 8);
   EXPECT_FALSE(fs::exists(out + "/report/fig7_gmed.svg"));
-  const std::string html = slurp(out + "/report/index.html");
+  const std::string html = test::slurp(out + "/report/index.html");
   EXPECT_EQ(html.find("pathological"), std::string::npos);
   EXPECT_NE(html.find("src=\"fig7_gmed.png\""), std::string::npos);
   EXPECT_EQ(stats.video.titleFrames, 0);
