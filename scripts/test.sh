@@ -4,7 +4,8 @@
 #  * fuzz smoke: every libFuzzer target for GAITAPP_FUZZ_SECONDS (default 30) s, clang-14
 #    ASan + UBSan + LSan (scripts/fuzz.sh); GAITAPP_FUZZ_SECONDS=0 skips it;
 #  * sanitizer suite: the whole ctest suite built with gcc ASan + UBSan (scripts/sanitize.sh),
-#    when GAITAPP_SANITIZE_TESTS=1 (about 25-35 min more on 2 cores, docs/errors.md).
+#    when GAITAPP_SANITIZE_TESTS=1 (about 20 min of build on 2 idle cores, 71 min measured
+#    on a loaded machine, plus 11 min of tests; docs/errors.md "Sanitizer suite").
 # Any failure in any stage fails the script. CI (.ci/run) runs exactly this.
 set -euo pipefail
 cd "$(dirname "$0")/.."
