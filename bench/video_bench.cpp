@@ -135,7 +135,7 @@ void benchVideo(const std::string& only) {
   };
   for (const Mode& mode : {Mode{"no AA", 1, false}, Mode{"FXAA", 1, true}, Mode{"4x MSAA", 4, false}}) {
     const bool isDefault = mode.samples == o.samples && mode.fxaa == o.fxaa;
-    if (only == "render" && !isDefault) continue;
+    if ((only == "render" || only == "encode") && !isDefault) continue;
     ReportOptions ro = o;
     ro.samples = mode.samples;
     ro.fxaa = mode.fxaa;
@@ -162,11 +162,12 @@ void benchVideo(const std::string& only) {
   // Encode only: the rendered frames through sws_scale + x264, per preset.
   double encodeFps = 0;
   for (const char* preset : {"veryfast", "superfast", "ultrafast"}) {
+    if (only == "encode" && o.preset != preset) continue;
     VideoOptions vo;
     vo.fps = o.fps;
     vo.crf = o.crf;
     vo.preset = preset;
-    const Timing t = best(reps, static_cast<int>(frames.size()), [&] {
+    const Timing t = best(only == "encode" ? 10 : reps, static_cast<int>(frames.size()), [&] {
       Mp4Writer w(dir + "/encode.mp4", o.width, o.height, vo);
       for (const Image& f : frames) w.addFrame(f);
       w.finish();
@@ -179,6 +180,7 @@ void benchVideo(const std::string& only) {
     line(what, t, false, extra);
   }
 
+  if (only == "encode") return;
   // Serial baseline: render a frame, then encode it, on one thread (setup included).
   const Timing serial = best(reps, static_cast<int>(frames.size()), [&] {
     GaitVideoFrames video(*model, pair, text, o);

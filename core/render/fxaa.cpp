@@ -9,24 +9,21 @@ namespace {
 
 // Bilinear sample of the bottom-up RGBA frame at top-down pixel coordinates (x, y)
 // (pixel centres at integers), clamped to the frame, in 8-bit fixed point: c receives RGB
-// in 0..255 x 65536.
-void bilinear(const uint8_t* rgba, int w, int h, float x, float y, int c[3]) {
+// in 0..255 x 65536 (the four pixels weighted by products of 8-bit fractions, exact).
+inline void bilinear(const uint8_t* rgba, int w, int h, float x, float y, int c[3]) {
   const int xi = std::clamp(static_cast<int>(x * 256 + 0.5f), 0, (w - 1) * 256);
   const int yi = std::clamp(static_cast<int>(y * 256 + 0.5f), 0, (h - 1) * 256);
   const int x0 = xi >> 8, y0 = yi >> 8, fx = xi & 255, fy = yi & 255;
-  const int x1 = std::min(x0 + 1, w - 1), y1 = std::min(y0 + 1, h - 1);
-  const uint8_t* r0 = rgba + static_cast<size_t>(h - 1 - y0) * w * 4;
-  const uint8_t* r1 = rgba + static_cast<size_t>(h - 1 - y1) * w * 4;
-  for (int k = 0; k < 3; ++k) {
-    const int top = r0[4 * x0 + k] * (256 - fx) + r0[4 * x1 + k] * fx;
-    const int bottom = r1[4 * x0 + k] * (256 - fx) + r1[4 * x1 + k] * fx;
-    c[k] = top * (256 - fy) + bottom * fy;
-  }
+  const int dx = x0 + 1 < w ? 4 : 0;
+  const uint8_t* p0 = rgba + (static_cast<size_t>(h - 1 - y0) * w + x0) * 4;
+  const uint8_t* p1 = y0 + 1 < h ? p0 - static_cast<size_t>(w) * 4 : p0;
+  const int w00 = (256 - fx) * (256 - fy), w01 = fx * (256 - fy), w10 = (256 - fx) * fy, w11 = fx * fy;
+  for (int k = 0; k < 3; ++k) c[k] = p0[k] * w00 + p0[dx + k] * w01 + p1[k] * w10 + p1[dx + k] * w11;
 }
 
 // The FXAA blend of pixel (x, y), given its luma range [lo, hi] (0..255) and the lumas of
 // its diagonal neighbours.
-void blendPixel(const uint8_t* rgba, int w, int h, int x, int y, int lo, int hi, int nw, int ne, int sw, int se,
+inline void blendPixel(const uint8_t* rgba, int w, int h, int x, int y, int lo, int hi, int nw, int ne, int sw, int se,
                 uint8_t* out) {
   // Edge direction (perpendicular to the luma gradient), scaled so that its shorter
   // component is about one pixel, at most 8 pixels.

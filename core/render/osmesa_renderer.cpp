@@ -187,6 +187,16 @@ struct GpuMesh {
   size_t capacity = 0;  // bytes allocated for the instance buffer
 };
 
+// Geometry rebuilt every view in ground coordinates and drawn in one call (thin muscle
+// tubes as ribbons): per vertex position, normal and colour; one identity instance.
+struct GpuBatch {
+  GLuint vao = 0, vbo = 0, ebo = 0, instance = 0;
+  size_t vertexCapacity = 0, indexCapacity = 0;  // bytes allocated
+  std::vector<float> vertices;                   // kBatchFloats per vertex
+  std::vector<unsigned> indices;
+};
+constexpr int kBatchFloats = 10;  // position, normal, colour
+
 // Spheres and cylinders come in levels of detail (6, 12, 24, 48 sides), picked per item
 // from its size on screen; the cone (arrow heads) and the quad have one.
 constexpr int kLevels = 4;
@@ -241,8 +251,62 @@ struct OsmesaRenderer::Impl {
   GpuMesh shapes[kNumShapes];
   std::map<const TriangleMesh*, std::pair<std::shared_ptr<const TriangleMesh>, GpuMesh>> fileMeshes;
   std::vector<DrawItem> opaque, translucent;  // reused every view
+  GpuBatch batch;                             // reused every view
   std::vector<float> instanceData;            // kInstanceFloats per instance, reused
   std::vector<unsigned char> rgba;            // read-back buffer, width x height x 4
+  uint8_t frameBytes[4] = {0, 0, 0, 0};       // options.frameBackground as the framebuffer holds it
+  int readTop = -1, readBottom = -1;          // rows [top, bottom) read back last frame (top-down)
+
+  // The views that draw, clipped to the frame.
+  std::vector<Viewport> drawnRects(const std::vector<RenderView>& views) const {
+    std::vector<Viewport> r;
+    for (const RenderView& v : views) {
+      const Viewport& p = v.viewport;
+      const int x0 = std::max(p.x, 0), y0 = std::max(p.y, 0);
+      const int x1 = std::min(p.x + p.width, width), y1 = std::min(p.y + p.height, height);
+      if (v.scene && x1 > x0 && y1 > y0) r.push_back(Viewport{x0, y0, x1 - x0, y1 - y0});
+    }
+    return r;
+  }
+
+  // True if the views share one background and do not overlap: then one clear of the whole
+  // frame (llvmpipe clears whole tiles fast; a scissored clear is drawn like a quad) does,
+  // with the frame background restored around the views after read-back.
+  static bool oneClear(const std::vector<RenderView>& views, const std::vector<Viewport>& rects) {
+    const Scene* first = nullptr;
+    for (const RenderView& v : views) {
+      if (!v.scene) continue;
+      if (!first) first = v.scene;
+      const Rgba &a = first->background, &b = v.scene->background;
+      if (a.r != b.r || a.g != b.g || a.b != b.b) return false;
+    }
+    for (size_t i = 0; i < rects.size(); ++i)
+      for (size_t j = 0; j < i; ++j) {
+        const Viewport &a = rects[i], &b = rects[j];
+        if (a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height) return false;
+      }
+    return true;
+  }
+
+  // Sets the pixels of row y (top-down) of the read-back buffer outside every rect to the
+  // frame background.
+  void restoreFrameBackground(int y, const std::vector<Viewport>& rects) {
+    uint8_t* row = &rgba[static_cast<size_t>(height - 1 - y) * width * 4];
+    spans.clear();
+    for (const Viewport& r : rects)
+      if (y >= r.y && y < r.y + r.height) spans.emplace_back(r.x, r.x + r.width);
+    std::sort(spans.begin(), spans.end());
+    int x = 0;
+    auto fill = [&](int x0, int x1) {
+      for (int i = x0; i < x1; ++i) std::memcpy(row + 4 * i, frameBytes, 4);
+    };
+    for (const auto& [x0, x1] : spans) {
+      fill(x, x0);
+      x = std::max(x, x1);
+    }
+    fill(x, width);
+  }
+  std::vector<std::pair<int, int>> spans;  // reused by restoreFrameBackground
 
   GLuint compile(GLenum type, const char* src) {
     GLuint s = gl.CreateShader(type);
@@ -312,6 +376,61 @@ struct OsmesaRenderer::Impl {
     gl.BindVertexArray(0);
     g.count = static_cast<GLsizei>(m.indices.size());
     return g;
+  }
+
+  void createBatch() {
+    GpuBatch& b = batch;
+    gl.GenVertexArrays(1, &b.vao);
+    gl.BindVertexArray(b.vao);
+    gl.GenBuffers(1, &b.vbo);
+    gl.GenBuffers(1, &b.ebo);
+    gl.GenBuffers(1, &b.instance);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.ebo);
+    gl.BindBuffer(GL_ARRAY_BUFFER, b.vbo);
+    const GLsizei stride = kBatchFloats * sizeof(float);
+    for (int k = 0; k < 2; ++k) {  // position, normal
+      gl.VertexAttribPointer(k, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * k * sizeof(float)));
+      gl.EnableVertexAttribArray(k);
+    }
+    // The colour attribute per vertex (divisor 0), the rest from the one identity instance.
+    gl.VertexAttribPointer(9, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
+    gl.EnableVertexAttribArray(9);
+    float inst[kInstanceFloats] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1,  // model
+                                   1, 0, 0, 0, 1, 0, 0, 0, 1,                       // normal
+                                   0, 0, 0, 1, 0.28f, 0, 0, 0, 0, 0, 0, 0};         // colour (unused), params, grid
+    gl.BindBuffer(GL_ARRAY_BUFFER, b.instance);
+    gl.BufferData(GL_ARRAY_BUFFER, sizeof inst, inst, GL_STATIC_DRAW);
+    const int offsets[] = {0, 4, 8, 12, 16, 19, 22, 29, 33};
+    const int sizes[] = {4, 4, 4, 4, 3, 3, 3, 4, 4};
+    const int locations[] = {2, 3, 4, 5, 6, 7, 8, 10, 11};
+    for (int k = 0; k < 9; ++k) {
+      gl.VertexAttribPointer(locations[k], sizes[k], GL_FLOAT, GL_FALSE, kInstanceFloats * sizeof(float),
+                             reinterpret_cast<void*>(offsets[k] * sizeof(float)));
+      gl.EnableVertexAttribArray(locations[k]);
+      gl.VertexAttribDivisor(locations[k], 1);
+    }
+    gl.BindVertexArray(0);
+  }
+
+  // Uploads the view's batch (buffers grow by doubling, then are overwritten) and draws it.
+  void drawBatch() {
+    GpuBatch& b = batch;
+    if (b.indices.empty()) return;
+    gl.BindVertexArray(b.vao);
+    auto upload = [&](GLenum target, GLuint buffer, size_t bytes, const void* data, size_t& capacity) {
+      gl.BindBuffer(target, buffer);
+      if (bytes > capacity) {
+        capacity = std::max(bytes, 2 * capacity);
+        gl.BufferData(target, capacity, nullptr, GL_DYNAMIC_DRAW);
+      }
+      gl.BufferSubData(target, 0, bytes, data);
+    };
+    upload(GL_ARRAY_BUFFER, b.vbo, b.vertices.size() * sizeof(float), b.vertices.data(), b.vertexCapacity);
+    upload(GL_ELEMENT_ARRAY_BUFFER, b.ebo, b.indices.size() * sizeof(unsigned), b.indices.data(), b.indexCapacity);
+    gl.DrawElementsInstanced(GL_TRIANGLES, static_cast<GLsizei>(b.indices.size()), GL_UNSIGNED_INT, nullptr, 1);
+    stats.triangles += static_cast<long>(b.indices.size() / 3);
+    stats.instances += static_cast<int>(b.indices.size() / 12);
+    ++stats.draws;
   }
 
   GLuint renderbuffer(GLenum format, int nsamples) {
@@ -396,6 +515,32 @@ struct OsmesaRenderer::Impl {
     const Eigen::Matrix3d R = frameAlong(d / L);
     push(&shapes[shape], R * Eigen::Vector3d(r, r, L).asDiagonal(), a, color, eye, true);
   }
+  // A tube of radius r from a to b too thin on screen for its roundness to show: a ribbon
+  // facing the eye, as wide as the tube's outline, shaded with the tube's normals.
+  // Goes into the view's batch: 6 vertices across x in {-1, 0, 1} at both ends, normals
+  // x side + (1 - |x|) toEye (the tube's cross-section in two facets), 4 triangles (a tube
+  // of the coarsest level has 12, half of them facing away).
+  void pushRibbon(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r, const Rgba& color,
+                  const Eigen::Vector3d& eye) {
+    const Eigen::Vector3d d = b - a;
+    const double L = d.norm();
+    if (L < 1e-9) return;
+    const Eigen::Vector3d along = d / L;
+    Eigen::Vector3d toEye = eye - 0.5 * (a + b);
+    toEye -= toEye.dot(along) * along;
+    const double n = toEye.norm();
+    if (n < 1e-9) return;  // seen end-on: covers no area
+    const Eigen::Vector3d front = toEye / n, side = along.cross(front);
+    const unsigned base = static_cast<unsigned>(batch.vertices.size() / kBatchFloats);
+    for (const Eigen::Vector3d* end : {&a, &b})
+      for (int x = -1; x <= 1; ++x) {
+        const Eigen::Vector3f p = (*end + x * r * side).cast<float>();
+        const Eigen::Vector3f nrm = (x * side + (1 - std::abs(x)) * front).cast<float>();
+        batch.vertices.insert(batch.vertices.end(),
+                              {p.x(), p.y(), p.z(), nrm.x(), nrm.y(), nrm.z(), color.r, color.g, color.b, color.a});
+      }
+    for (unsigned k : {0u, 1u, 4u, 0u, 4u, 3u, 1u, 2u, 5u, 1u, 5u, 4u}) batch.indices.push_back(base + k);
+  }
   // Level of detail of a tube of radius r from a to b: from its nearer end.
   int tubeLevel(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r, const Eigen::Vector3d& eye) const {
     return lodLevel(std::max(pixels(r, a, eye), pixels(r, b, eye)));
@@ -405,6 +550,8 @@ struct OsmesaRenderer::Impl {
   void collect(const Scene& s, const Eigen::Vector3d& eye) {
     opaque.clear();
     translucent.clear();
+    batch.vertices.clear();
+    batch.indices.clear();
     for (const Capsule& c : s.capsules) {
       const int level = tubeLevel(c.a, c.b, c.radius, eye);
       pushCylinder(c.a, c.b, c.radius, c.color, eye, kCylinder + level);
@@ -421,7 +568,12 @@ struct OsmesaRenderer::Impl {
         const Eigen::Vector3d& b = last ? l.points[k] : l.points[k + 1];
         const int level = tubeLevel(l.points[k], b, l.radius, eye);
         if (pixels(l.radius, l.points[k], eye) >= 2) pushSphere(l.points[k], l.radius, l.color, eye, level);
-        if (!last) pushCylinder(l.points[k], b, l.radius, l.color, eye, kCylinder + level);
+        if (last) continue;
+        // Opaque and thin on screen (the coarsest level): a ribbon, else a tube.
+        if (level == 0 && l.color.a >= 1)
+          pushRibbon(l.points[k], b, l.radius, l.color, eye);
+        else
+          pushCylinder(l.points[k], b, l.radius, l.color, eye, kCylinder + level);
       }
     }
     for (const Arrow& a : s.arrows) {
@@ -473,14 +625,16 @@ struct OsmesaRenderer::Impl {
     ++stats.draws;
   }
 
-  void renderView(const RenderView& v) {
+  // Draws one view; `clear`: clears its rectangle first (else the whole frame was cleared
+  // to its background).
+  void renderView(const RenderView& v, bool clear) {
     const Viewport& vp = v.viewport;
     const int glY = height - (vp.y + vp.height);
     gl.Viewport(vp.x, glY, vp.width, vp.height);
     gl.Scissor(vp.x, glY, vp.width, vp.height);
     const Rgba& bg = v.scene->background;
     gl.ClearColor(bg.r, bg.g, bg.b, 1);
-    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (clear) gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     // Camera and lights (key from above-left of the camera, fill from the right).
     const Camera& cam = v.camera;
     const Eigen::Matrix4f VP =
@@ -506,12 +660,19 @@ struct OsmesaRenderer::Impl {
       drawInstanced(&opaque[i], &opaque[j]);
       i = j;
     }
+    drawBatch();
     gl.Enable(GL_BLEND);
     // Colour: over; alpha: the sum, so that translucent items mark their pixels for FXAA.
     gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE);
     gl.DepthMask(GL_FALSE);
     // Closed shapes show only their front faces (else back and front blend in stripes).
-    for (const DrawItem& d : translucent) drawInstanced(&d, &d + 1);
+    // Consecutive items of one mesh go in one instanced call (instances draw in order).
+    for (size_t i = 0; i < translucent.size();) {
+      size_t j = i + 1;
+      while (j < translucent.size() && translucent[j].mesh == translucent[i].mesh) ++j;
+      drawInstanced(&translucent[i], &translucent[j]);
+      i = j;
+    }
     gl.DepthMask(GL_TRUE);
     gl.Disable(GL_BLEND);
   }
@@ -539,7 +700,15 @@ OsmesaRenderer::OsmesaRenderer(int width, int height, const RendererOptions& opt
   }
   m.shapes[kCone] = m.upload(makeCone(16));
   m.shapes[kQuad] = m.upload(makeQuad());
+  m.createBatch();
   m.rgba.resize(static_cast<size_t>(width) * height * 4);
+  // The frame background's bytes as the framebuffer stores them (one cleared pixel).
+  m.gl.BindFramebuffer(GL_FRAMEBUFFER, m.samples > 1 ? m.outFbo : m.drawFbo);
+  const Rgba& bg = options.frameBackground;
+  m.gl.ClearColor(bg.r, bg.g, bg.b, 1);
+  m.gl.Clear(GL_COLOR_BUFFER_BIT);
+  m.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  m.gl.ReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, m.frameBytes);
 }
 
 OsmesaRenderer::~OsmesaRenderer() {
@@ -554,6 +723,9 @@ OsmesaRenderer::~OsmesaRenderer() {
   };
   for (auto& g : m.shapes) release(g);
   for (auto& [k, v] : m.fileMeshes) release(v.second);
+  GLuint batchBuffers[] = {m.batch.vbo, m.batch.ebo, m.batch.instance};
+  m.gl.DeleteBuffers(3, batchBuffers);
+  m.gl.DeleteVertexArrays(1, &m.batch.vao);
   m.gl.DeleteProgram(m.program);
   GLuint rbs[] = {m.drawColor, m.drawDepth, m.outColor}, fbs[] = {m.drawFbo, m.outFbo};
   m.gl.DeleteRenderbuffers(3, rbs);
@@ -580,19 +752,32 @@ void OsmesaRenderer::render(const std::vector<RenderView>& views, Image& out) {
   GlApi& gl = m.gl;
   m.context.makeCurrent();
   m.stats = RenderStats{};
+  const std::vector<Viewport> rects = m.drawnRects(views);
+  const bool oneClear = Impl::oneClear(views, rects);
   gl.BindFramebuffer(GL_FRAMEBUFFER, m.drawFbo);
   gl.Disable(GL_SCISSOR_TEST);
   gl.Viewport(0, 0, m.width, m.height);
-  const Rgba& bg = m.options.frameBackground;
+  const Scene* firstScene = rects.empty() ? nullptr : std::find_if(views.begin(), views.end(), [](const RenderView& v) {
+    return v.scene != nullptr;
+  })->scene;
+  const Rgba& bg = oneClear && firstScene ? firstScene->background : m.options.frameBackground;
   gl.ClearColor(bg.r, bg.g, bg.b, 1);
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl.Enable(GL_DEPTH_TEST);
   gl.Enable(GL_SCISSOR_TEST);
   for (const RenderView& v : views) {
     if (!v.scene || v.viewport.width <= 0 || v.viewport.height <= 0) continue;
-    m.renderView(v);
+    m.renderView(v, !oneClear);
   }
   gl.Disable(GL_SCISSOR_TEST);
+  // Only the rows holding views are read back; the others are the frame background.
+  int top = m.height, bottom = 0;
+  for (const Viewport& r : rects) top = std::min(top, r.y), bottom = std::max(bottom, r.y + r.height);
+  if (top >= bottom) top = bottom = 0;
+  if (top != m.readTop || bottom != m.readBottom) {
+    for (size_t i = 0; i < m.rgba.size(); i += 4) std::memcpy(&m.rgba[i], m.frameBytes, 4);
+    m.readTop = top, m.readBottom = bottom;
+  }
   // Resolve the samples into the single-sampled target, then read the frame back (GL rows
   // run bottom-up).
   GLuint readFbo = m.drawFbo;
@@ -604,12 +789,22 @@ void OsmesaRenderer::render(const std::vector<RenderView>& views, Image& out) {
   }
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, readFbo);
   gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl.ReadPixels(0, 0, m.width, m.height, GL_RGBA, GL_UNSIGNED_BYTE, m.rgba.data());
+  if (bottom > top)
+    gl.ReadPixels(0, m.height - bottom, m.width, bottom - top, GL_RGBA, GL_UNSIGNED_BYTE,
+                  &m.rgba[static_cast<size_t>(m.height - bottom) * m.width * 4]);
   const GLenum err = gl.GetError();
   if (err != GL_NO_ERROR) throw std::runtime_error("OpenGL error " + std::to_string(err) + " while rendering");
+  if (oneClear)
+    for (int y = top; y < bottom; ++y) m.restoreFrameBackground(y, rects);
   if (out.width != m.width || out.height != m.height) out = Image(m.width, m.height);
-  // RGBA bottom-up -> RGB top-down: 4-byte copies, each overwriting the previous alpha.
+  // Rows without views: the frame background; RGBA bottom-up -> RGB top-down: 4-byte
+  // copies, each overwriting the previous alpha.
   for (int y = 0; y < m.height; ++y) {
+    if (y >= top && y < bottom) continue;
+    uint8_t* dst = out.pixel(0, y);
+    for (int x = 0; x < m.width; ++x) std::memcpy(dst + 3 * x, m.frameBytes, 3);
+  }
+  for (int y = top; y < bottom; ++y) {
     const unsigned char* src = &m.rgba[static_cast<size_t>(m.height - 1 - y) * m.width * 4];
     uint8_t* dst = out.pixel(0, y);
     for (int x = 0; x + 1 < m.width; ++x) std::memcpy(dst + 3 * x, src + 4 * x, 4);
