@@ -121,9 +121,10 @@ void benchVideo(const std::string& only) {
   const int reps = 3;
   const std::string dir = (std::filesystem::temp_directory_path() / ("gaitapp_bench_video_" + std::to_string(getpid()))).string();
   std::filesystem::create_directories(dir);
-  std::printf("report video, %dx%d, %d walking frames of examples/gmed_weakness (best of %d), x264 %s crf %d, "
+  std::printf("report video, %dx%d, %d walking frames of examples/gmed_weakness (best of %d), x264 %s crf %d threads %d, "
               "load average %s\n",
-              o.width, o.height, static_cast<int>(o.seconds * o.fps), reps, o.preset.c_str(), o.crf, loadAverage().c_str());
+              o.width, o.height, static_cast<int>(o.seconds * o.fps), reps, o.preset.c_str(), o.crf, o.encoderThreads,
+              loadAverage().c_str());
 
   // Render only, per antialiasing mode; keeps the default mode's frames for the encoder.
   std::vector<Image> frames;
@@ -166,6 +167,7 @@ void benchVideo(const std::string& only) {
     VideoOptions vo;
     vo.fps = o.fps;
     vo.crf = o.crf;
+    vo.threads = o.encoderThreads;
     vo.preset = preset;
     const Timing t = best(only == "encode" ? 10 : reps, static_cast<int>(frames.size()), [&] {
       Mp4Writer w(dir + "/encode.mp4", o.width, o.height, vo);
@@ -187,6 +189,7 @@ void benchVideo(const std::string& only) {
     VideoOptions vo;
     vo.fps = o.fps;
     vo.crf = o.crf;
+    vo.threads = o.encoderThreads;
     vo.preset = o.preset;
     Mp4Writer w(dir + "/serial.mp4", o.width, o.height, vo);
     Image frame;
@@ -207,8 +210,11 @@ void benchVideo(const std::string& only) {
   line("render + encode, pipelined (report)", piped, true, extra);
   // What the CPU time allows on this machine's cores when nothing else runs.
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  std::printf("%-40s %7.1f fps (%u cores / %.2f ms of CPU per frame; wall-clock rates above include other load)\n",
-              "render + encode, CPU-time bound", cores * piped.frames / piped.cpu, cores, 1000 * piped.cpu / piped.frames);
+  const double bound = cores * piped.frames / piped.cpu;
+  std::printf("%-40s %7.1f fps (%u cores / %.2f ms of CPU per frame; wall-clock rates above include other load)"
+              "   goal %5.1f fps on an idle machine: %s\n",
+              "render + encode, CPU-time bound", bound, cores, 1000 * piped.cpu / piped.frames, kGoalFps,
+              bound >= kGoalFps ? "within the bound" : "MISSED");
   std::printf("load average after: %s\n", loadAverage().c_str());
   std::filesystem::remove_all(dir);
 }

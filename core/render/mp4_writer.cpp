@@ -8,6 +8,7 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -100,6 +101,7 @@ Mp4Writer::Mp4Writer(const std::string& path, int width, int height, const Video
     m.codec->time_base = AVRational{1, options.fps};
     m.codec->framerate = AVRational{options.fps, 1};
     m.codec->gop_size = options.fps * 2;
+    m.codec->thread_count = std::max(0, options.threads);
     if (m.fmt->oformat->flags & AVFMT_GLOBALHEADER) m.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
     if (m.encoder == "libx264") {
       av_opt_set(m.codec->priv_data, "preset", options.preset.c_str(), 0);

@@ -15,6 +15,7 @@ struct VideoOptions {
   int fps = 30;                 // frames per second
   int crf = 20;                 // x264 constant rate factor (0 best .. 51 worst)
   std::string preset = "medium";  // x264 preset (ultrafast .. veryslow)
+  int threads = 0;              // encoder threads (0 = libavcodec's choice: x264 takes 1.5 per core)
   /// Encoder names tried in order; the first that libavcodec has is used.
   std::vector<std::string> encoders{"libx264", "libopenh264", "mpeg4"};
 };

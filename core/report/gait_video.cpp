@@ -262,6 +262,7 @@ GaitVideoStats writeGaitVideo(const std::string& path, const Model& model, const
   vo.fps = o.fps;
   vo.crf = o.crf;
   vo.preset = o.preset;
+  vo.threads = o.encoderThreads;
   Mp4Writer video(path, o.width, o.height, vo);
   // Frame f + 1 is drawn here while the encoder thread encodes frame f.
   FramePipeline pipeline([&](const Image& frame) { video.addFrame(frame); }, 3);

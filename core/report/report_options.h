@@ -15,6 +15,7 @@ struct ReportOptions {
   bool fxaa = true;                 // FXAA post-pass on the 3D views (when samples = 1)
   std::string preset = "ultrafast";  // x264 preset (docs/report.md: speed vs file size)
   int crf = 23;                     // x264 constant rate factor
+  int encoderThreads = 1;           // x264 threads (1: the frame pipeline's encoder thread alone; docs/report.md)
   std::string fontPath;             // TrueType font of the video text; "" = findDefaultFont()
   std::string forwardCoordinate = "pelvis_tx";  // advanced by the walking distance each cycle
   double fovy = 35;                 // vertical field of view of the views, deg
