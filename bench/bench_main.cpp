@@ -1,7 +1,7 @@
 // gaitapp benchmarks. Each measurement prints its time, its goal, and — where OpenSim 4.6 is
 // installed (a development tool) — OpenSim's time for the same work measured in the same
 // run and the speed-up ratio. Usage: gaitapp_bench [REFERENCE_DIR] | gaitapp_bench --video
-// [render] (the report video benchmark alone, bench/video_bench.cpp).
+// [render|encode] (the report video benchmark alone, bench/video_bench.cpp; with a stage: that stage only).
 #include <chrono>
 #include <cstdio>
 #include <functional>

@@ -4,7 +4,7 @@
 // strip. Measured in the same run, so that the ratios compare across machines:
 //   render only (no AA, FXAA, 4x MSAA), encode only (RGB -> yuv420p + x264 of pre-rendered
 //   frames), render then encode on one thread (the serial baseline), and the report's path
-//   (render and encode pipelined, core/report/gait_video.h).
+//   (render and encode pipelined, core/report/gait_video.h), and the CPU-time bound against the goal.
 #include "bench/video_bench.h"
 
 #include <unistd.h>

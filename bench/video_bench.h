@@ -6,8 +6,8 @@
 namespace gaitapp::bench {
 
 /// Prints render-only, encode-only and render + encode frame rates, with the goal and the
-/// ratios against baselines measured in the same run. only = "render": the report's
-/// default render mode alone, repeated (for profiling).
+/// ratios against baselines measured in the same run. only = "render" / "encode": the report's
+/// default render mode / x264 preset alone, repeated (for profiling).
 void benchVideo(const std::string& only = "");
 
 }  // namespace gaitapp::bench
