@@ -799,10 +799,17 @@ void OsmesaRenderer::render(const std::vector<RenderView>& views, Image& out) {
   if (out.width != m.width || out.height != m.height) out = Image(m.width, m.height);
   // Rows without views: the frame background; RGBA bottom-up -> RGB top-down: 4-byte
   // copies, each overwriting the previous alpha.
+  const size_t rowBytes = static_cast<size_t>(m.width) * 3;
+  int filled = -1;  // a row already holding the background
   for (int y = 0; y < m.height; ++y) {
     if (y >= top && y < bottom) continue;
     uint8_t* dst = out.pixel(0, y);
+    if (filled >= 0) {
+      std::memcpy(dst, out.pixel(0, filled), rowBytes);
+      continue;
+    }
     for (int x = 0; x < m.width; ++x) std::memcpy(dst + 3 * x, m.frameBytes, 3);
+    filled = y;
   }
   for (int y = top; y < bottom; ++y) {
     const unsigned char* src = &m.rgba[static_cast<size_t>(m.height - 1 - y) * m.width * 4];
