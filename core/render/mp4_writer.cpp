@@ -16,7 +16,6 @@ extern "C" {
 #include <unistd.h>
 
 #include "core/common/error.h"
-#include "core/render/yuv.h"
 
 namespace gaitapp {
 
@@ -36,6 +35,7 @@ struct Mp4Writer::Impl {
   AVStream* stream = nullptr;
   AVFrame* yuv = nullptr;
   AVPacket* packet = nullptr;
+  SwsContext* sws = nullptr;
   bool headerWritten = false, finished = false;
 
   [[noreturn]] void fail(const std::string& what, int err = 0) {
@@ -56,6 +56,8 @@ struct Mp4Writer::Impl {
   }
 
   void release() {
+    sws_freeContext(sws);
+    sws = nullptr;
     av_packet_free(&packet);
     av_frame_free(&yuv);
     avcodec_free_context(&codec);
@@ -113,7 +115,7 @@ Mp4Writer::Mp4Writer(const std::string& path, int width, int height, const Video
     if ((err = avcodec_parameters_from_context(m.stream->codecpar, m.codec)) < 0) m.fail("codec parameters", err);
     m.stream->time_base = m.codec->time_base;
     m.stream->avg_frame_rate = m.codec->framerate;
-    // The encoder's frame buffer.
+    // Frame buffers and the RGB -> YUV converter.
     m.yuv = av_frame_alloc();
     m.packet = av_packet_alloc();
     if (!m.yuv || !m.packet) m.fail("out of memory");
@@ -121,6 +123,9 @@ Mp4Writer::Mp4Writer(const std::string& path, int width, int height, const Video
     m.yuv->width = width;
     m.yuv->height = height;
     if ((err = av_frame_get_buffer(m.yuv, 0)) < 0) m.fail("frame buffer", err);
+    m.sws = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P, SWS_BICUBIC, nullptr,
+                           nullptr, nullptr);
+    if (!m.sws) m.fail("cannot create the RGB -> yuv420p converter");
     if ((err = avio_open(&m.fmt->pb, m.tmpPath.c_str(), AVIO_FLAG_WRITE)) < 0) m.fail("cannot open " + m.tmpPath, err);
     AVDictionary* mux = nullptr;
     av_dict_set(&mux, "movflags", "+faststart", 0);
@@ -149,8 +154,9 @@ void Mp4Writer::addFrame(const Image& frame) {
            std::to_string(frame.height) + ", expected " + std::to_string(m.width) + "x" + std::to_string(m.height));
   int err = av_frame_make_writable(m.yuv);
   if (err < 0) m.fail("frame buffer", err);
-  rgbToYuv420(frame, YuvPlanes{m.yuv->data[0], m.yuv->data[1], m.yuv->data[2], m.yuv->linesize[0],
-                               m.yuv->linesize[1], m.yuv->linesize[2]});
+  const uint8_t* src[1] = {frame.rgb.data()};
+  const int stride[1] = {3 * frame.width};
+  sws_scale(m.sws, src, stride, 0, m.height, m.yuv->data, m.yuv->linesize);
   m.yuv->pts = m.frames++;
   m.encode(m.yuv);
 }
