@@ -111,7 +111,9 @@ TEST(VerticalMotion, MomentIsGroundForceAtPlannedZmpUnderTheHeight) {
       Eigen::Vector3d L, Ld;
       vm.momentum(s.tau, s.half, L, Ld);
       EXPECT_NEAR(Ld.y(), M.y(), 0.02 + 1e-3 * std::abs(M.y())) << t;
-      if (prof.zmp_lateral_limit == 0) EXPECT_NEAR(Ld.x(), M.x(), 0.02 + 1e-3 * std::abs(M.x())) << t;
+      if (prof.zmp_lateral_limit == 0) {
+        EXPECT_NEAR(Ld.x(), M.x(), 0.02 + 1e-3 * std::abs(M.x())) << t;
+      }
     }
     // L is the integral of its rate (trapezoid over 1 ms), and periodic over the cycle with
     // the frontal component continuous across the mirrored half cycles.
