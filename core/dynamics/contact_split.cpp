@@ -1,5 +1,7 @@
 #include "core/dynamics/contact_split.h"
 
+#include "core/common/simtk_eigen.h"
+
 #include <cmath>
 
 #include "core/kinematics/foot_trajectory.h"
@@ -8,7 +10,6 @@ namespace gaitapp {
 
 namespace {
 SimTK::Vec3 toVec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 }  // namespace
 
 std::array<FootContact, 2> defaultFootContacts(const Model& model, double halfWidth) {

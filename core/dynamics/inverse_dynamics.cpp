@@ -1,12 +1,13 @@
 #include "core/dynamics/inverse_dynamics.h"
 
+#include "core/common/simtk_eigen.h"
+
 #include <Eigen/Geometry>
 
 namespace gaitapp {
 
 namespace {
 SimTK::Vec3 toVec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 }  // namespace
 
 IdData::IdData(const Model& model)

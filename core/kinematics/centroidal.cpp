@@ -1,12 +1,13 @@
 #include "core/kinematics/centroidal.h"
 
+#include "core/common/simtk_eigen.h"
+
 #include "core/common/error.h"
 #include "core/model/system_jacobian.h"
 
 namespace gaitapp {
 
 namespace {
-Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
 }  // namespace
 
 CentroidalData::CentroidalData(const Model& model)

@@ -1,5 +1,7 @@
 #include "core/kinematics/foot_trajectory.h"
 
+#include "core/common/simtk_eigen.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -42,13 +44,6 @@ std::string phaseName(int k) { return "stance phase " + std::to_string(k); }
 // Rotation by th about the unit axis n.
 Eigen::Matrix3d rotAbout(const Eigen::Vector3d& n, double th) { return Eigen::AngleAxisd(th, n).toRotationMatrix(); }
 
-Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
-Eigen::Matrix3d toEigen(const SimTK::Rotation& R) {
-  Eigen::Matrix3d out;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out(i, j) = R[i][j];
-  return out;
-}
 
 }  // namespace
 
@@ -149,35 +144,30 @@ FootTrajectory::FootTrajectory(FootGeometry geometry, FootMotionParams params, s
     (roll ? psid_to_[k] : phid_to_[k]) = rate;
     rate_to_[k] = rate;
   }
-  // Swing apex heights (need the toe-off rates above).
+  // Toe-off states and swing apex heights (need the toe-off rates above; the apex search
+  // evaluates swing orientations, which do not read apex_).
+  toeOff_.resize(phases_.size());
+  for (size_t k = 0; k < phases_.size(); ++k) evalStance(phases_[k], static_cast<int>(k), phases_[k].t_to, toeOff_[k]);
   apex_.assign(phases_.size(), 0.0);
   for (size_t k = 0; k + 1 < phases_.size(); ++k) apex_[k] = swingApex(static_cast<int>(k));
 }
 
 double FootTrajectory::lowestPointAbove(int k, double t) const {
-  // Orientation and mtp of the swing at t (as in evalSwing), then the lowest of heel point,
-  // ball and toe tip relative to the heel point.
-  const StancePhase& a = phases_[k];
-  const StancePhase& b = phases_[k + 1];
-  double th, thd, thdd, be, bed, bedd;
-  hermite(a.t_to, -psi_to_, -psid_to_[k], b.t_ic, par_.pitch_ic, 0, t, th, thd, thdd);
-  hermite(a.t_to, par_.mtp_to, phid_to_[k], b.t_ic, 0, 0, t, be, bed, bedd);
-  const Eigen::Matrix3d R = rotZ(th) * rotAbout(geom_.axis, be) * geom_.R_flat;
-  const double tr = swingMtpReturnTime(k);
-  double ph = 0, phd = 0, phdd = 0;
-  if (t < tr) hermite(a.t_to, par_.mtp_to, phid_to_[k], tr, 0, 0, t, ph, phd, phdd);
-  // The toes turn by -phi about the mtp axis relative to calcn (a +phi calcn turn with the toes
-  // still raises the heel).
+  // The swing's orientation and mtp at t (they do not depend on the apex height), then the
+  // lowest of heel point, ball and toe tip relative to the heel point. The toes turn by -phi
+  // about the mtp axis relative to calcn (a +phi calcn turn with the toes still raises the heel).
+  FootState s;
+  evalSwing(k, t, s);
+  const double phi = s.mtp / geom_.mtpSign;
   const Eigen::Vector3d nc = geom_.R_flat.transpose() * geom_.axis;
-  const Eigen::Vector3d tip = geom_.mtpCentre + rotAbout(nc, -ph) * (geom_.tipInCalcn - geom_.mtpCentre);
-  return std::min({0.0, (R * (geom_.ball - geom_.heel)).y(), (R * (tip - geom_.heel)).y()});
+  const Eigen::Vector3d tip = geom_.mtpCentre + rotAbout(nc, -phi) * (geom_.tipInCalcn - geom_.mtpCentre);
+  return std::min({0.0, (s.R * (geom_.ball - geom_.heel)).y(), (s.R * (tip - geom_.heel)).y()});
 }
 
 double FootTrajectory::swingApex(int k) const {
   const StancePhase& a = phases_[k];
   const StancePhase& b = phases_[k + 1];
-  FootState to;
-  evalStance(a, k, a.t_to, to);
+  const FootState& to = toeOff_[k];
   if (!par_.toe_clearance) return std::max(to.p.y(), par_.ground) + par_.clearance;
   // Minimum foot clearance: the lowest foot point `clearance` above the ground at mid swing,
   // and raised further if some point would go below the ground elsewhere in the swing. The
@@ -277,8 +267,7 @@ void FootTrajectory::evalSwing(int k, double t, FootState& out) const {
   const StancePhase& a = phases_[k];
   const StancePhase& b = phases_[k + 1];
   // Toe-off state (end of the stance rotation) and the next contact pose.
-  FootState to;
-  evalStance(a, k, a.t_to, to);
+  const FootState& to = toeOff_[k];
   const double tm = swingApexTime(k);
   const double yApex = apex_[k];
   hermite(a.t_to, to.p.x(), to.v.x(), b.t_ic, b.x, 0, t, out.p.x(), out.v.x(), out.a.x());

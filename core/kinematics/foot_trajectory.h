@@ -135,7 +135,8 @@ class FootTrajectory {
   std::vector<double> rate_to_;      // calcn rotation rate at each TO, rad/s
   std::vector<double> phid_to_, psid_to_;  // mtp and tip-roll rates at each TO, rad/s
   double psi_to_ = 0;                // toe-tip pitch at TO, |pitch_to| - mtp_to, rad
-  std::vector<double> apex_;         // heel height at mid swing after phase k, m
+  std::vector<double> apex_;         // heel height at the swing apex after phase k, m
+  std::vector<FootState> toeOff_;    // foot state at each TO (start of the following swing)
   Eigen::Vector3d heelToBall_;       // ball - heel in ground when flat, m
   Eigen::Vector3d heelToMtp_;        // mtp joint centre - heel in ground when flat, m
   Eigen::Vector3d heelToTip_;        // toe tip - heel in ground when flat, m

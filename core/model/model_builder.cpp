@@ -1,5 +1,7 @@
 // Compiles a ModelSpec into the Simbody system (the only place that turns spec into Simbody).
 #include <algorithm>
+
+#include "core/common/simtk_eigen.h"
 #include <cmath>
 #include <deque>
 #include <map>
@@ -29,12 +31,6 @@ SimTK::Transform transformOf(const FrameRef& f) {
                           SimTK::Vec3(f.translation.x(), f.translation.y(), f.translation.z()));
 }
 
-Eigen::Matrix3d toEigen(const SimTK::Rotation& R) {
-  Eigen::Matrix3d m;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m(i, j) = R[i][j];
-  return m;
-}
 
 SimTK::Vec3 toVec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
 

@@ -1,5 +1,7 @@
 #include "core/muscle/muscle_paths.h"
 
+#include "core/common/simtk_eigen.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -12,13 +14,6 @@ namespace gaitapp {
 namespace {
 constexpr int kMaxPathBodies = 16;
 
-Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
-Eigen::Matrix3d toEigen(const SimTK::Rotation& R) {
-  Eigen::Matrix3d m;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m(i, j) = R[i][j];
-  return m;
-}
 
 // Active points of one muscle in ground; records each point's index in the path if asked.
 int collectActivePoints(const Model& model, const SimTK::State& s, const MuscleInfo& mi,

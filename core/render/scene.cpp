@@ -1,5 +1,7 @@
 #include "core/render/scene.h"
 
+#include "core/common/simtk_eigen.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -18,13 +20,6 @@ namespace gaitapp {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
-Eigen::Matrix3d toEigen(const SimTK::Rotation& R) {
-  Eigen::Matrix3d m;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m(i, j) = R[i][j];
-  return m;
-}
 
 // Body-fixed X-Y-Z rotation, as OpenSim's frame orientation.
 Eigen::Matrix3d bodyFixedXYZ(const Eigen::Vector3d& a) {
