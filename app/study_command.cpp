@@ -143,6 +143,9 @@ int runStudy(Registry& registry, const std::vector<std::string>& args) {
     oj["iterations"] = opt.iterations;
     oj["evaluations"] = opt.evaluations;
     oj["failed_evaluations"] = opt.failedEvaluations;
+    nlohmann::ordered_json causes = nlohmann::ordered_json::object();
+    for (const auto& [cause, c] : opt.failureCauses) causes[cause] = {{"count", c.count}, {"first", c.first}};
+    oj["failure_causes"] = causes;
     oj["threads"] = opt.threads;
     oj["p_initial"] = pi;
     oj["p_final"] = pf;

@@ -33,7 +33,7 @@ static std::string numericalMessage(const std::string& stage, double time,
 
 NumericalError::NumericalError(const std::string& stage, double time, const std::string& quantity,
                                const std::string& detail)
-    : std::runtime_error(numericalMessage(stage, time, quantity, detail)), stage_(stage), time_(time) {}
+    : std::runtime_error(numericalMessage(stage, time, quantity, detail)), stage_(stage), time_(time), quantity_(quantity) {}
 
 void demandFailed(const char* expr, const char* file, int line, const std::string& msg) {
   std::fprintf(stderr, "gaitapp internal error: %s:%d: %s failed: %s\n", file, line, expr, msg.c_str());

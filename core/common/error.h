@@ -39,10 +39,12 @@ class NumericalError : public std::runtime_error {
                  const std::string& detail);
   const std::string& stage() const { return stage_; }
   double time() const { return time_; }
+  const std::string& quantity() const { return quantity_; }
 
  private:
   std::string stage_;
   double time_;
+  std::string quantity_;
 };
 
 [[noreturn]] void demandFailed(const char* expr, const char* file, int line, const std::string& msg);

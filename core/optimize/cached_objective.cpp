@@ -35,10 +35,12 @@ std::vector<PointValue> CachedObjective::evaluate(const std::vector<Eigen::Vecto
     } catch (const InputError& e) {
       v.failed = true;
       v.error = e.what();
+      v.cause = "input";
       v.exception = std::current_exception();
     } catch (const NumericalError& e) {
       v.failed = true;
       v.error = e.what();
+      v.cause = e.stage() + ": " + e.quantity();
       v.exception = std::current_exception();
     }
     if (v.failed) v.terms = Eigen::VectorXd::Zero(objective_.nterm());
@@ -48,6 +50,8 @@ std::vector<PointValue> CachedObjective::evaluate(const std::vector<Eigen::Vecto
     ++evaluations_;
     if (values[i].failed) {
       ++failures_;
+      FailureCause& c = causes_[values[i].cause];
+      if (c.count++ == 0) c.first = values[i].error;
     } else if (!hasBest_ || values[i].objective < bestObjective_) {
       hasBest_ = true;
       bestObjective_ = values[i].objective;

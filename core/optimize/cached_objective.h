@@ -29,7 +29,15 @@ struct PointValue {
   Eigen::VectorXd terms;      // nterm unweighted J_i (zeros for a failure)
   bool failed = false;
   std::string error;          // the failure's message
+  std::string cause;          // the failure's kind: "stage: quantity" (NumericalError) or "input"
   std::exception_ptr exception;  // the failure itself (rethrown if the initial point fails)
+};
+
+/// The failed evaluations of one cause: how many, and the message of the first one met (in
+/// point order, so the same for any thread count).
+struct FailureCause {
+  int count = 0;
+  std::string first;
 };
 
 class CachedObjective {
@@ -47,6 +55,8 @@ class CachedObjective {
 
   int evaluations() const { return evaluations_; }  // distinct points evaluated
   int failures() const { return failures_; }        // of which failed
+  /// Failed evaluations by cause (PointValue::cause), for the summary.
+  const std::map<std::string, FailureCause>& failureCauses() const { return causes_; }
   bool hasBest() const { return hasBest_; }
   const GaitResult& best() const { return best_; }  // lowest J of the successful evaluations
   double bestObjective() const { return bestObjective_; }
@@ -59,6 +69,7 @@ class CachedObjective {
   std::map<std::vector<double>, PointValue> cache_;
   double failureValue_ = 0;
   int evaluations_ = 0, failures_ = 0;
+  std::map<std::string, FailureCause> causes_;
   bool hasBest_ = false;
   GaitResult best_;
   double bestObjective_ = 0;

@@ -322,6 +322,7 @@ OptimizationResult optimizeGait(const std::vector<PlanParameter>& parameters, co
   res.termsFinal = vf.terms;
   res.evaluations = J.evaluations();
   res.failedEvaluations = J.failures();
+  res.failureCauses = J.failureCauses();
   res.objectiveBest = J.bestObjective();
   res.best = J.best();
   res.wallSeconds = run.elapsed();

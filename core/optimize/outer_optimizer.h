@@ -6,6 +6,7 @@
 // the paper's stop "until it is smaller than the threshold".
 #include <atomic>
 #include <iosfwd>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,7 @@ struct OptimizationResult {
   int iterations = 0;            // Ipopt iterations done
   int evaluations = 0;           // distinct pipeline evaluations (cached repeats excluded)
   int failedEvaluations = 0;     // of which threw InputError / NumericalError
+  std::map<std::string, FailureCause> failureCauses;  // failed evaluations by "stage: quantity" (or "input")
   int threads = 1;               // workers used
   Eigen::VectorXd pInitial, pFinal;          // np
   double objectiveInitial = 0, objectiveFinal = 0;

@@ -81,5 +81,28 @@ TEST_F(CachedObjectiveTest, StepsStayInBoundsAndFailedStepsUseTheOtherSide) {
   EXPECT_EQ(f.evaluate(Eigen::Vector3d(0, 0, 1)).objective, 1e6);
 }
 
+// Failures are tallied by "stage: quantity" (NumericalError) or "input" (InputError), each
+// with the message of the first one in point order, whatever the thread count.
+TEST_F(CachedObjectiveTest, FailuresAreCountedByCauseWithTheFirstMessage) {
+  for (int threads : {1, 2}) {
+    WorkerPool pool(threads);
+    CachedObjective f(*J, [&](const Eigen::VectorXd& p, int) {
+      if (p[0] > 0.5) throw NumericalError("whole-body IK", p[0], "knee_angle_r", "outside its range");
+      if (p[0] < -0.5) throw InputError(SourceLoc{"s.xml", 3, "x_oic"}, "no periodic solution " + std::to_string(p[0]));
+      return gait(p);
+    }, pool);
+    f.evaluate(std::vector<Eigen::VectorXd>{Eigen::Vector3d(0.7, 0, 1), Eigen::Vector3d(-0.6, 0, 1),
+                                            Eigen::Vector3d(0.8, 0, 1), Eigen::Vector3d(0, 0, 1),
+                                            Eigen::Vector3d(-0.9, 0, 1)});
+    const auto& c = f.failureCauses();
+    ASSERT_EQ(c.size(), 2u) << threads;
+    EXPECT_EQ(c.at("whole-body IK: knee_angle_r").count, 2);
+    EXPECT_NE(c.at("whole-body IK: knee_angle_r").first.find("t=0.7"), std::string::npos) << c.at("whole-body IK: knee_angle_r").first;
+    EXPECT_EQ(c.at("input").count, 2);
+    EXPECT_NE(c.at("input").first.find("-0.6"), std::string::npos) << c.at("input").first;
+    EXPECT_EQ(f.failures(), 4);
+  }
+}
+
 }  // namespace
 }  // namespace gaitapp
