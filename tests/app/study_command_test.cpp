@@ -50,13 +50,13 @@ TEST(StudyCommand, DefaultStudyWritesEveryOutput) {
   EXPECT_LE(n["speed_m_s"].get<double>(), 1.5);
   EXPECT_GE(n["stance_fraction"].get<double>(), 0.58);
   EXPECT_LE(n["stance_fraction"].get<double>(), 0.65);
-  // Issue 5's "looks like normal walking" and dynamic-consistency criteria that the default
-  // study meets (the hip flexion range, 51.8 deg against 35-50, does not yet: docs/results.md).
+  // Issue 5's "looks like normal walking" and dynamic-consistency criteria.
   EXPECT_GE(n["knee_peak_flexion_deg"].get<double>(), 50);
   EXPECT_LE(n["knee_peak_flexion_deg"].get<double>(), 70);
   EXPECT_GE(n["ankle_range_deg"].get<double>(), 20);
   EXPECT_LE(n["ankle_range_deg"].get<double>(), 35);
-  EXPECT_LE(n["hip_flexion_range_deg"].get<double>(), 55);  // regression guard, not the goal
+  EXPECT_GE(n["hip_flexion_range_deg"].get<double>(), 35);
+  EXPECT_LE(n["hip_flexion_range_deg"].get<double>(), 50);
   EXPECT_LE(n["thorax_frontal_range_deg"].get<double>(), 6);
   EXPECT_LE(n["max_pelvis_residual_force_n"].get<double>(), 0.01 * 75.1646 * 9.80665);
   EXPECT_LE(n["max_pelvis_residual_moment_nm"].get<double>(), 2);
@@ -97,7 +97,7 @@ TEST(StudyBadInput, ParameterOutsideBounds) {
 }
 
 TEST(StudyBadInput, NegativeStepLength) {
-  expectStudyError(badStudy("s_step", "<step_length>0.55</step_length>", "<step_length>-0.55</step_length>"),
+  expectStudyError(badStudy("s_step", "<step_length>0.52</step_length>", "<step_length>-0.52</step_length>"),
                    "step_length");
 }
 
