@@ -10,6 +10,10 @@ the part of the message a user must see. Run from the repository root:
 """
 import os
 import random
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bad_corpus import Corpus, sub  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FIX = os.path.join(ROOT, "tests", "data", "fixtures")
@@ -42,25 +46,12 @@ JOINT2 = """</PinJoint>
 				</PinJoint>"""
 
 
-def sub(text, *pairs):
-    """Applies (old, new) substitutions; each old text must occur exactly once."""
-    for old, new in pairs:
-        n = text.count(old)
-        assert n == 1, f"{old!r} occurs {n} times"
-        text = text.replace(old, new)
-    return text
-
-
 def second_joint(name, coord):
     return sub(PIN, ("</Body>", BODY2), ("</PinJoint>", JOINT2.replace("NAME", name).replace("COORD", coord)))
 
 
-# name -> (content, blame text (or a line number), occurrence of blame, expected fragment)
-CASES = {}
-
-
-def case(name, content, blame, fragment, occurrence=1):
-    CASES[name] = (content, blame, occurrence, fragment)
+CORPUS = Corpus()
+case = CORPUS.case
 
 
 lines = PIN.splitlines(keepends=True)
@@ -183,27 +174,8 @@ garbage = bytes(random.Random(2004).randrange(256) for _ in range(512))
 case("binary_garbage.osim", garbage, 1, "malformed XML")
 
 
-def blame_line(content, blame, occurrence):
-    if isinstance(blame, int):
-        return blame
-    text = content.decode("latin-1") if isinstance(content, bytes) else content
-    pos = -1
-    for _ in range(occurrence):
-        pos = text.index(blame, pos + 1)
-    return text.count("\n", 0, pos) + 1
-
-
 def main():
-    os.makedirs(OUT, exist_ok=True)
-    rows = ["# file\tlocation (file:line)\texpected message fragment"]
-    for name, (content, blame, occurrence, fragment) in sorted(CASES.items()):
-        mode = "wb" if isinstance(content, bytes) else "w"
-        with open(os.path.join(OUT, name), mode) as f:
-            f.write(content)
-        rows.append(f"{name}\t{name}:{blame_line(content, blame, occurrence)}\t{fragment}")
-    with open(os.path.join(OUT, "expected.tsv"), "w") as f:
-        f.write("\n".join(rows) + "\n")
-    print(f"wrote {len(CASES)} cases to {OUT}")
+    CORPUS.write(OUT)
 
 
 if __name__ == "__main__":

@@ -10,6 +10,10 @@ fragment is the part of the message a user must see. Run from the repository roo
     python3 tools/make_bad_studies.py
 """
 import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bad_corpus import Corpus, sub  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 OUT = os.path.join(ROOT, "tests", "bad_inputs", "studies")
@@ -57,22 +61,8 @@ BASE = """<?xml version="1.0" encoding="UTF-8"?>
 WEAKEN = ("<mode>deactivate</mode>", "<mode>weaken</mode>\n    <strength>0.5</strength>")
 
 
-def sub(text, *pairs):
-    """Applies (old, new) substitutions; each old text must occur exactly once."""
-    for old, new in pairs:
-        n = text.count(old)
-        assert n == 1, f"{old!r} occurs {n} times"
-        text = text.replace(old, new)
-    return text
-
-
-# name -> (content, blame text (or a line number), occurrence of blame, expected fragment)
-CASES = {}
-
-
-def case(name, content, blame, fragment, occurrence=1):
-    assert name not in CASES, name
-    CASES[name] = (content, blame, occurrence, fragment)
+CORPUS = Corpus()
+case = CORPUS.case
 
 
 def bad(name, pairs, blame, fragment, occurrence=1):
@@ -194,29 +184,12 @@ bad("unwritable_output_folder.xml", [("<output>out</output>", "<output>/dev/null
     "output folder is not writable")
 
 
-def blame_line(content, blame, occurrence):
-    if isinstance(blame, int):
-        return blame
-    pos = -1
-    for _ in range(occurrence):
-        pos = content.index(blame, pos + 1)
-    return content.count("\n", 0, pos) + 1
-
-
 def main():
-    os.makedirs(OUT, exist_ok=True)
-    rows = ["# file\tlocation (file:line)\texpected message fragment"]
-    for name, (content, blame, occurrence, fragment) in sorted(CASES.items()):
-        with open(os.path.join(OUT, name), "w") as f:
-            f.write(content)
-        rows.append(f"{name}\t{name}:{blame_line(content, blame, occurrence)}\t{fragment}")
-    with open(os.path.join(OUT, "expected.tsv"), "w") as f:
-        f.write("\n".join(rows) + "\n")
+    CORPUS.write(OUT)
     # The valid study every case is derived from (a test checks that it passes every check).
     os.makedirs(os.path.join(OUT, "base"), exist_ok=True)
     with open(os.path.join(OUT, "base", "study.xml"), "w") as f:
         f.write(BASE)
-    print(f"wrote {len(CASES)} cases to {OUT}")
 
 
 if __name__ == "__main__":
