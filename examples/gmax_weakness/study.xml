@@ -24,7 +24,7 @@
     </bounds>
   </planner>
   <sample_rate>100</sample_rate>
-  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll></foot></pipeline>
+  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot></pipeline>
   <weakness>
     <muscles>glut_max*_r glut_max*_l</muscles>
     <mode>deactivate</mode>

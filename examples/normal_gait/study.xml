@@ -19,7 +19,7 @@
   </planner>
   <sample_rate>100</sample_rate>
   <cycles>2</cycles>  <!-- a run-in cycle, then the reported one (docs/whole_body_ik.md) -->
-  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll></foot></pipeline>
+  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot></pipeline>
   <static_optimization>
     <reserve_optimal_force>1</reserve_optimal_force>
   </static_optimization>

@@ -25,7 +25,7 @@
     </bounds>
   </planner>
   <sample_rate>100</sample_rate>
-  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll></foot></pipeline>
+  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot></pipeline>
   <weakness>
     <muscles>vas_*_r vas_*_l</muscles>
     <mode>deactivate</mode>
