@@ -12,6 +12,7 @@
 #include "core/render/fxaa.h"
 #include "core/render/gl_api.h"
 #include "core/render/osmesa_context.h"
+#include "core/render/shaders.h"
 
 namespace gaitapp {
 
@@ -26,65 +27,6 @@ void GlApi::load(GlProc (*getProc)(const char*)) {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-// Instanced: each primitive's model matrix, normal matrix and material are per-instance
-// attributes, so a view is a handful of draw calls (llvmpipe's cost is per draw).
-const char* kVertexShader = R"(#version 330 core
-layout(location = 0) in vec3 aPos;
-layout(location = 1) in vec3 aNormal;
-layout(location = 2) in mat4 iModel;
-layout(location = 6) in mat3 iNormal;
-layout(location = 9) in vec4 iColor;
-layout(location = 10) in vec4 iParams;
-layout(location = 11) in vec4 iGridColor;
-uniform mat4 uViewProj;
-out vec3 vPos;
-out vec3 vNormal;
-flat out vec4 vColor;
-flat out vec4 vParams;
-flat out vec4 vGridColor;
-void main() {
-  vec4 w = iModel * vec4(aPos, 1.0);
-  vPos = w.xyz;
-  vNormal = iNormal * aNormal;
-  vColor = iColor;
-  vParams = iParams;
-  vGridColor = iGridColor;
-  gl_Position = uViewProj * w;
-}
-)";
-
-// Two-sided Blinn-Phong with a key and a fill light fixed to the camera; optional floor grid
-// (antialiased lines every vParams.y m along ground x and z); vParams.x is the ambient.
-const char* kFragmentShader = R"(#version 330 core
-in vec3 vPos;
-in vec3 vNormal;
-flat in vec4 vColor;
-flat in vec4 vParams;
-flat in vec4 vGridColor;
-out vec4 fragColor;
-uniform vec3 uEye;
-uniform vec3 uKey;
-uniform vec3 uFill;
-void main() {
-  vec3 n = normalize(vNormal);
-  vec3 v = normalize(uEye - vPos);
-  if (dot(n, v) < 0.0) n = -n;
-  vec4 base = vColor;
-  if (vParams.y > 0.0) {
-    vec2 c = vPos.xz / vParams.y;
-    vec2 g = abs(fract(c - 0.5) - 0.5) / fwidth(c);
-    float line = 1.0 - min(min(g.x, g.y), 1.0);
-    base.rgb = mix(base.rgb, vGridColor.rgb, line * vGridColor.a);
-  }
-  float diffuse = 0.65 * max(dot(n, uKey), 0.0) + 0.25 * max(dot(n, uFill), 0.0);
-  float h = max(dot(n, normalize(uKey + v)), 0.0);
-  float h2 = h * h, h4 = h2 * h2, h8 = h4 * h4, h32 = h8 * h8 * h8 * h8;
-  float spec = 0.25 * h32 * h8;
-  // Alpha: the blending weight of translucent items; opaque ones write 1, except the floor,
-  // whose grid is antialiased here: 0 tells FXAA to leave it (core/render/fxaa.h).
-  fragColor = vec4(base.rgb * (vParams.x + diffuse) + vec3(spec), vParams.y > 0.0 && base.a == 1.0 ? 0.0 : base.a);
-}
-)";
 constexpr int kInstanceFloats = 16 + 9 + 4 + 4 + 4;  // model, normal, colour, params, grid colour
 
 
@@ -203,10 +145,12 @@ constexpr int kLevels = 4;
 constexpr int kLevelSlices[kLevels] = {6, 12, 24, 48};
 enum Shape { kSphere = 0, kCylinder = kSphere + kLevels, kCone = kCylinder + kLevels, kQuad, kNumShapes };
 
-// The coarsest level whose polygon departs from a circle of rPx pixels by <= 0.3 px.
+// The coarsest level whose polygon departs from a circle of rPx pixels by <= 0.5 px (the
+// outline is antialiased over about a pixel anyway).
+constexpr double kMaxOutlineError = 0.5;  // px
 int lodLevel(double rPx) {
   for (int l = 0; l < kLevels; ++l)
-    if (rPx * (1 - std::cos(kPi / kLevelSlices[l])) <= 0.3) return l;
+    if (rPx * (1 - std::cos(kPi / kLevelSlices[l])) <= kMaxOutlineError) return l;
   return kLevels - 1;
 }
 
@@ -245,8 +189,12 @@ struct OsmesaRenderer::Impl {
   FxaaWorkspace fxaaWork;
   // Views are drawn into drawFbo (multisampled or not); the MSAA resolve writes outFbo.
   GLuint drawFbo = 0, drawColor = 0, drawDepth = 0, outFbo = 0, outColor = 0;
-  GLuint program = 0;
-  GLint uViewProj = -1, uEye = -1, uKey = -1, uFill = -1;
+  // Surfaces, and ground grids (the floor) with their own cheaper program.
+  struct Program {
+    GLuint id = 0;
+    GLint uViewProj = -1, uEye = -1, uKey = -1, uFill = -1;
+  } surface, grid;
+  const Program* bound = nullptr;  // program of the current view's last draw
   double pxPerRadian = 1;  // pixels per unit of (size / distance) in the current view
   GpuMesh shapes[kNumShapes];
   std::map<const TriangleMesh*, std::pair<std::shared_ptr<const TriangleMesh>, GpuMesh>> fileMeshes;
@@ -340,12 +288,30 @@ struct OsmesaRenderer::Impl {
     return p;
   }
 
+  Program buildProgram(const char* vs, const char* fs) {
+    Program p;
+    p.id = link(vs, fs);
+    p.uViewProj = gl.GetUniformLocation(p.id, "uViewProj");
+    p.uEye = gl.GetUniformLocation(p.id, "uEye");
+    p.uKey = gl.GetUniformLocation(p.id, "uKey");
+    p.uFill = gl.GetUniformLocation(p.id, "uFill");
+    return p;
+  }
   void buildPrograms() {
-    program = link(kVertexShader, kFragmentShader);
-    uViewProj = gl.GetUniformLocation(program, "uViewProj");
-    uEye = gl.GetUniformLocation(program, "uEye");
-    uKey = gl.GetUniformLocation(program, "uKey");
-    uFill = gl.GetUniformLocation(program, "uFill");
+    surface = buildProgram(shaders::kSurfaceVertex, shaders::kSurfaceFragment);
+    grid = buildProgram(shaders::kGridVertex, shaders::kGridFragment);
+  }
+  // The view's camera and lights (set by renderView), loaded into a program when it is bound.
+  Eigen::Matrix4f viewProj;
+  Eigen::Vector3f eyeF, keyF, fillF;
+  void use(const Program& p) {
+    if (bound == &p) return;
+    gl.UseProgram(p.id);
+    gl.UniformMatrix4fv(p.uViewProj, 1, GL_FALSE, viewProj.data());
+    gl.Uniform3fv(p.uEye, 1, eyeF.data());
+    gl.Uniform3fv(p.uKey, 1, keyF.data());
+    gl.Uniform3fv(p.uFill, 1, fillF.data());
+    bound = &p;
   }
 
   GpuMesh upload(const MeshData& m) {
@@ -416,6 +382,7 @@ struct OsmesaRenderer::Impl {
   void drawBatch() {
     GpuBatch& b = batch;
     if (b.indices.empty()) return;
+    use(surface);
     gl.BindVertexArray(b.vao);
     auto upload = [&](GLenum target, GLuint buffer, size_t bytes, const void* data, size_t& capacity) {
       gl.BindBuffer(target, buffer);
@@ -595,9 +562,10 @@ struct OsmesaRenderer::Impl {
     std::sort(translucent.begin(), translucent.end(), [](const DrawItem& a, const DrawItem& b) { return a.depth > b.depth; });
   }
 
-  // Draws items [begin, end), which all share one mesh, as one instanced call.
+  // Draws items [begin, end), which all share one mesh and program, as one instanced call.
   void drawInstanced(const DrawItem* begin, const DrawItem* end) {
     GpuMesh& mesh = *begin->mesh;
+    use(begin->gridSpacing > 0 ? grid : surface);
     instanceData.clear();
     for (const DrawItem* d = begin; d != end; ++d) {
       instanceData.insert(instanceData.end(), d->model.data(), d->model.data() + 16);
@@ -625,6 +593,17 @@ struct OsmesaRenderer::Impl {
     ++stats.draws;
   }
 
+  // Draws items [begin, end): each run of consecutive items sharing a mesh and a program
+  // as one instanced call.
+  void drawGroups(const std::vector<DrawItem>& items, size_t begin, size_t end) {
+    for (size_t i = begin; i < end;) {
+      size_t j = i + 1;
+      while (j < end && items[j].mesh == items[i].mesh && (items[j].gridSpacing > 0) == (items[i].gridSpacing > 0)) ++j;
+      drawInstanced(&items[i], &items[j - 1] + 1);
+      i = j;
+    }
+  }
+
   // Draws one view; `clear`: clears its rectangle first (else the whole frame was cleared
   // to its background).
   void renderView(const RenderView& v, bool clear) {
@@ -637,42 +616,34 @@ struct OsmesaRenderer::Impl {
     if (clear) gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     // Camera and lights (key from above-left of the camera, fill from the right).
     const Camera& cam = v.camera;
-    const Eigen::Matrix4f VP =
-        (projectionMatrix(cam, static_cast<double>(vp.width) / vp.height) * viewMatrix(cam)).cast<float>();
+    viewProj = (projectionMatrix(cam, static_cast<double>(vp.width) / vp.height) * viewMatrix(cam)).cast<float>();
     const Eigen::Vector3d f = (cam.target - cam.eye).normalized();
     const Eigen::Vector3d s = f.cross(cam.up).normalized(), u = s.cross(f);
-    const Eigen::Vector3f key = (-f + 0.8 * u - 0.5 * s).normalized().cast<float>();
-    const Eigen::Vector3f fill = (-f + 0.7 * s - 0.2 * u).normalized().cast<float>();
-    const Eigen::Vector3f eye = cam.eye.cast<float>();
-    gl.UseProgram(program);
-    gl.UniformMatrix4fv(uViewProj, 1, GL_FALSE, VP.data());
-    gl.Uniform3fv(uEye, 1, eye.data());
-    gl.Uniform3fv(uKey, 1, key.data());
-    gl.Uniform3fv(uFill, 1, fill.data());
+    keyF = (-f + 0.8 * u - 0.5 * s).normalized().cast<float>();
+    fillF = (-f + 0.7 * s - 0.2 * u).normalized().cast<float>();
+    eyeF = cam.eye.cast<float>();
+    bound = nullptr;  // the uniforms change: reload them at the next draw
     pxPerRadian = 0.5 * vp.height / std::tan(0.5 * cam.fovy * kPi / 180);
     collect(*v.scene, cam.eye);
-    // Opaque first, grouped by mesh (closed ones with back faces culled); then translucent
-    // one by one, without depth writes.
-    std::stable_sort(opaque.begin(), opaque.end(), [](const DrawItem& a, const DrawItem& b) { return a.mesh < b.mesh; });
-    for (size_t i = 0; i < opaque.size();) {
-      size_t j = i;
-      while (j < opaque.size() && opaque[j].mesh == opaque[i].mesh) ++j;
-      drawInstanced(&opaque[i], &opaque[j]);
-      i = j;
-    }
+    // Opaque first, grouped by mesh (closed ones with back faces culled), grids last (their
+    // fragments behind the bodies fail the depth test); then translucent one by one,
+    // without depth writes.
+    std::stable_sort(opaque.begin(), opaque.end(), [](const DrawItem& a, const DrawItem& b) {
+      return std::make_pair(a.gridSpacing > 0, a.mesh) < std::make_pair(b.gridSpacing > 0, b.mesh);
+    });
+    const size_t firstGrid = static_cast<size_t>(
+        std::find_if(opaque.begin(), opaque.end(), [](const DrawItem& d) { return d.gridSpacing > 0; }) -
+        opaque.begin());
+    drawGroups(opaque, 0, firstGrid);
     drawBatch();
+    drawGroups(opaque, firstGrid, opaque.size());
     gl.Enable(GL_BLEND);
     // Colour: over; alpha: the sum, so that translucent items mark their pixels for FXAA.
     gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE);
     gl.DepthMask(GL_FALSE);
     // Closed shapes show only their front faces (else back and front blend in stripes).
     // Consecutive items of one mesh go in one instanced call (instances draw in order).
-    for (size_t i = 0; i < translucent.size();) {
-      size_t j = i + 1;
-      while (j < translucent.size() && translucent[j].mesh == translucent[i].mesh) ++j;
-      drawInstanced(&translucent[i], &translucent[j]);
-      i = j;
-    }
+    drawGroups(translucent, 0, translucent.size());
     gl.DepthMask(GL_TRUE);
     gl.Disable(GL_BLEND);
   }
@@ -726,7 +697,8 @@ OsmesaRenderer::~OsmesaRenderer() {
   GLuint batchBuffers[] = {m.batch.vbo, m.batch.ebo, m.batch.instance};
   m.gl.DeleteBuffers(3, batchBuffers);
   m.gl.DeleteVertexArrays(1, &m.batch.vao);
-  m.gl.DeleteProgram(m.program);
+  m.gl.DeleteProgram(m.surface.id);
+  m.gl.DeleteProgram(m.grid.id);
   GLuint rbs[] = {m.drawColor, m.drawDepth, m.outColor}, fbs[] = {m.drawFbo, m.outFbo};
   m.gl.DeleteRenderbuffers(3, rbs);
   m.gl.DeleteFramebuffers(2, fbs);

@@ -178,6 +178,43 @@ TEST(OsmesaRenderer, FxaaSmoothsEdgesOnly) {
   EXPECT_EQ(a.rgb, b.rgb);
 }
 
+// The floor's grid program lights the plane per vertex; the surface program (no grid) per
+// fragment: between the grid lines both give the same colours.
+TEST(OsmesaRenderer, GridFloorIsLitLikeAPlainSurface) {
+  Scene scene;
+  Quad f;
+  f.halfU = Eigen::Vector3d(6, 0, 0);
+  f.halfV = Eigen::Vector3d(0, 0, 6);
+  f.color = Rgba{0.8f, 0.6f, 0.4f, 1};
+  f.gridColor = Rgba{0.1f, 0.1f, 0.3f, 1};
+  scene.camera.eye = Eigen::Vector3d(2.5, 1.6, 3);  // oblique, looking down: the floor fills the frame
+  scene.camera.target = Eigen::Vector3d(0, 0, 0);
+  RendererOptions o;
+  o.samples = 1;
+  OsmesaRenderer r(240, 160, o);
+  f.gridSpacing = 0;
+  scene.quads = {f};
+  const Image plain = r.render(scene);
+  f.gridSpacing = 0.5;
+  scene.quads = {f};
+  const Image grid = r.render(scene);
+  int same = 0, line = 0, floor = 0;
+  for (int y = 0; y < 160; ++y)
+    for (int x = 0; x < 240; ++x) {
+      const uint8_t *p = plain.pixel(x, y), *g = grid.pixel(x, y);
+      if (colorDistance(p, scene.background) < 10) continue;
+      ++floor;
+      const int d = std::abs(p[0] - g[0]) + std::abs(p[1] - g[1]) + std::abs(p[2] - g[2]);
+      same += d <= 3;
+      line += g[0] + 60 < p[0];  // towards the dark grid colour
+    }
+  std::printf("[render] grid floor: %d floor pixels, %d as the plain surface, %d on lines\n", floor, same, line);
+  EXPECT_GT(floor, 240 * 160 * 3 / 4);
+  EXPECT_GT(same, floor / 2);
+  EXPECT_GT(line, floor / 20);
+  EXPECT_GT(same + line, floor * 8 / 10);
+}
+
 TEST(OsmesaRenderer, FullHdTwoViewFrameTimingAndPng) {
   // 1280x720, frontal + sagittal, a mid-swing pose with titles; saved as PNG (set
   // GAITAPP_KEEP_PNG=<file> to keep a copy for humans).
