@@ -396,7 +396,7 @@ struct OsmesaRenderer::Impl {
     upload(GL_ELEMENT_ARRAY_BUFFER, b.ebo, b.indices.size() * sizeof(unsigned), b.indices.data(), b.indexCapacity);
     gl.DrawElementsInstanced(GL_TRIANGLES, static_cast<GLsizei>(b.indices.size()), GL_UNSIGNED_INT, nullptr, 1);
     stats.triangles += static_cast<long>(b.indices.size() / 3);
-    stats.instances += static_cast<int>(b.indices.size() / 12);
+    stats.instances += static_cast<int>(b.indices.size() / 6);
     ++stats.draws;
   }
 
@@ -484,9 +484,10 @@ struct OsmesaRenderer::Impl {
   }
   // A tube of radius r from a to b too thin on screen for its roundness to show: a ribbon
   // facing the eye, as wide as the tube's outline, shaded with the tube's normals.
-  // Goes into the view's batch: 6 vertices across x in {-1, 0, 1} at both ends, normals
-  // x side + (1 - |x|) toEye (the tube's cross-section in two facets), 4 triangles (a tube
-  // of the coarsest level has 12, half of them facing away).
+  // Goes into the view's batch: 2 vertices across x = -1, 1 at both ends, normals
+  // 2 x side + toEye, 2 triangles (a tube of the coarsest level has 12, half of them facing
+  // away). The fragment shader normalizes the interpolated normal: at x = +-1/2, the pixel
+  // centres of a 2-pixel tube, it is the cylinder's 45 degrees, toEye in the middle.
   void pushRibbon(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r, const Rgba& color,
                   const Eigen::Vector3d& eye) {
     const Eigen::Vector3d d = b - a;
@@ -500,13 +501,13 @@ struct OsmesaRenderer::Impl {
     const Eigen::Vector3d front = toEye / n, side = along.cross(front);
     const unsigned base = static_cast<unsigned>(batch.vertices.size() / kBatchFloats);
     for (const Eigen::Vector3d* end : {&a, &b})
-      for (int x = -1; x <= 1; ++x) {
+      for (int x : {-1, 1}) {
         const Eigen::Vector3f p = (*end + x * r * side).cast<float>();
-        const Eigen::Vector3f nrm = (x * side + (1 - std::abs(x)) * front).cast<float>();
+        const Eigen::Vector3f nrm = (2.0 * x * side + front).cast<float>();
         batch.vertices.insert(batch.vertices.end(),
                               {p.x(), p.y(), p.z(), nrm.x(), nrm.y(), nrm.z(), color.r, color.g, color.b, color.a});
       }
-    for (unsigned k : {0u, 1u, 4u, 0u, 4u, 3u, 1u, 2u, 5u, 1u, 5u, 4u}) batch.indices.push_back(base + k);
+    for (unsigned k : {0u, 1u, 3u, 0u, 3u, 2u}) batch.indices.push_back(base + k);
   }
   // Level of detail of a tube of radius r from a to b: from its nearer end.
   int tubeLevel(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r, const Eigen::Vector3d& eye) const {

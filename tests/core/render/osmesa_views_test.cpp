@@ -68,8 +68,8 @@ TEST(OsmesaRenderer, ThinTubesAreAsWideAsTheirOutline) {
     scene.lines.push_back(l);
     Image img;
     renderer.render({{&scene, scene.camera, Viewport{0, 0, 160, 120}}}, img);
-    // The thin one is a ribbon: 4 triangles (a 6-sided prism would be 12).
-    if (radiusPx < 2) EXPECT_EQ(renderer.lastStats().triangles, 4);
+    // The thin one is a ribbon: 2 triangles (a 6-sided prism would be 12).
+    if (radiusPx < 2) EXPECT_EQ(renderer.lastStats().triangles, 2);
     if (radiusPx > 2) EXPECT_GT(renderer.lastStats().triangles, 12);
     const int width = coveredInRow(img, 60, scene.background);
     EXPECT_NEAR(width, 2 * radiusPx, 1.01) << "radius " << radiusPx << " px";
