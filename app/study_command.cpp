@@ -129,7 +129,7 @@ int runStudy(Registry& registry, const std::vector<std::string>& args) {
       ws.push_back(std::make_unique<PipelineWorkspace>(weakened));
     OptimizationResult opt = optimizeGait(planner->parameters(), *objective,
                                           [&](const Eigen::VectorXd& p, int thread) { return weakened.evaluate(p, *ws[thread]); },
-                                          outer);
+                                          outer, OuterConstraints::of(*planner));
     patho = std::make_unique<GaitResult>(opt.best);
     for (const auto& w : patho->warnings) std::fprintf(stderr, "gaitapp: warning: pathological gait: %s\n", w.c_str());
     writeGaitFiles(*model, *patho, out.file("pathological"));
@@ -146,6 +146,16 @@ int runStudy(Registry& registry, const std::vector<std::string>& args) {
     nlohmann::ordered_json causes = nlohmann::ordered_json::object();
     for (const auto& [cause, c] : opt.failureCauses) causes[cause] = {{"count", c.count}, {"first", c.first}};
     oj["failure_causes"] = causes;
+    oj["rejected_points"] = opt.rejectedPoints;
+    // The planner's constraints g(p) >= 0 at the initial p and at the pathological gait's p.
+    if (!opt.constraintNames.empty()) {
+      Eigen::VectorXd gFinal;
+      planner->constraintValues(patho->p, gFinal);
+      nlohmann::ordered_json cj;
+      for (size_t j = 0; j < opt.constraintNames.size(); ++j)
+        cj[opt.constraintNames[j]] = {{"initial", opt.constraintsInitial[j]}, {"final", gFinal[j]}};
+      oj["constraints"] = cj;
+    }
     oj["threads"] = opt.threads;
     oj["p_initial"] = pi;
     oj["p_final"] = pf;

@@ -52,10 +52,16 @@ std::vector<PointValue> CachedObjective::evaluate(const std::vector<Eigen::Vecto
       ++failures_;
       FailureCause& c = causes_[values[i].cause];
       if (c.count++ == 0) c.first = values[i].error;
-    } else if (!hasBest_ || values[i].objective < bestObjective_) {
-      hasBest_ = true;
-      bestObjective_ = values[i].objective;
-      best_ = std::move(results[i]);
+    } else {
+      // Feasible first, then the lowest J (strict <: the first of equals in point order).
+      const bool feasible = !feasible_ || feasible_(todo[i]);
+      if (!hasBest_ || (feasible && !bestFeasible_) ||
+          (feasible == bestFeasible_ && values[i].objective < bestObjective_)) {
+        hasBest_ = true;
+        bestFeasible_ = feasible;
+        bestObjective_ = values[i].objective;
+        best_ = std::move(results[i]);
+      }
     }
     cache_.emplace(keyOf(todo[i]), std::move(values[i]));
   }
@@ -70,12 +76,21 @@ std::vector<PointValue> CachedObjective::evaluate(const std::vector<Eigen::Vecto
 
 Eigen::VectorXd finiteDifferenceGradient(CachedObjective& J, const Eigen::VectorXd& x, const Eigen::VectorXd& lower,
                                          const Eigen::VectorXd& upper, double relStep, bool central,
-                                         int* failedPoints) {
+                                         int* failedPoints,
+                                         const std::function<bool(const Eigen::VectorXd&)>& admissible) {
   const Eigen::Index n = x.size();
   Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
   int failed = 0;
   const PointValue f0 = J.evaluate(x);
-  // Step per parameter; forward if it fits below the upper bound, else backward.
+  auto shifted = [&](Eigen::Index i, double d) {
+    Eigen::VectorXd p = x;
+    p[i] = x[i] + d;
+    return p;
+  };
+  auto fits = [&](Eigen::Index i, double d) { return x[i] + d >= lower[i] && x[i] + d <= upper[i]; };
+  auto allowed = [&](Eigen::Index i, double d) { return !admissible || admissible(shifted(i, d)); };
+  // Step per parameter; forward if it fits below the upper bound, else backward; the other
+  // way if that one is not admissible and the other is.
   Eigen::VectorXd h(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const double range = upper[i] - lower[i];
@@ -85,12 +100,8 @@ Eigen::VectorXd finiteDifferenceGradient(CachedObjective& J, const Eigen::Vector
     if (step <= room) h[i] = step;                  // forward
     else if (step <= roomBelow) h[i] = -step;       // backward, at the upper bound
     else h[i] = room >= roomBelow ? room : -roomBelow;  // range narrower than the step
+    if (h[i] != 0 && !allowed(i, h[i]) && fits(i, -h[i]) && allowed(i, -h[i])) h[i] = -h[i];
   }
-  auto shifted = [&](Eigen::Index i, double d) {
-    Eigen::VectorXd p = x;
-    p[i] = x[i] + d;
-    return p;
-  };
   // First batch: one point per parameter (two for central differences, where both fit).
   std::vector<Eigen::VectorXd> pts;
   std::vector<Eigen::Index> plusAt(n, -1), minusAt(n, -1);
@@ -98,7 +109,7 @@ Eigen::VectorXd finiteDifferenceGradient(CachedObjective& J, const Eigen::Vector
     if (h[i] == 0) continue;
     plusAt[i] = static_cast<Eigen::Index>(pts.size());
     pts.push_back(shifted(i, h[i]));
-    if (central && x[i] - h[i] >= lower[i] && x[i] - h[i] <= upper[i]) {
+    if (central && fits(i, -h[i]) && allowed(i, -h[i])) {
       minusAt[i] = static_cast<Eigen::Index>(pts.size());
       pts.push_back(shifted(i, -h[i]));
     }
@@ -111,7 +122,7 @@ Eigen::VectorXd finiteDifferenceGradient(CachedObjective& J, const Eigen::Vector
     if (plusAt[i] < 0) continue;
     const bool plusFailed = v[plusAt[i]].failed;
     failed += plusFailed + (minusAt[i] >= 0 && v[minusAt[i]].failed);
-    if (plusFailed && minusAt[i] < 0 && x[i] - h[i] >= lower[i] && x[i] - h[i] <= upper[i]) {
+    if (plusFailed && minusAt[i] < 0 && fits(i, -h[i]) && allowed(i, -h[i])) {
       altAt[i] = static_cast<Eigen::Index>(alt.size());
       alt.push_back(shifted(i, -h[i]));
     }

@@ -57,8 +57,12 @@ class CachedObjective {
   int failures() const { return failures_; }        // of which failed
   /// Failed evaluations by cause (PointValue::cause), for the summary.
   const std::map<std::string, FailureCause>& failureCauses() const { return causes_; }
+  /// Points for which `feasible` holds (e.g. every constraint g(p) >= 0) rank before the
+  /// others when the best evaluation is chosen (default: all points are feasible).
+  void setFeasibility(std::function<bool(const Eigen::VectorXd&)> feasible) { feasible_ = std::move(feasible); }
   bool hasBest() const { return hasBest_; }
-  const GaitResult& best() const { return best_; }  // lowest J of the successful evaluations
+  /// Lowest J of the successful evaluations at feasible points (of all, if none was feasible).
+  const GaitResult& best() const { return best_; }
   double bestObjective() const { return bestObjective_; }
   const CompositeObjective& objective() const { return objective_; }
 
@@ -70,7 +74,8 @@ class CachedObjective {
   double failureValue_ = 0;
   int evaluations_ = 0, failures_ = 0;
   std::map<std::string, FailureCause> causes_;
-  bool hasBest_ = false;
+  std::function<bool(const Eigen::VectorXd&)> feasible_;
+  bool hasBest_ = false, bestFeasible_ = false;
   GaitResult best_;
   double bestObjective_ = 0;
 };
@@ -81,9 +86,13 @@ class CachedObjective {
 /// both fit. All points of one gradient are evaluated as one parallel batch. A failed point
 /// is replaced by the step on the other side (a second batch); if that fails too the
 /// difference uses the failure value (a steep slope away from the failing region).
-/// `failedPoints` (optional) receives the number of failed points met.
+/// `failedPoints` (optional) receives the number of failed points met. `admissible`
+/// (optional, e.g. "crosses no planner constraint"): a step whose point is not admissible goes
+/// the other way instead, where that fits the bounds and is admissible (that point is then
+/// never evaluated); for central differences an inadmissible side is left out (one-sided).
 Eigen::VectorXd finiteDifferenceGradient(CachedObjective& J, const Eigen::VectorXd& x, const Eigen::VectorXd& lower,
                                          const Eigen::VectorXd& upper, double relStep, bool central,
-                                         int* failedPoints = nullptr);
+                                         int* failedPoints = nullptr,
+                                         const std::function<bool(const Eigen::VectorXd&)>& admissible = nullptr);
 
 }  // namespace gaitapp

@@ -87,6 +87,8 @@ struct Run {
   OptimizationResult* result = nullptr;
   std::ostream* out = nullptr;
   std::chrono::steady_clock::time_point start;
+  const OuterConstraints* constraints = nullptr;
+  Eigen::VectorXd g;                   // m, scratch for the constraint values
   Eigen::VectorXd lastGradientAt;      // np, where eval_grad_f was last called
   bool haveFinal = false;
   Eigen::VectorXd pFinal;              // np, from finalize_solution
@@ -98,6 +100,30 @@ struct Run {
     for (size_t k = 0; k < freeIndex.size(); ++k) p[freeIndex[k]] = x[k];
     return p;
   }
+  int ncon() const { return constraints->size(); }
+  // g(p) into the scratch vector.
+  const Eigen::VectorXd& constraintValues(const Eigen::VectorXd& p) {
+    constraints->values(p, g);
+    GAITAPP_DEMAND(g.size() == ncon(), "constraint values: expected " + std::to_string(ncon()) + ", got " +
+                                           std::to_string(g.size()));
+    return g;
+  }
+  // Whether p has a plan: every hard constraint's margin g + clearance > 0.
+  bool plannable(const Eigen::VectorXd& p) {
+    if (ncon() == 0) return true;
+    const Eigen::VectorXd& v = constraintValues(p);
+    for (int j = 0; j < ncon(); ++j)
+      if (constraints->info[j].hard && !(v[j] + constraints->info[j].clearance > 0)) return false;
+    return true;
+  }
+  // A finite-difference point q for the gradient at x: crosses no constraint that x keeps
+  // (g_j(q) >= min(0, g_j(x)) for all j), hence also has a plan.
+  bool admissibleStep(const Eigen::VectorXd& gx, const Eigen::VectorXd& q) {
+    const Eigen::VectorXd& v = constraintValues(q);
+    for (int j = 0; j < ncon(); ++j)
+      if (v[j] < std::min(0.0, gx[j])) return false;
+    return true;
+  }
 };
 
 class GaitNlp : public Ipopt::TNLP {
@@ -106,15 +132,22 @@ class GaitNlp : public Ipopt::TNLP {
 
   bool get_nlp_info(Index& n, Index& m, Index& nnzJ, Index& nnzH, IndexStyleEnum& style) override {
     n = static_cast<Index>(run_.freeIndex.size());
-    m = nnzJ = nnzH = 0;
+    m = run_.ncon();
+    nnzJ = n * m;  // dense
+    nnzH = 0;
     style = C_STYLE;
     return true;
   }
 
-  bool get_bounds_info(Index n, Number* xl, Number* xu, Index, Number*, Number*) override {
+  bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override {
     for (Index k = 0; k < n; ++k) {
       xl[k] = run_.lower[run_.freeIndex[k]];
       xu[k] = run_.upper[run_.freeIndex[k]];
+    }
+    // g(p) in [0, inf) (Ipopt's nlp_upper_bound_inf is 1e19).
+    for (Index j = 0; j < m; ++j) {
+      gl[j] = 0.0;
+      gu[j] = 2e19;
     }
     return true;
   }
@@ -124,23 +157,74 @@ class GaitNlp : public Ipopt::TNLP {
     return true;
   }
 
+  // A trial point with no plan, or whose pipeline evaluation fails, is an evaluation error:
+  // Ipopt shortens the step (a finite failure value could pass its filter as a step that
+  // reduces the constraint violation). The pipeline is never run where there is no plan.
   bool eval_f(Index, const Number* x, bool, Number& f) override {
-    return guarded([&] { f = run_.J->evaluate(run_.full(x)).objective; });
+    bool ok = true;
+    const bool fine = guarded([&] {
+      const Eigen::VectorXd p = run_.full(x);
+      if (!run_.plannable(p)) {
+        ++run_.result->rejectedPoints;
+        ok = false;
+        return;
+      }
+      const PointValue v = run_.J->evaluate(p);
+      f = v.objective;
+      ok = !v.failed;
+    });
+    return fine && ok;
   }
 
   bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
     return guarded([&] {
       const Eigen::VectorXd p = run_.full(x);
       run_.lastGradientAt = p;
+      std::function<bool(const Eigen::VectorXd&)> admissible;
+      Eigen::VectorXd gx;
+      if (run_.ncon() > 0) {
+        gx = run_.constraintValues(p);
+        admissible = [&](const Eigen::VectorXd& q) { return run_.admissibleStep(gx, q); };
+      }
       const Eigen::VectorXd gp = finiteDifferenceGradient(*run_.J, p, run_.lower, run_.upper,
                                                           run_.options->finiteDifferenceStep,
-                                                          run_.options->centralDifferences);
+                                                          run_.options->centralDifferences, nullptr, admissible);
       for (Index k = 0; k < n; ++k) g[k] = gp[run_.freeIndex[k]];
     });
   }
 
-  bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
-  bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override { return true; }
+  bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
+    return guarded([&] {
+      const Eigen::VectorXd& v = run_.constraintValues(run_.full(x));
+      for (Index j = 0; j < m; ++j) g[j] = v[j];
+    });
+  }
+
+  // Dense Jacobian of g by central differences of the constraint functions alone (closed
+  // forms: no pipeline evaluation); step 1e-6 max(|x_k|, 0.1 (upper_k - lower_k)).
+  bool eval_jac_g(Index n, const Number* x, bool, Index m, Index, Index* iRow, Index* jCol, Number* values) override {
+    if (!values) {
+      for (Index j = 0; j < m; ++j)
+        for (Index k = 0; k < n; ++k) {
+          iRow[j * n + k] = j;
+          jCol[j * n + k] = k;
+        }
+      return true;
+    }
+    return guarded([&] {
+      const Eigen::VectorXd p = run_.full(x);
+      for (Index k = 0; k < n; ++k) {
+        const int i = run_.freeIndex[k];
+        const double h = 1e-6 * std::max(std::abs(p[i]), 0.1 * (run_.upper[i] - run_.lower[i]));
+        Eigen::VectorXd q = p;
+        q[i] = p[i] + h;
+        const Eigen::VectorXd gp = run_.constraintValues(q);
+        q[i] = p[i] - h;
+        const Eigen::VectorXd& gm = run_.constraintValues(q);
+        for (Index j = 0; j < m; ++j) values[j * n + k] = (gp[j] - gm[j]) / (2 * h);
+      }
+    });
+  }
 
   void finalize_solution(Ipopt::SolverReturn, Index, const Number* x, const Number*, const Number*, Index,
                          const Number*, const Number*, Number, const Ipopt::IpoptData*,
@@ -169,12 +253,17 @@ class GaitNlp : public Ipopt::TNLP {
         *run_.out << progressLine(it, run_.result->termLabels, run_.result->termWeights, run_.J->failures(),
                                   run_.options->maxIterations)
                   << std::endl;
-      // Stall: J improved by less than tolerance x max(1, |J|) over the last 3 iterations
-      // (the finite-difference error floors Ipopt's dual infeasibility, and a failing region
-      // next to the iterate makes every line search back off to tiny steps).
+      // Stall: the lowest iterate J improved by less than tolerance x max(1, |J|) over the last
+      // 3 iterations (the finite-difference error floors Ipopt's dual infeasibility, and a
+      // failing region next to the iterate makes every line search back off to tiny steps).
+      // The lowest, not the last: with constraints Ipopt may raise J for a while to leave one.
       const auto& h = run_.result->history;
-      if (h.size() > 3 && !v.failed &&
-          h[h.size() - 4].objective - v.objective < run_.options->tolerance * std::max(1.0, std::abs(v.objective))) {
+      double before = HUGE_VAL, now = HUGE_VAL;  // lowest J up to 3 iterations ago, and up to now
+      for (size_t k = 0; k < h.size(); ++k) {
+        if (k + 3 < h.size()) before = std::min(before, h[k].objective);
+        now = std::min(now, h[k].objective);
+      }
+      if (h.size() > 3 && !v.failed && before - now < run_.options->tolerance * std::max(1.0, std::abs(now))) {
         run_.result->stalled = true;
         keepGoing = false;
       }
@@ -245,14 +334,23 @@ std::string progressLine(const OptimizationIteration& it, const std::vector<std:
   return buf;
 }
 
+OuterConstraints OuterConstraints::of(const Planner& planner) {
+  OuterConstraints c;
+  c.info = planner.constraints();
+  c.values = [&planner](const Eigen::VectorXd& p, Eigen::VectorXd& g) { planner.constraintValues(p, g); };
+  return c;
+}
+
 OptimizationResult optimizeGait(const std::vector<PlanParameter>& parameters, const CompositeObjective& objective,
-                                const GaitEvaluator& evaluate, const OuterOptions& options) {
+                                const GaitEvaluator& evaluate, const OuterOptions& options,
+                                const OuterConstraints& constraints) {
   const int np = static_cast<int>(parameters.size());
   GAITAPP_DEMAND(np > 0, "no parameters to optimize");
   OptimizationResult res;
   Run run;
   run.start = std::chrono::steady_clock::now();
   run.options = &options;
+  run.constraints = &constraints;
   run.result = &res;
   run.out = options.progress ? options.progress : &std::cout;
   run.p0.resize(np);
@@ -267,6 +365,8 @@ OptimizationResult optimizeGait(const std::vector<PlanParameter>& parameters, co
     GAITAPP_DEMAND(q.lower <= q.value && q.value <= q.upper, "parameter " + q.name + " outside its bounds");
     if (q.lower < q.upper) run.freeIndex.push_back(i);
   }
+  for (const PlanConstraint& c : constraints.info) res.constraintNames.push_back(c.name);
+  res.constraintsInitial = run.ncon() ? run.constraintValues(run.p0) : Eigen::VectorXd();
   res.termLabels = objective.labels();
   res.termWeights = objective.weights();
   // One worker per point of a gradient batch at most.
@@ -275,6 +375,9 @@ OptimizationResult optimizeGait(const std::vector<PlanParameter>& parameters, co
   WorkerPool pool(res.threads);
   CachedObjective J(objective, evaluate, pool);
   run.J = &J;
+  // The reported best gait satisfies the constraints (to Ipopt's constr_viol_tol 1e-4) if any does.
+  if (run.ncon() > 0)
+    J.setFeasibility([&run](const Eigen::VectorXd& p) { return run.constraintValues(p).minCoeff() >= -1e-4; });
 
   // J at the initial parameters: must succeed; it sets the failure value.
   const PointValue v0 = J.evaluate(run.p0);
@@ -319,6 +422,7 @@ OptimizationResult optimizeGait(const std::vector<PlanParameter>& parameters, co
   res.pFinal = run.haveFinal ? run.pFinal : res.history.back().p;
   const PointValue vf = J.evaluate(res.pFinal);
   res.objectiveFinal = vf.objective;
+  res.constraintsFinal = run.ncon() ? run.constraintValues(res.pFinal) : Eigen::VectorXd();
   res.termsFinal = vf.terms;
   res.evaluations = J.evaluations();
   res.failedEvaluations = J.failures();

@@ -5,6 +5,7 @@
 // finite differences evaluated in parallel, failed evaluations mapped to a finite penalty, and
 // the paper's stop "until it is smaller than the threshold".
 #include <atomic>
+#include <functional>
 #include <iosfwd>
 #include <map>
 #include <string>
@@ -39,6 +40,19 @@ struct OuterOptions {
   static OuterOptions fromSpec(const OptimizerSpec& spec);
 };
 
+/// Inequality constraints g(p) >= 0 on the whole parameter vector, e.g. a planner's
+/// (Planner::constraints, constraintValues; docs/optimization.md, "Planner constraints"). Ipopt
+/// keeps them with a finite-difference Jacobian of g alone (no pipeline evaluation); a trial
+/// point where a hard constraint's margin g + clearance is <= 0 has no plan and is not evaluated.
+struct OuterConstraints {
+  std::vector<PlanConstraint> info;                                          // m
+  std::function<void(const Eigen::VectorXd& p, Eigen::VectorXd& g)> values;  // g (m) at p (np)
+
+  /// The planner's constraints (none if it declares none).
+  static OuterConstraints of(const Planner& planner);
+  int size() const { return static_cast<int>(info.size()); }
+};
+
 /// One accepted Ipopt iterate.
 struct OptimizationIteration {
   int iteration = 0;
@@ -57,6 +71,10 @@ struct OptimizationResult {
   int evaluations = 0;           // distinct pipeline evaluations (cached repeats excluded)
   int failedEvaluations = 0;     // of which threw InputError / NumericalError
   std::map<std::string, FailureCause> failureCauses;  // failed evaluations by "stage: quantity" (or "input")
+  int rejectedPoints = 0;        // Ipopt trial points with no plan (a hard constraint's margin <= 0):
+                                 // not evaluated, an evaluation error for Ipopt (it shortens the step)
+  std::vector<std::string> constraintNames;        // m
+  Eigen::VectorXd constraintsInitial, constraintsFinal;  // m, g at pInitial and pFinal
   int threads = 1;               // workers used
   Eigen::VectorXd pInitial, pFinal;          // np
   double objectiveInitial = 0, objectiveFinal = 0;
@@ -82,8 +100,11 @@ struct OptimizationResult {
 /// SIGINT: while this runs (options.handleSigint), the first Ctrl-C sets a flag so that the
 /// run stops at the next iteration (status "User_Requested_Stop", interrupted = true, results
 /// kept); a second Ctrl-C kills the process as usual. The previous handler is restored after.
+/// `constraints` (optional): g(p) >= 0 kept by Ipopt; finite-difference steps that would cross
+/// one go the other way.
 OptimizationResult optimizeGait(const std::vector<PlanParameter>& parameters, const CompositeObjective& objective,
-                                const GaitEvaluator& evaluate, const OuterOptions& options);
+                                const GaitEvaluator& evaluate, const OuterOptions& options,
+                                const OuterConstraints& constraints = {});
 
 /// "iter 3  J 123.4  gmed_force 120.1  penalty 3.3  evals 28 (0 failed)  2.1 s  ETA 19 s"
 std::string progressLine(const OptimizationIteration& it, const std::vector<std::string>& labels,

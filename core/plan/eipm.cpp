@@ -1,5 +1,6 @@
 #include "core/plan/eipm.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -56,20 +57,39 @@ void checkSettings(const EipmParams& p) {
     fail("c_y", "must be > 0 so that the COG approaches the stance foot and returns, got " + num(p.c_y));
 }
 
+// The boundary postures of docs/eipm.md 3.1-3.2 (x_MS = zmp_MS = 0 still unknown, a_MS = 0)
+// and the single-support part of the velocity-periodicity sum of 3.3,
+// K = (x_hr - x_oto)(a_oto + a_hr) + (x_oic - x_hr)(a_hr + a_oic).
+struct Postures {
+  std::array<double, 5> x{}, z{}, a{};  // COG x, ZMP x (m), acceleration (m/s^2) at the events
+  double kv = 0;                        // g / (H + r), 1/s^2
+  double known = 0;                     // K, m^2/s^2
+};
+
+Postures boundaryPostures(const EipmParams& p) {
+  const double L = p.step_length;
+  Postures b;
+  b.kv = p.gravity / (p.height + p.pivot_height);
+  // Known postures: ZMP under heel, metatarsals, toe; TO is OTO one step ahead.
+  b.x = {p.x_oto, p.x_hr, p.x_oic, 0.0, p.x_oto + L};
+  b.z = {p.heel, p.metatarsal, p.toe, 0.0, L + p.heel};
+  for (int i : {0, 1, 2, 4}) b.a[i] = b.kv * (b.x[i] - b.z[i]);
+  b.known = (b.x[1] - b.x[0]) * (b.a[0] + b.a[1]) + (b.x[2] - b.x[1]) * (b.a[1] + b.a[2]);
+  return b;
+}
+
 // Sagittal half cycle (docs/eipm.md section 3): boundary postures, stages, durations.
 void planSagittal(const EipmParams& p, EipmPlan& plan) {
-  const double H = p.height, g = p.gravity, L = p.step_length;
-  const double kv = g / (H + p.pivot_height);
+  const double H = p.height, g = p.gravity;
+  const Postures b = boundaryPostures(p);
   auto& x = plan.x_events;
   auto& z = plan.zmp_events;
   auto& a = plan.a_events;
-  // Known postures: ZMP under heel, metatarsals, toe; TO is OTO one step ahead.
-  x = {p.x_oto, p.x_hr, p.x_oic, 0.0, p.x_oto + L};
-  z = {p.heel, p.metatarsal, p.toe, 0.0, L + p.heel};
-  for (int i : {0, 1, 2, 4}) a[i] = kv * (x[i] - z[i]);
+  x = b.x;
+  z = b.z;
+  a = b.a;
   // MS: horizontal force zero (a = 0, ZMP under the COG); x_MS from v(TO) = v(OTO).
-  a[3] = 0.0;
-  const double known = (x[1] - x[0]) * (a[0] + a[1]) + (x[2] - x[1]) * (a[1] + a[2]);
+  const double known = b.known;
   if (!(a[2] - a[4] > 1e-12))
     fail("x_oic", "the forward acceleration at OIC (" + num(a[2]) + " m/s^2) must exceed the one at TO (" +
                       num(a[4]) + " m/s^2) for a mid double-support posture to exist");
@@ -97,7 +117,7 @@ void planSagittal(const EipmParams& p, EipmPlan& plan) {
     st.zmp_offset = (x[i + 1] * z[i] - x[i] * z[i + 1]) / dx;
     st.sigma = 1.0;
     const std::string where = std::string("stage ") + kStageNames[i];
-    if (stageMinSquaredVelocity(dx, v[i], a[i], a[i + 1]) <= 0.0)
+    if (stageMinSquaredVelocity(dx, v[i] * v[i], a[i], a[i + 1]) <= 0.0)
       fail(i == 0 ? "v_oto" : "x_hr", "the COG stops before reaching " + std::string(kEventNames[i + 1]) +
                                           " (" + where + "); raise v_oto or move the postures");
     v[i + 1] = std::sqrt(v[i] * v[i] + dx * (a[i] + a[i + 1]));
@@ -198,6 +218,31 @@ EipmPlan planEipm(const EipmParams& p) {
   plan.double_support_fraction = t_ds / plan.cycle;
   plan.stance_fraction = (plan.half_cycle + t_ds) / plan.cycle;
   return plan;
+}
+
+EipmMargins eipmMargins(const EipmParams& p, double drop_floor) {
+  const Postures b = boundaryPostures(p);
+  const auto& x = b.x;
+  const auto& a = b.a;
+  EipmMargins m;
+  m.hr_after_oto = x[1] - x[0];
+  m.oic_after_hr = x[2] - x[1];
+  m.accel_drop = (a[2] - a[4]) / b.kv;
+  // x_MS - x_OIC = ((x_OIC - x_TO) a_TO - K) / (a_OIC - a_TO), x_TO - x_MS = ((x_TO - x_OIC) a_OIC + K) / (...),
+  // with the denominator floored so that both stay finite and keep their sign through a_OIC = a_TO.
+  const double den = b.kv * std::max(m.accel_drop, drop_floor);
+  m.ms_after_oic = ((x[2] - x[4]) * a[4] - b.known) / den;
+  m.ms_before_to = ((x[4] - x[2]) * a[2] + b.known) / den;
+  // v^2 along the four stages (trapezoid rule on a linear in x), from v_oto^2, any sign.
+  const double xs[5] = {x[0], x[1], x[2], x[2] + m.ms_after_oic, x[4]};
+  double w = p.v_oto * p.v_oto;
+  m.min_speed_sq = w;
+  for (int i = 0; i < 4; ++i) {
+    const double dx = xs[i + 1] - xs[i];
+    m.min_speed_sq = std::min(m.min_speed_sq, stageMinSquaredVelocity(dx, w, a[i], a[i + 1]));
+    w += dx * (a[i] + a[i + 1]);
+  }
+  return m;
 }
 
 EipmSample sampleEipm(const EipmPlan& plan, double t) {

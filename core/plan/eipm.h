@@ -90,6 +90,22 @@ struct EipmSample {
 /// Solves the EIPM for p. Throws InputError naming the parameter when p has no solution.
 EipmPlan planEipm(const EipmParams& p);
 
+/// The closed-form feasibility margins of the sagittal half cycle (docs/eipm.md, section 3.6):
+/// finite and continuous for every finite p, never throws. For settings that planEipm accepts
+/// and v_oto, s, c_y > 0, planEipm(p) succeeds exactly when every margin is > 0 (the accel
+/// margin > 1e-12 / k_v). The two MS margins divide by k_v max(accel_drop, drop_floor): they are
+/// the plan's x_MS - x_OIC and x_TO - x_MS wherever accel_drop >= drop_floor, with the same
+/// sign everywhere.
+struct EipmMargins {
+  double hr_after_oto = 0;  // x_hr - x_oto, m
+  double oic_after_hr = 0;  // x_oic - x_hr, m
+  double accel_drop = 0;    // (a_OIC - a_TO) / k_v = (x_oic - toe) - (x_oto - heel), m
+  double ms_after_oic = 0;  // x_MS - x_OIC, m
+  double ms_before_to = 0;  // x_TO - x_MS = x_oto + L - x_MS, m
+  double min_speed_sq = 0;  // smallest squared forward COG velocity over the half cycle, m^2/s^2
+};
+EipmMargins eipmMargins(const EipmParams& p, double drop_floor);
+
 /// Samples the plan at any time t (periodic, advancing one stride 2 L per cycle). No allocation.
 EipmSample sampleEipm(const EipmPlan& plan, double t);
 

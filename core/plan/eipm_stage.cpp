@@ -74,11 +74,11 @@ double stageTimeToReach(double k, double dx, double v0, double v1) {
   return 2.0 * h * A;
 }
 
-double stageMinSquaredVelocity(double dx, double v0, double a0, double a1) {
-  // v^2(s) = v0^2 + 2 (a0 s + (a1 - a0) s^2 / (2 dx)), s in [0, dx].
-  auto v2 = [&](double s) { return v0 * v0 + 2.0 * (a0 * s + 0.5 * (a1 - a0) * s * s / dx); };
-  double lo = std::min(v2(0.0), v2(dx));
-  if (a0 < 0.0 && a1 > 0.0) lo = std::min(lo, v2(-a0 * dx / (a1 - a0)));
+double stageMinSquaredVelocity(double dx, double v0sq, double a0, double a1) {
+  // v^2(s) = v0^2 + 2 (a0 s + (a1 - a0) s^2 / (2 dx)), s in [0, dx]: the ends, and the
+  // interior minimum v0^2 - a0^2 dx / (a1 - a0) where a changes sign from - to +.
+  double lo = std::min(v0sq, v0sq + dx * (a0 + a1));
+  if (dx > 0.0 && a0 < 0.0 && a1 > 0.0) lo = std::min(lo, v0sq - a0 * a0 * dx / (a1 - a0));
   return lo;
 }
 

@@ -48,8 +48,9 @@ StageEval evalStage(const EipmStage& s, double tau);
 double stageTimeToReach(double k, double dx, double v0, double v1);
 
 /// Smallest squared velocity on the way from x0 to x0 + dx when the acceleration goes linearly
-/// in x from a0 to a1 and the start velocity is v0 (v^2 is quadratic in x).
-double stageMinSquaredVelocity(double dx, double v0, double a0, double a1);
+/// in x from a0 to a1 and the squared start velocity is v0sq (v^2 is quadratic in x). Any
+/// v0sq (also <= 0, the continuous extension used by eipmMargins); dx <= 0: the smaller end.
+double stageMinSquaredVelocity(double dx, double v0sq, double a0, double a1);
 
 /// ZMP when the COG is at x, m.
 inline double stageZmp(const EipmStage& s, double x) { return s.zmp_slope * x + s.zmp_offset; }

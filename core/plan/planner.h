@@ -23,6 +23,20 @@ struct PlanParameter {
   double lower = -1e300, upper = 1e300;  // bounds for the outer optimization
 };
 
+/// One feasibility condition g(p) >= 0 that a planner declares for the outer optimization
+/// (docs/optimization.md, "Planner constraints"). g is in the constraint's unit, already
+/// minus a clearance: g(p) >= 0 keeps p that far inside the set where plan(p) succeeds and
+/// the plan is realizable; margin = g + clearance <= 0 is where it is not (see `hard`).
+struct PlanConstraint {
+  std::string name;       // e.g. "ms_before_to"
+  std::string meaning;    // one line
+  std::string unit;       // SI
+  double clearance = 0;   // g = margin - clearance, in the unit above
+  bool hard = true;       // true: plan(p) throws where margin <= 0 (the optimizer never
+                          // evaluates such p); false: plan(p) succeeds but the plan is not
+                          // realizable there (e.g. the ZMP leaves the support polygon)
+};
+
 /// The planned state at one time (ground frame).
 struct PlanSample {
   Eigen::Vector3d cog = Eigen::Vector3d::Zero();           // COG position, m
@@ -64,6 +78,17 @@ class Planner {
   /// Plans a cycle for p (same order as parameters()). Throws InputError naming the
   /// parameter when p has no solution.
   virtual std::unique_ptr<GaitPlan> plan(const Eigen::VectorXd& p) const = 0;
+  /// The inequality constraints g(p) >= 0 the outer optimization keeps (default: none).
+  virtual const std::vector<PlanConstraint>& constraints() const {
+    static const std::vector<PlanConstraint> kNone;
+    return kNone;
+  }
+  /// Writes g(p) (constraints().size()) for any finite p, including p where plan(p) throws:
+  /// cheap (no pipeline evaluation), never throws for a p of the right size, finite.
+  virtual void constraintValues(const Eigen::VectorXd& p, Eigen::VectorXd& g) const {
+    (void)p;
+    g.resize(0);
+  }
 };
 
 }  // namespace gaitapp

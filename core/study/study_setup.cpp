@@ -12,6 +12,8 @@ std::unique_ptr<Planner> makeStudyPlanner(const StudySpec& study, const Model& m
   };
   setDefault("mass", model.totalMass());
   setDefault("gravity", model.spec().gravity.norm());
+  // The feet's contact half width (the pipeline's) bounds the planned ZMP in double support.
+  if (study.plannerType == "eipm") setDefault("foot_half_width", study.pipeline.getDouble("foot.half_width", PipelineSettings{}.footHalfWidth));
   if (model.bodyIndex("calcn_r") >= 0 && model.bodyIndex("talus_r") >= 0) {
     const FootMeasures fm = measureFoot(model);
     // The planned ZMP stays inside the part of the foot on the ground: 1 cm ahead of the heel

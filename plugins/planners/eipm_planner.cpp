@@ -2,6 +2,7 @@
 // Planner interface, in OpenSim's ground frame.
 #include "plugins/planners/eipm_planner.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/plan/eipm.h"
@@ -72,6 +73,31 @@ class EipmGaitPlan : public GaitPlan {
   }
 
   const EipmPlan& eipm() const { return plan_; }
+
+  // Lateral margin of the planned ZMP inside the double-support polygon (docs/eipm.md 3.7):
+  // the trailing toes and the leading heel, each +-halfWidth wide, span the parallelogram
+  // whose centre line runs from (toe, trailing foot) to (L + heel, leading foot); the ZMP
+  // implied by the planned force and moment must stay within halfWidth of that line. Right
+  // stance half cycle (the left one is its mirror image), ground frame. Nothing allocated.
+  double supportMargin(double halfWidth) const {
+    const EipmParams& e = plan_.params;
+    const double lateral = 0.5 * plan_.step_width;
+    const double back = e.toe, front = e.step_length + e.heel;  // rel. the right ankle at x = 0
+    const double t0 = plan_.events[2], t1 = plan_.events[4];
+    constexpr int kSamples = 48;
+    double worst = 0;
+    PlanSample s;
+    for (int k = 0; k <= kSamples; ++k) {
+      sample(k < kSamples ? t0 + (t1 - t0) * k / kSamples : t1 - 1e-9 * (t1 - t0), s);
+      // (zmp - cog) x F = Ldot with zmp on the ground (y = 0).
+      const double ry = -s.cog.y();
+      const double zx = s.cog.x() + (s.angMomRate.z() + ry * s.force.x()) / s.force.y();
+      const double zz = s.cog.z() + (ry * s.force.z() - s.angMomRate.x()) / s.force.y();
+      const double u = std::clamp((zx - back) / (front - back), 0.0, 1.0);
+      worst = std::max(worst, std::abs(zz - lateral * (1.0 - 2.0 * u)));  // right foot at +lateral
+    }
+    return halfWidth - worst;
+  }
 
  private:
   EipmPlan plan_;
@@ -152,11 +178,35 @@ const SettingDef kSettings[] = {
      &EipmParams::pivot_height},
 };
 
+// The constraints g(p) >= 0 (docs/eipm.md 3.6-3.7); g = margin - clearance. Clearances: 1 cm
+// between the single-support postures and for the acceleration drop (also the floor of the
+// MS margins' denominator), 5 mm for MS inside the double support, v >= 0.1 m/s, and the 1 cm
+// that zmp_lateral_limit also keeps from the foot's edge.
+constexpr double kDropFloor = 0.01;
+enum Constraint { kHrAfterOto, kOicAfterHr, kAccelDrop, kMsAfterOic, kMsBeforeTo, kMinSpeed, kZmpSupport, kArcReach };
+const PlanConstraint kConstraints[] = {
+    {"hr_after_oto", "COG at HR ahead of the COG at OTO: x_hr - x_oto", "m", 0.01, true},
+    {"oic_after_hr", "COG at OIC ahead of the COG at HR: x_oic - x_hr", "m", 0.01, true},
+    {"accel_drop", "forward acceleration at OIC above the one at TO, (a_OIC - a_TO) / k_v", "m", kDropFloor, true},
+    {"ms_after_oic", "COG at MS (periodicity) ahead of the COG at OIC: x_MS - x_oic", "m", 0.005, true},
+    {"ms_before_to", "COG at MS behind the COG at TO: x_oto + L - x_MS", "m", 0.005, true},
+    {"min_speed_sq", "smallest squared forward COG velocity over the half cycle", "m^2/s^2", 0.01, true},
+    {"zmp_support", "planned ZMP inside the double-support polygon (trailing toes, leading heel): lateral margin",
+     "m", 0.01, false},
+    {"arc_reach", "arc profile: vertical_radius beyond the COG's distance from the apex at OTO and OIC", "m", 0.01,
+     true},
+};
+
 class EipmPlanner : public Planner {
  public:
   explicit EipmPlanner(const PropertyMap& props) {
     for (const auto& s : kSettings) base_.*s.field = props.getDouble(s.name, base_.*s.field);
+    halfWidth_ = props.getDouble("foot_half_width", halfWidth_);
+    if (!(halfWidth_ > 0 && std::isfinite(halfWidth_)))
+      throw InputError(props.locOf("foot_half_width"), "foot_half_width must be > 0 m");
     vertical_ = readVerticalProfile(props);
+    for (const auto& c : kConstraints)
+      if (&c != &kConstraints[kArcReach] || vertical_.kind == VerticalProfile::Kind::kArc) constraints_.push_back(c);
     for (const auto& d : kParams) {
       PlanParameter p{d.name, d.meaning, d.unit, props.getDouble(d.name, base_.*d.field), d.lower, d.upper};
       std::string bk = std::string("bounds.") + d.name;
@@ -189,15 +239,46 @@ class EipmPlanner : public Planner {
   const std::vector<PlanParameter>& parameters() const override { return params_; }
 
   std::unique_ptr<GaitPlan> plan(const Eigen::VectorXd& p) const override {
+    return std::make_unique<EipmGaitPlan>(planEipm(paramsOf(p)), vertical_);
+  }
+
+  const std::vector<PlanConstraint>& constraints() const override { return constraints_; }
+
+  void constraintValues(const Eigen::VectorXd& p, Eigen::VectorXd& g) const override {
+    const EipmParams e = paramsOf(p);
+    const EipmMargins m = eipmMargins(e, kDropFloor);
+    double margin[8] = {m.hr_after_oto, m.oic_after_hr, m.accel_drop, m.ms_after_oic,
+                        m.ms_before_to, m.min_speed_sq, -halfWidth_, 0.0};
+    // The arc reaches the COG at OTO and OIC (core/plan/vertical_motion.cpp).
+    margin[kArcReach] = vertical_.radius - std::max(std::abs(e.x_oto - vertical_.apex), std::abs(e.x_oic - vertical_.apex));
+    // The ZMP margin needs the plan; where there is none it is -foot_half_width (sign only).
+    bool plannable = true;
+    for (size_t j = 0; j < constraints_.size(); ++j)
+      if (constraints_[j].hard) plannable = plannable && margin[j] > 0;
+    if (plannable) {
+      try {
+        margin[kZmpSupport] = EipmGaitPlan(planEipm(e), vertical_).supportMargin(halfWidth_);
+      } catch (const InputError&) {
+        margin[kZmpSupport] = -halfWidth_;
+      }
+    }
+    g.resize(static_cast<Eigen::Index>(constraints_.size()));
+    for (Eigen::Index j = 0; j < g.size(); ++j) g[j] = margin[j] - constraints_[j].clearance;
+  }
+
+ private:
+  // The study's settings with p (same order as parameters()) in place.
+  EipmParams paramsOf(const Eigen::VectorXd& p) const {
     if (p.size() != static_cast<Eigen::Index>(params_.size()))
       throw InputError("eipm: expected " + std::to_string(params_.size()) + " parameters, got " + std::to_string(p.size()));
     EipmParams e = base_;
     for (size_t i = 0; i < params_.size(); ++i) e.*kParams[i].field = p[i];
-    return std::make_unique<EipmGaitPlan>(planEipm(e), vertical_);
+    return e;
   }
 
- private:
   EipmParams base_;
+  double halfWidth_ = 0.04;  // foot half width for the support polygon, m
+  std::vector<PlanConstraint> constraints_;
   VerticalProfile vertical_;  // planned COG height profile
   std::vector<PlanParameter> params_;
 };
@@ -217,6 +298,8 @@ void registerEipmPlanner(Registry& registry) {
   info.params.push_back({"vertical_radius", "arc profile: radius of the single-support vault over the stance ankle "
                          "(H is its top)", "m", "-"});
   info.params.push_back({"vertical_apex", "arc profile: COG x (rel. stance ankle) at the top of the vault", "m", "0"});
+  info.params.push_back({"foot_half_width", "half width of the feet's contact for the double-support ZMP constraint "
+                         "(default: the pipeline's foot half_width)", "m", "0.04", 0, 1e300});
   info.params.push_back({"zmp_lateral_limit", "varying height: largest lateral ZMP offset from the stance foot's line "
                          "in single support (docs/eipm.md)", "m", "0.03", 0, 1e300});
   for (const auto& p : kParams)

@@ -87,7 +87,7 @@ TEST(EipmStage, TimeToReachLandsOnEndPosition) {
     const double dx = dxd(rng), v0 = vd(rng), a0 = ad(rng);
     const double k = n % 10 == 0 ? 0.0 : kd(rng);
     const double a1 = a0 + k * dx;
-    if (stageMinSquaredVelocity(dx, v0, a0, a1) <= 0.0) continue;
+    if (stageMinSquaredVelocity(dx, v0 * v0, a0, a1) <= 0.0) continue;
     const double v1 = std::sqrt(v0 * v0 + dx * (a0 + a1));
     const double T = stageTimeToReach(k, dx, v0, v1);
     ASSERT_GT(T, 0.0);
@@ -104,9 +104,9 @@ TEST(EipmStage, TimeToReachLandsOnEndPosition) {
 
 TEST(EipmStage, UnreachableEndIsReported) {
   // Strong deceleration: v^2 goes negative before dx.
-  EXPECT_LE(stageMinSquaredVelocity(0.3, 0.5, -2.0, -1.0), 0.0);
+  EXPECT_LE(stageMinSquaredVelocity(0.3, 0.5 * 0.5, -2.0, -1.0), 0.0);
   // Hyperbolic dip: a0 < 0 < a1 with v^2 dipping below zero inside, positive at both ends.
-  EXPECT_LE(stageMinSquaredVelocity(0.3, 0.2, -3.0, 3.0), 0.0);
+  EXPECT_LE(stageMinSquaredVelocity(0.3, 0.2 * 0.2, -3.0, 3.0), 0.0);
   EXPECT_LT(stageTimeToReach(20.0, 0.3, 0.2, 0.2), 0.0);
 }
 
