@@ -147,6 +147,7 @@ int runStudy(Registry& registry, const std::vector<std::string>& args) {
     for (const auto& [cause, c] : opt.failureCauses) causes[cause] = {{"count", c.count}, {"first", c.first}};
     oj["failure_causes"] = causes;
     oj["rejected_points"] = opt.rejectedPoints;
+    oj["best_feasible"] = opt.bestFeasible;
     // The planner's constraints g(p) >= 0 at the initial p and at the pathological gait's p.
     if (!opt.constraintNames.empty()) {
       Eigen::VectorXd gFinal;

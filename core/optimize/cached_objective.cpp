@@ -54,7 +54,7 @@ std::vector<PointValue> CachedObjective::evaluate(const std::vector<Eigen::Vecto
       if (c.count++ == 0) c.first = values[i].error;
     } else {
       // Feasible first, then the lowest J (strict <: the first of equals in point order).
-      const bool feasible = !feasible_ || feasible_(todo[i]);
+      const bool feasible = !feasible_ || feasible_(todo[i], results[i]);
       if (!hasBest_ || (feasible && !bestFeasible_) ||
           (feasible == bestFeasible_ && values[i].objective < bestObjective_)) {
         hasBest_ = true;

@@ -57,13 +57,16 @@ class CachedObjective {
   int failures() const { return failures_; }        // of which failed
   /// Failed evaluations by cause (PointValue::cause), for the summary.
   const std::map<std::string, FailureCause>& failureCauses() const { return causes_; }
-  /// Points for which `feasible` holds (e.g. every constraint g(p) >= 0) rank before the
-  /// others when the best evaluation is chosen (default: all points are feasible).
-  void setFeasibility(std::function<bool(const Eigen::VectorXd&)> feasible) { feasible_ = std::move(feasible); }
+  /// Evaluations for which `feasible` holds (e.g. every constraint g(p) >= 0) rank before the
+  /// others when the best one is chosen (default: all are feasible). Called once per
+  /// successful evaluation, in point order.
+  using Feasibility = std::function<bool(const Eigen::VectorXd& p, const GaitResult& result)>;
+  void setFeasibility(Feasibility feasible) { feasible_ = std::move(feasible); }
   bool hasBest() const { return hasBest_; }
   /// Lowest J of the successful evaluations at feasible points (of all, if none was feasible).
   const GaitResult& best() const { return best_; }
   double bestObjective() const { return bestObjective_; }
+  bool bestFeasible() const { return bestFeasible_; }
   const CompositeObjective& objective() const { return objective_; }
 
  private:
@@ -74,7 +77,7 @@ class CachedObjective {
   double failureValue_ = 0;
   int evaluations_ = 0, failures_ = 0;
   std::map<std::string, FailureCause> causes_;
-  std::function<bool(const Eigen::VectorXd&)> feasible_;
+  Feasibility feasible_;
   bool hasBest_ = false, bestFeasible_ = false;
   GaitResult best_;
   double bestObjective_ = 0;

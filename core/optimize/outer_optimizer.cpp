@@ -375,9 +375,12 @@ OptimizationResult optimizeGait(const std::vector<PlanParameter>& parameters, co
   WorkerPool pool(res.threads);
   CachedObjective J(objective, evaluate, pool);
   run.J = &J;
-  // The reported best gait satisfies the constraints (to Ipopt's constr_viol_tol 1e-4) if any does.
+  // The reported best gait satisfies the constraints (to Ipopt's constr_viol_tol 1e-4) if any
+  // evaluation does.
   if (run.ncon() > 0)
-    J.setFeasibility([&run](const Eigen::VectorXd& p) { return run.constraintValues(p).minCoeff() >= -1e-4; });
+    J.setFeasibility([&run](const Eigen::VectorXd& p, const GaitResult&) {
+      return run.constraintValues(p).minCoeff() >= -1e-4;
+    });
 
   // J at the initial parameters: must succeed; it sets the failure value.
   const PointValue v0 = J.evaluate(run.p0);
@@ -428,6 +431,7 @@ OptimizationResult optimizeGait(const std::vector<PlanParameter>& parameters, co
   res.failedEvaluations = J.failures();
   res.failureCauses = J.failureCauses();
   res.objectiveBest = J.bestObjective();
+  res.bestFeasible = J.bestFeasible();
   res.best = J.best();
   res.wallSeconds = run.elapsed();
   return res;

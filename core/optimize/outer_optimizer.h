@@ -88,7 +88,9 @@ struct OptimizationResult {
                                  // max(1, |J|) over the last 3 iterations
   double wallSeconds = 0;
   // The best evaluation found (lowest J over every successful evaluation, finite-difference
-  // points included) and its GaitResult (result.p is its p).
+  // points included, that satisfies the constraints to 1e-4; over all successful ones if none
+  // does) and its GaitResult (result.p is its p).
+  bool bestFeasible = true;       // the best satisfies the constraints
   double objectiveBest = 0;
   GaitResult best;
 };

@@ -13,6 +13,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 const char* const kStageNames[4] = {"OTO->HR", "HR->OIC", "OIC->MS", "MS->TO"};
 const char* const kEventNames[5] = {"OTO", "HR", "OIC", "MS", "TO"};
+// The COG counts as stopped below 0.1 % of v_oto: (1e-3)^2 of v_oto^2. Closer to a standstill
+// the stage durations diverge and the closed forms lose the angular-momentum periodicity.
+constexpr double kStopFractionSq = 1e-6;
 
 // Throws the one-line input error naming the parameter.
 [[noreturn]] void fail(const std::string& param, const std::string& msg) {
@@ -117,7 +120,7 @@ void planSagittal(const EipmParams& p, EipmPlan& plan) {
     st.zmp_offset = (x[i + 1] * z[i] - x[i] * z[i + 1]) / dx;
     st.sigma = 1.0;
     const std::string where = std::string("stage ") + kStageNames[i];
-    if (stageMinSquaredVelocity(dx, v[i] * v[i], a[i], a[i + 1]) <= 0.0)
+    if (stageMinSquaredVelocity(dx, v[i] * v[i], a[i], a[i + 1]) <= kStopFractionSq * v[0] * v[0])
       fail(i == 0 ? "v_oto" : "x_hr", "the COG stops before reaching " + std::string(kEventNames[i + 1]) +
                                           " (" + where + "); raise v_oto or move the postures");
     v[i + 1] = std::sqrt(v[i] * v[i] + dx * (a[i] + a[i + 1]));
@@ -242,6 +245,7 @@ EipmMargins eipmMargins(const EipmParams& p, double drop_floor) {
     m.min_speed_sq = std::min(m.min_speed_sq, stageMinSquaredVelocity(dx, w, a[i], a[i + 1]));
     w += dx * (a[i] + a[i + 1]);
   }
+  m.min_speed_sq -= kStopFractionSq * p.v_oto * p.v_oto;
   return m;
 }
 

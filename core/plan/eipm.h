@@ -102,7 +102,8 @@ struct EipmMargins {
   double accel_drop = 0;    // (a_OIC - a_TO) / k_v = (x_oic - toe) - (x_oto - heel), m
   double ms_after_oic = 0;  // x_MS - x_OIC, m
   double ms_before_to = 0;  // x_TO - x_MS = x_oto + L - x_MS, m
-  double min_speed_sq = 0;  // smallest squared forward COG velocity over the half cycle, m^2/s^2
+  double min_speed_sq = 0;  // smallest squared forward COG velocity over the half cycle less
+                            // (1e-3 v_oto)^2 (slower counts as stopped), m^2/s^2
 };
 EipmMargins eipmMargins(const EipmParams& p, double drop_floor);
 

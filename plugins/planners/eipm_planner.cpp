@@ -83,12 +83,16 @@ class EipmGaitPlan : public GaitPlan {
     const EipmParams& e = plan_.params;
     const double lateral = 0.5 * plan_.step_width;
     const double back = e.toe, front = e.step_length + e.heel;  // rel. the right ankle at x = 0
-    const double t0 = plan_.events[2], t1 = plan_.events[4];
-    constexpr int kSamples = 48;
+    // 24 samples in each double-support stage (OIC->MS, MS->TO: the second can be very short
+    // and carries the ZMP's jump to the leading heel), and TO itself.
+    constexpr int kPerStage = 24;
     double worst = 0;
     PlanSample s;
-    for (int k = 0; k <= kSamples; ++k) {
-      sample(k < kSamples ? t0 + (t1 - t0) * k / kSamples : t1 - 1e-9 * (t1 - t0), s);
+    for (int k = 0; k <= 2 * kPerStage; ++k) {
+      const int stage = 2 + std::min(k / kPerStage, 1);
+      const double t0 = plan_.events[stage], t1 = plan_.events[stage + 1];
+      const double t = k < 2 * kPerStage ? t0 + (t1 - t0) * (k % kPerStage) / kPerStage : t1 - 1e-9 * (t1 - t0);
+      sample(t, s);
       // (zmp - cog) x F = Ldot with zmp on the ground (y = 0).
       const double ry = -s.cog.y();
       const double zx = s.cog.x() + (s.angMomRate.z() + ry * s.force.x()) / s.force.y();

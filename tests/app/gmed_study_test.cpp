@@ -50,9 +50,15 @@ TEST(GmedStudy, WaddlingEmerges) {
             0.7 * n["peak_hip_abduction_moment_nm_per_kg"].get<double>());
   // Both gaits still follow their plans.
   // Reserves within 5 % of each joint's peak torque, and the ground force split leaves a
-  // pelvis residual force under 1 % of body weight (the 2 N m moment goal is not met yet).
+  // pelvis residual force under 1 % of body weight and a residual moment under 2 N m (the
+  // planned ZMP stays inside the double-support polygon: the zmp_support constraint).
   EXPECT_LE(p["max_reserve_fraction_of_peak_torque"].get<double>(), 0.05);
   EXPECT_LE(p["max_pelvis_residual_force_n"].get<double>(), 0.01 * 75.1646 * 9.80665);
+  EXPECT_LE(p["max_pelvis_residual_moment_nm"].get<double>(), 2.0);
+  EXPECT_LE(n["max_pelvis_residual_moment_nm"].get<double>(), 2.0);
+  // The optimizer stays where the planner has a plan: no "input" failures.
+  EXPECT_FALSE(o["failure_causes"].contains("input")) << o["failure_causes"].dump();
+  EXPECT_GE(o["constraints"]["zmp_support"]["final"].get<double>(), -1e-4);
   EXPECT_LE(p["com_max_error_m"].get<double>(), 1e-3);
   EXPECT_LE(p["stance_foot_max_slip_m"].get<double>(), 1e-3);
   for (const char* f : {"pathological/motion.mot", "pathological/muscle_forces.sto", "optimization.sto"})

@@ -1,6 +1,7 @@
 // `gaitapp sweep` with continuation along k, end to end on a 3-study chain (the effort study of
-// examples/gmed_sweep cut to one optimizer iteration at 50 Hz): each study starts from the
-// previous k's optimum p (read back from both summary.json files), MPI ranks give the same
+// examples/gmed_sweep cut to two optimizer iterations at 50 Hz; one is not enough: it moves
+// away from the constraint ms_before_to, which the base p keeps by 0.27 mm, and raises J):
+// each study starts from the previous k's optimum p (read back from both summary.json files), MPI ranks give the same
 // rows, and a sweep killed after the first study resumes to the rows of a clean run.
 #include <cstdlib>
 #include <filesystem>
@@ -21,7 +22,7 @@ namespace fs = std::filesystem;
 std::string chainSweep(const std::string& tag) {
   const std::string dir = test::tempDir(tag);
   std::string study = test::slurp(test::sourceDir() + "/examples/gmed_sweep/study.xml");
-  study = test::replaced(study, "<max_iterations>25</max_iterations>", "<max_iterations>1</max_iterations>");
+  study = test::replaced(study, "<max_iterations>25</max_iterations>", "<max_iterations>2</max_iterations>");
   study = test::replaced(study, "<sample_rate>100</sample_rate>", "<sample_rate>50</sample_rate>");
   std::ofstream(dir + "/study.xml") << study;
   std::ofstream(dir + "/sweep.xml") << "<GaitSweep name=\"chain\">\n  <study>study.xml</study>\n  <axes>\n"

@@ -83,6 +83,28 @@ TEST_F(CachedObjectiveTest, StepsStayInBoundsAndFailedStepsUseTheOtherSide) {
 
 // Failures are tallied by "stage: quantity" (NumericalError) or "input" (InputError), each
 // with the message of the first one in point order, whatever the thread count.
+// An inadmissible forward step (it would cross a constraint) goes backward and is never
+// evaluated: the error is then -c_i h_i (backward differences of a quadratic).
+TEST_F(CachedObjectiveTest, InadmissibleStepsGoTheOtherWayWithoutBeingEvaluated) {
+  WorkerPool pool(1);
+  std::vector<Eigen::VectorXd> seen;
+  CachedObjective f(*J, [&](const Eigen::VectorXd& p, int) { seen.push_back(p); return gait(p); }, pool);
+  // Admissible: p_0 <= x_0 (a constraint active at x on the first parameter only).
+  auto admissible = [&](const Eigen::VectorXd& q) { return q[0] <= x[0]; };
+  const Eigen::VectorXd g = finiteDifferenceGradient(f, x, lower, upper, 1e-4, false, nullptr, admissible);
+  const Eigen::Vector3d h(1e-4 * 0.2, 1e-4 * 0.2, 1e-4 * 1.0);
+  const Eigen::VectorXd err = g - analytic(x);
+  EXPECT_NEAR(err[0], -gait.c[0] * h[0], 1e-6);
+  for (int i = 1; i < 3; ++i) EXPECT_NEAR(err[i], gait.c[i] * h[i], 1e-6) << i;
+  EXPECT_EQ(f.evaluations(), 4);
+  for (const auto& p : seen) EXPECT_LE(p[0], x[0]);
+  // Central differences leave the inadmissible side out: one-sided on p_0, exact elsewhere.
+  const Eigen::VectorXd gc = finiteDifferenceGradient(f, x, lower, upper, 1e-4, true, nullptr, admissible);
+  EXPECT_NEAR(gc[0] - analytic(x)[0], -gait.c[0] * h[0], 1e-6);
+  EXPECT_LT((gc - analytic(x)).tail(2).cwiseAbs().maxCoeff(), 1e-6);
+  for (const auto& p : seen) EXPECT_LE(p[0], x[0]);
+}
+
 TEST_F(CachedObjectiveTest, FailuresAreCountedByCauseWithTheFirstMessage) {
   for (int threads : {1, 2}) {
     WorkerPool pool(threads);

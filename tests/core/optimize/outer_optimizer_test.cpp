@@ -1,6 +1,7 @@
 // The outer optimizer on synthetic evaluators with a known minimum (synthetic_gait.h).
 #include "core/optimize/outer_optimizer.h"
 
+#include <cmath>
 #include <csignal>
 #include <cstring>
 #include <mutex>
@@ -147,6 +148,77 @@ TEST_F(OuterOptimizerTest, AFailingRegionGivesFiniteObjectivesAndCountedFailures
   std::printf("failing region: %s, %d iterations, %d evaluations, %d failed, x_oto %.6f (boundary -0.2), J %.6g "
               "(constrained minimum 205.5)\n",
               r.status.c_str(), r.iterations, r.evaluations, r.failedEvaluations, r.pFinal[0], r.objectiveFinal);
+}
+
+// Two planner-style constraints whose unconstrained optimum lies beyond them: a hard one,
+// x_oto >= -0.2 (margin x_oto + 0.2, clearance 0.01; the evaluator has no plan at or below
+// -0.2), and a soft nonlinear one, s <= 0.08 - 0.05 (v_oto - 1.2)^2 (clearance 0).
+OuterConstraints syntheticConstraints() {
+  OuterConstraints c;
+  c.info = {{"x_oto_min", "", "m", 0.01, true}, {"s_max", "", "m", 0.0, false}};
+  c.values = [](const Eigen::VectorXd& p, Eigen::VectorXd& g) {
+    g.resize(2);
+    g[0] = p[0] + 0.2 - 0.01;
+    g[1] = 0.08 - p[4] - 0.05 * (p[3] - 1.2) * (p[3] - 1.2);
+  };
+  return c;
+}
+
+// min over v of 50 (v - 1.6)^2 + 2000 (s(v) - 0.09)^2 on s(v) = 0.08 - 0.05 (v - 1.2)^2
+// (golden section; the soft constraint active), the (v_oto, s) part of A(p) - 200.
+double constrainedVsMinimum(double& vBest) {
+  auto f = [](double v) {
+    const double s = 0.08 - 0.05 * (v - 1.2) * (v - 1.2);
+    return 50 * (v - 1.6) * (v - 1.6) + 2000 * (s - 0.09) * (s - 0.09);
+  };
+  double a = 1.0, b = 2.0;
+  const double r = 0.5 * (std::sqrt(5.0) - 1);
+  for (int k = 0; k < 200; ++k) {
+    const double c = b - r * (b - a), d = a + r * (b - a);
+    if (f(c) < f(d)) b = d;
+    else a = c;
+  }
+  vBest = 0.5 * (a + b);
+  return f(vBest);
+}
+
+TEST_F(OuterOptimizerTest, ConstraintsStopIpoptOnThemWithoutFailedEvaluations) {
+  CompositeObjective J = composite();
+  const OuterConstraints cons = syntheticConstraints();
+  std::mutex m;
+  int noPlan = 0;
+  double worstSoft = 0;
+  auto eval = [&](const Eigen::VectorXd& p, int) {
+    std::lock_guard<std::mutex> lock(m);
+    if (p[0] + 0.2 <= 0) {
+      ++noPlan;
+      throw InputError("eipm: no plan");
+    }
+    Eigen::VectorXd g;
+    cons.values(p, g);
+    worstSoft = std::min(worstSoft, g[1]);
+    return gait(p);
+  };
+  const OptimizationResult r = optimizeGait(params(), J, eval, options, cons);
+  double v = 0;
+  const double vs = constrainedVsMinimum(v);
+  // x_oto on its constraint (-0.19), v_oto and s on theirs, x_oic on its bound, the rest at p*.
+  const double expected = 200 + 400 * 0.06 * 0.06 + 200 * 0.15 * 0.15 + vs;
+  EXPECT_EQ(r.failedEvaluations, 0);
+  EXPECT_EQ(noPlan, 0);
+  EXPECT_NEAR(r.pFinal[0], -0.19, 1e-4) << r.status;
+  EXPECT_NEAR(r.pFinal[3], v, 1e-3);
+  EXPECT_NEAR(r.pFinal[4], 0.08 - 0.05 * (v - 1.2) * (v - 1.2), 1e-4);
+  EXPECT_NEAR(r.pFinal[2], 0.60, 1e-6);
+  EXPECT_NEAR(r.objectiveFinal, expected, 2e-2);
+  ASSERT_EQ(r.constraintsFinal.size(), 2);
+  EXPECT_GT(r.constraintsFinal.minCoeff(), -1e-4);
+  EXPECT_TRUE(r.bestFeasible);
+  std::printf("constrained: %s, %d iterations, %d evaluations (%d failed, %d trial points rejected), x_oto %.6f "
+              "(constraint -0.19), g %.2e %.2e, J %.6g (constrained minimum %.6g), most violated soft g at an "
+              "evaluated point %.2e\n",
+              r.status.c_str(), r.iterations, r.evaluations, r.failedEvaluations, r.rejectedPoints, r.pFinal[0],
+              r.constraintsFinal[0], r.constraintsFinal[1], r.objectiveFinal, expected, worstSoft);
 }
 
 TEST_F(OuterOptimizerTest, StopsOnceTheObjectiveIsBelowTheThreshold) {
