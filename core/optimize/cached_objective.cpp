@@ -90,7 +90,8 @@ Eigen::VectorXd finiteDifferenceGradient(CachedObjective& J, const Eigen::Vector
   auto fits = [&](Eigen::Index i, double d) { return x[i] + d >= lower[i] && x[i] + d <= upper[i]; };
   auto allowed = [&](Eigen::Index i, double d) { return !admissible || admissible(shifted(i, d)); };
   // Step per parameter; forward if it fits below the upper bound, else backward; the other
-  // way if that one is not admissible and the other is.
+  // way if that one is not admissible and the other is; halved (up to 2^-20) while neither is
+  // (e.g. at a bound, next to a constraint).
   Eigen::VectorXd h(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const double range = upper[i] - lower[i];
@@ -100,7 +101,10 @@ Eigen::VectorXd finiteDifferenceGradient(CachedObjective& J, const Eigen::Vector
     if (step <= room) h[i] = step;                  // forward
     else if (step <= roomBelow) h[i] = -step;       // backward, at the upper bound
     else h[i] = room >= roomBelow ? room : -roomBelow;  // range narrower than the step
-    if (h[i] != 0 && !allowed(i, h[i]) && fits(i, -h[i]) && allowed(i, -h[i])) h[i] = -h[i];
+    for (int k = 0; k <= 20 && h[i] != 0 && !allowed(i, h[i]); ++k) {
+      if (fits(i, -h[i]) && allowed(i, -h[i])) h[i] = -h[i];
+      else if (k < 20) h[i] *= 0.5;
+    }
   }
   // First batch: one point per parameter (two for central differences, where both fit).
   std::vector<Eigen::VectorXd> pts;

@@ -92,7 +92,8 @@ class CachedObjective {
 /// `failedPoints` (optional) receives the number of failed points met. `admissible`
 /// (optional, e.g. "crosses no planner constraint"): a step whose point is not admissible goes
 /// the other way instead, where that fits the bounds and is admissible (that point is then
-/// never evaluated); for central differences an inadmissible side is left out (one-sided).
+/// never evaluated); if neither side is, the step is halved until one is (at most 20 times,
+/// then the last step is evaluated). For central differences an inadmissible side is left out.
 Eigen::VectorXd finiteDifferenceGradient(CachedObjective& J, const Eigen::VectorXd& x, const Eigen::VectorXd& lower,
                                          const Eigen::VectorXd& upper, double relStep, bool central,
                                          int* failedPoints = nullptr,

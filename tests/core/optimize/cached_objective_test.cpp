@@ -105,6 +105,21 @@ TEST_F(CachedObjectiveTest, InadmissibleStepsGoTheOtherWayWithoutBeingEvaluated)
   for (const auto& p : seen) EXPECT_LE(p[0], x[0]);
 }
 
+// At the upper bound the step must go backward; if that crosses a constraint too it is
+// halved until it does not (here twice: h / 4).
+TEST_F(CachedObjectiveTest, InadmissibleStepsAtABoundAreHalved) {
+  WorkerPool pool(1);
+  std::vector<Eigen::VectorXd> seen;
+  CachedObjective f(*J, [&](const Eigen::VectorXd& p, int) { seen.push_back(p); return gait(p); }, pool);
+  upper[0] = x[0];
+  const double h = 1e-4 * 0.2;
+  auto admissible = [&](const Eigen::VectorXd& q) { return q[0] >= x[0] - 0.3 * h; };
+  const Eigen::VectorXd g = finiteDifferenceGradient(f, x, lower, upper, 1e-4, false, nullptr, admissible);
+  EXPECT_NEAR(g[0] - analytic(x)[0], -gait.c[0] * h / 4, 1e-6);
+  EXPECT_EQ(f.evaluations(), 4);
+  for (const auto& p : seen) EXPECT_TRUE(admissible(p)) << p.transpose();
+}
+
 TEST_F(CachedObjectiveTest, FailuresAreCountedByCauseWithTheFirstMessage) {
   for (int threads : {1, 2}) {
     WorkerPool pool(threads);
