@@ -57,9 +57,16 @@ class CachedObjective {
   int failures() const { return failures_; }        // of which failed
   /// Failed evaluations by cause (PointValue::cause), for the summary.
   const std::map<std::string, FailureCause>& failureCauses() const { return causes_; }
+  /// Evaluations for which `feasible` holds (e.g. every constraint g(p) >= 0) rank before the
+  /// others when the best one is chosen (default: all are feasible). Called once per
+  /// successful evaluation, in point order.
+  using Feasibility = std::function<bool(const Eigen::VectorXd& p, const GaitResult& result)>;
+  void setFeasibility(Feasibility feasible) { feasible_ = std::move(feasible); }
   bool hasBest() const { return hasBest_; }
-  const GaitResult& best() const { return best_; }  // lowest J of the successful evaluations
+  /// Lowest J of the successful evaluations at feasible points (of all, if none was feasible).
+  const GaitResult& best() const { return best_; }
   double bestObjective() const { return bestObjective_; }
+  bool bestFeasible() const { return bestFeasible_; }
   const CompositeObjective& objective() const { return objective_; }
 
  private:
@@ -70,7 +77,8 @@ class CachedObjective {
   double failureValue_ = 0;
   int evaluations_ = 0, failures_ = 0;
   std::map<std::string, FailureCause> causes_;
-  bool hasBest_ = false;
+  Feasibility feasible_;
+  bool hasBest_ = false, bestFeasible_ = false;
   GaitResult best_;
   double bestObjective_ = 0;
 };
@@ -81,9 +89,14 @@ class CachedObjective {
 /// both fit. All points of one gradient are evaluated as one parallel batch. A failed point
 /// is replaced by the step on the other side (a second batch); if that fails too the
 /// difference uses the failure value (a steep slope away from the failing region).
-/// `failedPoints` (optional) receives the number of failed points met.
+/// `failedPoints` (optional) receives the number of failed points met. `admissible`
+/// (optional, e.g. "crosses no planner constraint"): a step whose point is not admissible goes
+/// the other way instead, where that fits the bounds and is admissible (that point is then
+/// never evaluated); if neither side is, the step is halved until one is (at most 20 times,
+/// then the last step is evaluated). For central differences an inadmissible side is left out.
 Eigen::VectorXd finiteDifferenceGradient(CachedObjective& J, const Eigen::VectorXd& x, const Eigen::VectorXd& lower,
                                          const Eigen::VectorXd& upper, double relStep, bool central,
-                                         int* failedPoints = nullptr);
+                                         int* failedPoints = nullptr,
+                                         const std::function<bool(const Eigen::VectorXd&)>& admissible = nullptr);
 
 }  // namespace gaitapp
