@@ -23,10 +23,13 @@ std::array<FootContact, 2> defaultFootContacts(const Model& model, double halfWi
     Eigen::Vector3d d(g.axis.x(), 0, g.axis.z());
     d /= d.z();
     const Eigen::Vector3d dt = g.R_toes_flat.transpose() * d;
+    // The toe tip line along ground z (in the toes frame): the line the foot rolls about at the
+    // end of push-off (FootTrajectory), so both tip corners stay on the ground during the roll.
+    const Eigen::Vector3d latToes = g.R_toes_flat.transpose() * Eigen::Vector3d::UnitZ();
     FootContact& f = out[s];
     f.corners = {BodyPoint{g.body, g.heel - halfWidth * lat}, BodyPoint{g.body, g.heel + halfWidth * lat},
                  BodyPoint{g.toes, g.ballInToes - halfWidth * dt}, BodyPoint{g.toes, g.ballInToes + halfWidth * dt},
-                 BodyPoint{g.toes, g.tip - halfWidth * dt},        BodyPoint{g.toes, g.tip + halfWidth * dt}};
+                 BodyPoint{g.toes, g.tip - halfWidth * latToes},   BodyPoint{g.toes, g.tip + halfWidth * latToes}};
     f.center = BodyPoint{g.body, 0.5 * (g.heel + g.ball)};
     f.toesCenter = BodyPoint{g.toes, 0.5 * (g.ballInToes + g.tip)};
   }

@@ -21,7 +21,7 @@
       <x_oic>0.22 0.30</x_oic>
       <v_oto>1.05 1.35</v_oto>
       <s>0.03 0.12</s>
-      <c_y>0.45 2.5</c_y>
+      <c_y>0.5 2.5</c_y>
     </bounds>
   </planner>
   <sample_rate>100</sample_rate>

@@ -125,10 +125,11 @@ TEST_F(EipmConstraintsTest, PelvisResidualMomentAppearsWhereTheZmpLeavesTheSuppo
   GaitPipeline pipeline(*model, *planner, makePipelineSettings(*study, {}));
   PipelineWorkspace ws(pipeline);
   const int j = index("zmp_support");
-  // Two waddling gaits (wide steps, c_y < 1): this session's optimum, and near session 4's.
+  // Two waddling gaits (wide steps, c_y < 1) on the 0.52 m step: the GMED study's optimum
+  // (session 4, after the retune), and a nearby p whose double-support ZMP leaves the support.
   Eigen::VectorXd inside(6), outside(6);
-  inside << -0.14376, 0.1362, 0.26617, 1.2725, 0.11223, 0.46044;
-  outside << -0.1519, 0.1411, 0.27, 1.2334, 0.1162, 0.4655;
+  inside << -0.12038, 0.14944, 0.25538, 1.16064, 0.11874, 0.50088;
+  outside << -0.14376, 0.1362, 0.26617, 1.2725, 0.11223, 0.46044;
   for (const Eigen::VectorXd& p : {inside, outside}) {
     Eigen::VectorXd g;
     planner->constraintValues(p, g);
