@@ -3,6 +3,7 @@ include(GoogleTest)
 add_subdirectory(plugin_fixtures)
 file(GLOB_RECURSE GAITAPP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(gaitapp_tests ${GAITAPP_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/example_study.cpp
   ${PROJECT_SOURCE_DIR}/app/plugins_command.cpp)
 target_link_libraries(gaitapp_tests PRIVATE gaitapp_builtins gaitapp_core GTest::gtest GTest::gtest_main
   tinyxml2::tinyxml2)

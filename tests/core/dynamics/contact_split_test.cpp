@@ -4,12 +4,11 @@
 // tip corners stay on the ground (the tip line is the roll line of FootTrajectory).
 #include <algorithm>
 
-#include "core/common/registry.h"
 #include "core/dynamics/contact_split.h"
 #include "core/gait/gait_pipeline.h"
 #include "core/model/model_data.h"
-#include "core/study/study.h"
 #include "core/study/study_setup.h"
+#include "example_study.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -17,16 +16,12 @@ namespace {
 
 struct ContactSplitTest : ::testing::Test {
   static void SetUpTestSuite() {
-    const Registry& reg = test::builtinRegistry();
-    study = new StudySpec(readStudy(test::sourceDir() + "/examples/normal_gait/study.xml"));
-    model = loadModel(bundledModelPath(), reg).release();
-    planner = makeStudyPlanner(*study, *model, reg).release();
-    Eigen::VectorXd p(planner->parameters().size());
-    for (size_t i = 0; i < planner->parameters().size(); ++i) p[i] = planner->parameters()[i].value;
-    settings = new PipelineSettings(makePipelineSettings(*study, {}));
-    GaitPipeline pipeline(*model, *planner, *settings);
+    const test::ExampleStudy& e = test::exampleStudy("normal_gait");
+    model = e.model.get();
+    settings = new PipelineSettings(makePipelineSettings(e.study, {}));
+    GaitPipeline pipeline(*model, *e.planner, *settings);
     PipelineWorkspace ws(pipeline);
-    result = new GaitResult(pipeline.evaluate(p, ws));
+    result = new GaitResult(pipeline.evaluate(e.p0, ws));
   }
   // Ground positions of one foot's corners at frame k.
   static std::array<Eigen::Vector3d, FootContact::kCorners> corners(const FootContact& f, int k) {
@@ -40,15 +35,11 @@ struct ContactSplitTest : ::testing::Test {
     }
     return out;
   }
-  static StudySpec* study;
-  static Model* model;
-  static Planner* planner;
+  static const Model* model;
   static PipelineSettings* settings;
   static GaitResult* result;
 };
-StudySpec* ContactSplitTest::study = nullptr;
-Model* ContactSplitTest::model = nullptr;
-Planner* ContactSplitTest::planner = nullptr;
+const Model* ContactSplitTest::model = nullptr;
 PipelineSettings* ContactSplitTest::settings = nullptr;
 GaitResult* ContactSplitTest::result = nullptr;
 

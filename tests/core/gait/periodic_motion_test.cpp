@@ -7,6 +7,7 @@
 #include "core/gait/plan_targets.h"
 #include "core/study/study.h"
 #include "core/study/study_setup.h"
+#include "example_study.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -14,13 +15,11 @@ namespace {
 
 struct PeriodicMotionTest : ::testing::Test {
   static void SetUpTestSuite() {
-    const Registry& reg = test::builtinRegistry();
-    study = new StudySpec(readStudy(test::sourceDir() + "/examples/normal_gait/study.xml"));
-    model = loadModel(bundledModelPath(), reg).release();
-    planner = makeStudyPlanner(*study, *model, reg).release();
-    Eigen::VectorXd p(planner->parameters().size());
-    for (size_t i = 0; i < planner->parameters().size(); ++i) p[i] = planner->parameters()[i].value;
-    plan = planner->plan(p).release();
+    const test::ExampleStudy& e = test::exampleStudy("normal_gait");
+    study = &e.study;
+    model = e.model.get();
+    planner = e.planner.get();
+    plan = planner->plan(e.p0).release();
   }
   // Three cycles; adapt: the constant re-estimated every half cycle during the first two.
   static WholeBodyMotion run(bool adapt, bool checkRanges) {
@@ -50,14 +49,14 @@ struct PeriodicMotionTest : ::testing::Test {
     return qAt(mo, t, model->coordinateIndex("pelvis_tilt"), rate) +
            qAt(mo, t, model->coordinateIndex("lumbar_extension"), rate);
   }
-  static StudySpec* study;
-  static Model* model;
-  static Planner* planner;
+  static const StudySpec* study;
+  static const Model* model;
+  static const Planner* planner;
   static GaitPlan* plan;
 };
-StudySpec* PeriodicMotionTest::study = nullptr;
-Model* PeriodicMotionTest::model = nullptr;
-Planner* PeriodicMotionTest::planner = nullptr;
+const StudySpec* PeriodicMotionTest::study = nullptr;
+const Model* PeriodicMotionTest::model = nullptr;
+const Planner* PeriodicMotionTest::planner = nullptr;
 GaitPlan* PeriodicMotionTest::plan = nullptr;
 
 TEST_F(PeriodicMotionTest, AdaptedConstantGivesAPeriodicThirdCycle) {

@@ -11,6 +11,7 @@
 #include "core/plan/eipm.h"
 #include "core/study/study.h"
 #include "core/study/study_setup.h"
+#include "example_study.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -18,16 +19,12 @@ namespace {
 
 struct EipmConstraintsTest : ::testing::Test {
   static void SetUpTestSuite() {
-    const Registry& reg = test::builtinRegistry();
-    study = new StudySpec(readStudy(test::sourceDir() + "/examples/gmed_weakness/study.xml"));
-    model = loadModel(bundledModelPath(), reg).release();
-    planner = makeStudyPlanner(*study, *model, reg).release();
+    const test::ExampleStudy& e = test::exampleStudy("gmed_weakness");
+    study = &e.study;
+    model = e.model.get();
+    planner = e.planner.get();
   }
-  static Eigen::VectorXd initialP() {
-    Eigen::VectorXd p(planner->parameters().size());
-    for (size_t i = 0; i < planner->parameters().size(); ++i) p[i] = planner->parameters()[i].value;
-    return p;
-  }
+  static Eigen::VectorXd initialP() { return test::exampleStudy("gmed_weakness").p0; }
   static int index(const std::string& name) {
     for (size_t j = 0; j < planner->constraints().size(); ++j)
       if (planner->constraints()[j].name == name) return static_cast<int>(j);
@@ -42,13 +39,13 @@ struct EipmConstraintsTest : ::testing::Test {
       return false;
     }
   }
-  static StudySpec* study;
-  static Model* model;
-  static Planner* planner;
+  static const StudySpec* study;
+  static const Model* model;
+  static const Planner* planner;
 };
-StudySpec* EipmConstraintsTest::study = nullptr;
-Model* EipmConstraintsTest::model = nullptr;
-Planner* EipmConstraintsTest::planner = nullptr;
+const StudySpec* EipmConstraintsTest::study = nullptr;
+const Model* EipmConstraintsTest::model = nullptr;
+const Planner* EipmConstraintsTest::planner = nullptr;
 
 TEST_F(EipmConstraintsTest, HardMarginsArePositiveExactlyWhereThePlannerPlans) {
   const auto& info = planner->constraints();
