@@ -1,9 +1,12 @@
 // gaitapp benchmarks. Each measurement prints its time, its goal, and — where OpenSim 4.6 is
 // installed (a development tool) — OpenSim's time for the same work measured in the same
 // run and the speed-up ratio. Usage: gaitapp_bench [REFERENCE_DIR] | gaitapp_bench --video
-// [render|encode] (the report video benchmark alone, bench/video_bench.cpp; with a stage: that stage only).
+// [render|encode] (the report video benchmark alone, bench/video_bench.cpp; with a stage: that stage only)
+// | gaitapp_bench --pipeline [REPS [DUMP]] (the pipeline evaluation alone with its stages, and its
+// numbers written to DUMP; bench/pipeline_bench.cpp).
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <string>
@@ -15,8 +18,7 @@
 #include "core/model/osim_reader.h"
 #include "core/muscle/muscle_paths.h"
 #include "core/so/static_optimization.h"
-#include "core/gait/gait_pipeline.h"
-#include "core/study/study_setup.h"
+#include "bench/pipeline_bench.h"
 #include "bench/study_bench.h"
 #include "plugins/builtin/register_builtins.h"
 #include "bench/video_bench.h"
@@ -65,6 +67,12 @@ void report(const char* what, double seconds, double goal, const std::map<std::s
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "--video") {
     bench::benchVideo(argc > 2 ? argv[2] : "");
+    return 0;
+  }
+  if (argc > 1 && std::string(argv[1]) == "--pipeline") {
+    Registry registry;
+    registerBuiltins(registry);
+    benchPipeline(registry, argc > 2 ? std::atoi(argv[2]) : 5, true, argc > 3 ? argv[3] : "");
     return 0;
   }
   std::string ref = argc > 1 ? argv[1] : std::string(GAITAPP_SOURCE_DIR) + "/../shared/reference/opensim46";
@@ -121,19 +129,7 @@ int main(int argc, char** argv) {
     report(label, tSo, 0.5e-3, base, "so_per_frame");
   }
   // 4. One pipeline evaluation p -> 86 muscle forces over one cycle at 100 Hz (default study).
-  {
-    StudySpec study = readStudy(std::string(GAITAPP_SOURCE_DIR) + "/examples/normal_gait/study.xml");
-    auto bundled = loadModel(study.modelFile, registry);
-    auto planner = makeStudyPlanner(study, *bundled, registry);
-    GaitPipeline pipeline(*bundled, *planner, makePipelineSettings(study, {}));
-    PipelineWorkspace ws(pipeline);
-    Eigen::VectorXd p0(planner->parameters().size());
-    for (size_t i = 0; i < planner->parameters().size(); ++i) p0[i] = planner->parameters()[i].value;
-    int frames = 0;
-    double tEval = best(3, 1, [&] { frames = pipeline.evaluate(p0, ws).nframe(); });
-    std::snprintf(label, sizeof label, "pipeline p -> muscle forces, one cycle (%d frames)", frames);
-    report(label, tEval, 50e-3, base, "");
-  }
+  benchPipeline(registry, 3, false);
   // 5. The whole GMED study as a user runs it (bench/study_bench.cpp).
   benchGmedStudy();
   // 6. The report video at 1280x720: render, encode, both.
