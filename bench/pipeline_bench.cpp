@@ -125,21 +125,32 @@ void benchPipeline(const Registry& registry, int reps, bool stages, const std::s
   std::printf("  rest (contact split, ID, SO)             %10.3f ms wall %8.3f ms cpu\n",
               (tEval.wall - tPlan.wall - tIk.wall) * 1e3, (tEval.cpu - tPlan.cpu - tIk.cpu) * 1e3);
 
-  // One right-hand side against one realize to Velocity, at a mid-cycle state of the motion.
+  // One right-hand side against one realize to Velocity, alternating between two mid-cycle
+  // states of the motion (as the integrator does: no cache entry keyed by q hits).
   WholeBodyIkData w(*model, ik);
   const int k = wm.nframe() / 2;
-  const Eigen::VectorXd q = wm.q.row(k).transpose(), u = wm.u.row(k).transpose();
+  const Eigen::VectorXd qa = wm.q.row(k).transpose(), ua = wm.u.row(k).transpose();
+  const Eigen::VectorXd qb = wm.q.row(k + 1).transpose(), ub = wm.u.row(k + 1).transpose();
   Eigen::VectorXd udot(model->ncoord());
+  int flip = 0;
   const Timing tRealize = time(reps, 200, [&] {
-    w.md.state.invalidateAllCacheAtOrAbove(SimTK::Stage::Position);
-    setCoordinatesAndSpeeds(*model, w.md, q, u);
+    ++flip;
+    setCoordinatesAndSpeeds(*model, w.md, flip & 1 ? qa : qb, flip & 1 ? ua : ub);
+  });
+  const Timing tCentroidal = time(reps, 200, [&] {
+    ++flip;
+    setCoordinatesAndSpeeds(*model, w.md, flip & 1 ? qa : qb, flip & 1 ? ua : ub);
+    computeCentroidal(*model, w.md, w.cd);
   });
   const Timing tRhs = time(reps, 200, [&] {
-    w.md.state.invalidateAllCacheAtOrAbove(SimTK::Stage::Position);
-    wholeBodyAcceleration(*model, w, targets, wm.time[k], q, u, udot);
+    ++flip;
+    wholeBodyAcceleration(*model, w, targets, wm.time[k], flip & 1 ? qa : qb, flip & 1 ? ua : ub, udot);
   });
-  std::printf("  one rhs %.1f us cpu = %.2f x one realize to Velocity (%.1f us cpu)\n", tRhs.cpu * 1e6,
-              tRhs.cpu / tRealize.cpu, tRealize.cpu * 1e6);
+  std::printf("  one rhs %.1f us cpu = realize to Velocity %.1f us + centroidal %.1f us + rest %.1f us\n",
+              tRhs.cpu * 1e6, tRealize.cpu * 1e6, (tCentroidal.cpu - tRealize.cpu) * 1e6,
+              (tRhs.cpu - tCentroidal.cpu) * 1e6);
+  std::printf("  (rhs / realize = %.2f; rhs x rhs count = %.1f ms of the IK's %.1f ms cpu)\n", tRhs.cpu / tRealize.cpu,
+              tRhs.cpu * wm.rhs_evals * 1e3, tIk.cpu * 1e3);
 }
 
 }  // namespace gaitapp

@@ -3,16 +3,39 @@
 #include "core/common/simtk_eigen.h"
 
 #include "core/common/error.h"
-#include "core/model/system_jacobian.h"
 
 namespace gaitapp {
 
 namespace {
+
+// The system Jacobian on the bodies' chains (the tree recursion of core/model/system_jacobian.cpp
+// restricted to the non-zero entries): a body is carried rigidly by its parent under the
+// parent's chain and moves with its own mobilities by its mobilizer's H columns. Also stores
+// the body origins. Bodies come parents first (Model::bodies() is breadth-first).
+void chainJacobian(const Model& model, const SimTK::State& s, CentroidalData& c) {
+  for (int b = 1; b < model.nbody(); ++b) {
+    const BodyInfo& info = model.bodies()[b];
+    const SimTK::MobilizedBody& mb = *c.mobod[b];
+    c.origin[b] = mb.getBodyOriginLocation(s);
+    const int row = info.mobod, parentRow = model.bodies()[info.parent].mobod;
+    const SimTK::Vec3 d = c.origin[b] - c.origin[info.parent];
+    // Rigidly carried by the parent: omega unchanged, v + omega x d.
+    for (int k : c.chain[info.parent]) {
+      const SimTK::SpatialVec& P = c.J(parentRow, k);
+      c.J(row, k) = SimTK::SpatialVec(P[0], P[1] + P[0] % d);
+    }
+    // Its own mobilities.
+    const int u0 = mb.getFirstUIndex(s), n = mb.getNumU(s);
+    for (int i = 0; i < n; ++i) c.J(row, u0 + i) = mb.getHCol(s, SimTK::MobilizerUIndex(i));
+  }
+}
+
 }  // namespace
 
 CentroidalData::CentroidalData(const Model& model)
     : J(model.nbody(), model.nu()), bias(model.nbody()), centralInertia(model.nbody()),
-      mobilityToCoord(model.nu(), -1), Jcog(3, model.ncoord()), A(3, model.ncoord()) {
+      mobilityToCoord(model.nu(), -1), mobod(model.nbody(), nullptr), origin(model.nbody(), SimTK::Vec3(0)),
+      Jcog(3, model.ncoord()), A(3, model.ncoord()) {
   // Body inertias about their own COM (constant, body frame).
   const SimTK::State& s = model.defaultState();
   for (int b = 1; b < model.nbody(); ++b) {
@@ -21,6 +44,9 @@ CentroidalData::CentroidalData(const Model& model)
   }
   for (int i = 0; i < model.ncoord(); ++i) mobilityToCoord[model.coordinates()[i].uIndex] = i;
   // The Jacobian row of a body is non-zero only for the mobilities on its path to ground.
+  GAITAPP_DEMAND(model.matter().getNumBodies() == model.nbody(), "centroidal: one Model body per mobilized body");
+  J.setTo(SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  for (int b = 1; b < model.nbody(); ++b) mobod[b] = &model.matter().getMobilizedBody(model.bodies()[b].mobod);
   chain.resize(model.nbody());
   for (int b = 1; b < model.nbody(); ++b) {
     const SimTK::MobilizedBody* mb = &model.matter().getMobilizedBody(model.bodies()[b].mobod);
@@ -37,7 +63,7 @@ CentroidalData::CentroidalData(const Model& model)
 void computeCentroidal(const Model& model, const ModelData& data, CentroidalData& c) {
   const SimTK::SimbodyMatterSubsystem& matter = model.matter();
   const SimTK::State& s = data.state;
-  calcSystemJacobian(model, s, c.J);
+  chainJacobian(model, s, c);
   matter.calcBiasForSystemJacobian(s, c.bias);
   const double M = model.totalMass();
   const SimTK::Vec3 cog = matter.calcSystemMassCenterLocationInGround(s);
@@ -48,15 +74,16 @@ void computeCentroidal(const Model& model, const ModelData& data, CentroidalData
   // Sum over bodies: COM station Jacobians weighted by mass, and the momentum about the COG.
   for (int b = 1; b < model.nbody(); ++b) {
     const BodyInfo& info = model.bodies()[b];
-    const SimTK::MobilizedBody& mb = matter.getMobilizedBody(info.mobod);
+    const SimTK::MobilizedBody& mb = *c.mobod[b];
     const SimTK::Rotation& R = mb.getBodyRotation(s);
     const SimTK::Vec3 r = R * SimTK::Vec3(info.massCenter.x(), info.massCenter.y(), info.massCenter.z());
-    const SimTK::Vec3 rc = mb.getBodyOriginLocation(s) + r - cog;  // COM relative to the COG
-    const SimTK::Vec3& w = mb.getBodyAngularVelocity(s);
+    const SimTK::Vec3 rc = c.origin[b] + r - cog;  // COM relative to the COG
+    const SimTK::SpatialVec& V = mb.getBodyVelocity(s);
+    const SimTK::Vec3& w = V[0];
     const SimTK::Mat33 I = c.centralInertia[b].reexpress(~R).toMat33();  // ground axes
     const double m = info.mass;
     const SimTK::Vec3 Iw = I * w;
-    const SimTK::Vec3 vc = mb.getBodyOriginVelocity(s) + w % r;
+    const SimTK::Vec3 vc = V[1] + w % r;
     // Velocity-level quantities.
     cogVel += (m / M) * vc;
     angMom += Iw + m * (rc % vc);
@@ -89,7 +116,7 @@ void pointFrameJacobian(const Model& model, const ModelData& data, const Centroi
                         Eigen::Matrix<double, 6, 1>& biasp) {
   GAITAPP_DEMAND(body > 0 && body < model.nbody(), "pointFrameJacobian: bad body index");
   const BodyInfo& info = model.bodies()[body];
-  const SimTK::MobilizedBody& mb = model.matter().getMobilizedBody(info.mobod);
+  const SimTK::MobilizedBody& mb = *c.mobod[body];
   const SimTK::State& s = data.state;
   const SimTK::Vec3 r = mb.getBodyRotation(s) * SimTK::Vec3(pointInBody.x(), pointInBody.y(), pointInBody.z());
   const SimTK::Vec3& w = mb.getBodyAngularVelocity(s);

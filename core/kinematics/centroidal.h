@@ -25,6 +25,8 @@ struct CentroidalData {
   std::vector<SimTK::Inertia> centralInertia; // nbody: inertia about the body COM, body frame, kg m^2
   std::vector<int> mobilityToCoord;           // nu: coordinate index of each mobility
   std::vector<std::vector<int>> chain;        // nbody: mobilities that move the body (its path to ground)
+  std::vector<const SimTK::MobilizedBody*> mobod;  // nbody: the body's mobilized body (null for ground)
+  std::vector<SimTK::Vec3> origin;            // nbody: body origin in ground (last computeCentroidal), m
 
   // Results (coordinate order columns).
   Eigen::Vector3d cog;       // COG position in ground, m
@@ -36,8 +38,9 @@ struct CentroidalData {
   Eigen::Vector3d angBias;   // A_dot * u, N m
 };
 
-/// Computes J (system Jacobian), bias, COG, J_cog, A and their biases. data.state must be
-/// realized to Velocity (setCoordinatesAndSpeeds). No allocation.
+/// Computes J (system Jacobian; only the entries on each body's chain are written, the others
+/// stay zero), bias, COG, J_cog, A and their biases. data.state must be realized to Velocity
+/// (setCoordinatesAndSpeeds). No allocation.
 void computeCentroidal(const Model& model, const ModelData& data, CentroidalData& c);
 
 /// Spatial Jacobian of a point P fixed on body `body` (index into Model::bodies()), from the

@@ -18,6 +18,7 @@ using SimTK::Vec3;
 // Per-state cache: function values and derivatives at qKey, and H, HDot.
 struct JointCache {
   bool positionValid = false, velocityValid = false;
+  int firstQ = -1, firstU = -1;           // the joint's first q and u index in the state (-1: not looked up)
   Real qKey[6] = {}, uKey[6] = {};        // q, u the entries below were computed for
   Real value[6] = {}, d1[6] = {}, d2[6] = {};  // per axis f, df/dq, d2f/dq2 (rad or m per q^k)
   Vec3 w[3];                              // rotation axes in F: a1, R1 a2, R1 R2 a3
@@ -45,10 +46,18 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
 
   Implementation* clone() const override { return new CustomJointMobilizer(*this); }
 
-  SimTK::Transform calcMobilizerTransformFromQ(const SimTK::State&, int nq, const Real* q) const override {
+  SimTK::Transform calcMobilizerTransformFromQ(const SimTK::State& s, int nq, const Real* q) const override {
     GAITAPP_DEMAND(nq == nu_, "CustomJoint mobilizer: wrong nq");
+    // At the state's own q (as in realizePosition) the values come from (and fill) the cache
+    // that H needs next; at any other q they are computed here.
     Real v[6];
-    for (int i = 0; i < 6; ++i) v[i] = axisValue(i, q);
+    const Real* qs = stateQ(s);
+    if (sameValues(qs, q)) {
+      const JointCache& c = positionCache(s);
+      for (int i = 0; i < 6; ++i) v[i] = c.value[i];
+    } else {
+      for (int i = 0; i < 6; ++i) v[i] = axisValue(i, q);
+    }
     // Rotation first: body-fixed sequence about the three rotation axes.
     const SimTK::Rotation R = SimTK::Rotation(v[0], unit_[0]) * SimTK::Rotation(v[1], unit_[1]) *
                               SimTK::Rotation(v[2], unit_[2]);
@@ -102,6 +111,13 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
     cacheIndex_ = s.allocateCacheEntry(subsystem_, SimTK::Stage::Topology, new SimTK::Value<JointCache>());
   }
 
+  // The q and u indices are Model-stage quantities: looked up again after each realizeModel.
+  void realizeModel(SimTK::State& s) const override {
+    JointCache& c = cache(s);
+    c.firstQ = c.firstU = -1;
+    c.positionValid = c.velocityValid = false;
+  }
+
  private:
   // f_i(q) of axis i at the joint's coordinates q.
   Real axisValue(int i, const Real* q) const {
@@ -111,14 +127,29 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
 
   JointCache& cache(const SimTK::State& s) const {
     GAITAPP_DEMAND(matter_ != nullptr, "CustomJoint mobilizer used before attach()");
-    return SimTK::Value<JointCache>::updDowncast(s.updCacheEntry(subsystem_, cacheIndex_)).upd();
+    // The entry is the Value<JointCache> allocated in realizeTopology (no dynamic_cast needed).
+    return static_cast<SimTK::Value<JointCache>&>(s.updCacheEntry(subsystem_, cacheIndex_)).upd();
+  }
+
+  // This joint's q (u) in the state; the indices are looked up once per Model realization.
+  const Real* stateQ(const SimTK::State& s) const {
+    JointCache& c = cache(s);
+    if (c.firstQ < 0) {
+      const SimTK::MobilizedBody& mb = matter_->getMobilizedBody(mbx_);
+      c.firstQ = mb.getFirstQIndex(s);
+      c.firstU = mb.getFirstUIndex(s);
+    }
+    return &s.getQ()[c.firstQ];
+  }
+  const Real* stateU(const SimTK::State& s) const {
+    stateQ(s);
+    return &s.getU()[cache(s).firstU];
   }
 
   // Function values and slopes and H at the state's q (recomputed when q changed).
   const JointCache& positionCache(const SimTK::State& s) const {
     JointCache& c = cache(s);
-    const SimTK::MobilizedBody& mb = matter_->getMobilizedBody(mbx_);
-    const Real* q = &s.getQ()[mb.getFirstQIndex(s)];
+    const Real* q = stateQ(s);
     if (c.positionValid && sameValues(c.qKey, q)) return c;
     for (int j = 0; j < nu_; ++j) c.qKey[j] = q[j];
     // Values and slopes of every axis.
@@ -148,8 +179,7 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
   // HDot at the state's q and u (recomputed when either changed).
   const JointCache& velocityCache(const SimTK::State& s) const {
     JointCache& c = const_cast<JointCache&>(positionCache(s));
-    const SimTK::MobilizedBody& mb = matter_->getMobilizedBody(mbx_);
-    const Real* u = &s.getU()[mb.getFirstUIndex(s)];
+    const Real* u = stateU(s);
     if (c.velocityValid && sameValues(c.uKey, u)) return c;
     for (int j = 0; j < nu_; ++j) c.uKey[j] = u[j];
     // Curvatures of every axis; angular velocity of each rotation, (axis * slope) * speed.
