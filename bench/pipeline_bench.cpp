@@ -133,16 +133,16 @@ void benchPipeline(const Registry& registry, int reps, bool stages, const std::s
   const Eigen::VectorXd qb = wm.q.row(k + 1).transpose(), ub = wm.u.row(k + 1).transpose();
   Eigen::VectorXd udot(model->ncoord());
   int flip = 0;
-  const Timing tRealize = time(reps, 200, [&] {
+  const Timing tRealize = time(reps, 1000, [&] {
     ++flip;
     setCoordinatesAndSpeeds(*model, w.md, flip & 1 ? qa : qb, flip & 1 ? ua : ub);
   });
-  const Timing tCentroidal = time(reps, 200, [&] {
+  const Timing tCentroidal = time(reps, 1000, [&] {
     ++flip;
     setCoordinatesAndSpeeds(*model, w.md, flip & 1 ? qa : qb, flip & 1 ? ua : ub);
     computeCentroidal(*model, w.md, w.cd);
   });
-  const Timing tRhs = time(reps, 200, [&] {
+  const Timing tRhs = time(reps, 1000, [&] {
     ++flip;
     wholeBodyAcceleration(*model, w, targets, wm.time[k], flip & 1 ? qa : qb, flip & 1 ? ua : ub, udot);
   });

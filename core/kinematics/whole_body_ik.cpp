@@ -247,6 +247,9 @@ void wholeBodyAcceleration(const Model& model, WholeBodyIkData& w, const WholeBo
   assemble(model, w, targets, t, q, u, Level::kAcceleration);
   solveKkt(model, w, t, udot);
   w.udot = udot;
+}
+
+double trunkPitchGain(WholeBodyIkData& w) {
   // Sensitivity of the trunk pitch acceleration to the sagittal momentum rate (row 4):
   // d udot = Y D S^-1 D e_4 (D the Jacobi scaling), projected on the pitch row.
   w.rs.setZero();
@@ -254,7 +257,7 @@ void wholeBodyAcceleration(const Model& model, WholeBodyIkData& w, const WholeBo
   w.ldltS.solveInPlace(w.rs);
   w.rs = w.rs.cwiseProduct(w.lambda);
   w.x0.noalias() = w.Y * w.rs;
-  w.pitchGain = w.pitchRow.dot(w.x0);
+  return w.pitchRow.dot(w.x0);
 }
 
 TaskErrors wholeBodyTaskErrors(const Model& model, WholeBodyIkData& w, const WholeBodyTargets& targets,

@@ -92,7 +92,7 @@ struct WholeBodyIkSettings {
 struct WholeBodyMotion : Motion {
   std::vector<std::array<bool, 2>> stance;  // nsample: right, left foot in stance
   std::vector<double> sagittal_offset;      // nsample: sagittal momentum constant c (ground z), kg m^2/s
-  long rhs_evals = 0, steps = 0;            // CVODE statistics
+  long rhs_evals = 0, steps = 0;            // CVODE statistics over [t0, t1] (all restarts)
   double wall_seconds = 0;                  // time spent in solveWholeBodyMotion, s
 };
 
@@ -140,7 +140,6 @@ struct WholeBodyIkData {
   // Sagittal momentum constant c(t) = c0 + (c1 - c0) s((t - tBlend) / blend), s quintic.
   double sagC0 = 0, sagC1 = 0, sagBlendStart = -1e300;  // kg m^2/s, kg m^2/s, s
   Eigen::VectorXd pitchRow;              // ncoord: trunk pitch = pitchRow . q (pelvis_tilt + lumbar_extension)
-  double pitchGain = 0;                  // d(pitch rate)/d(sagittal momentum) of the last solve, 1/(kg m^2)
   Eigen::VectorXd udot;                  // ncoord: last solution
 };
 
@@ -155,6 +154,11 @@ std::string taskRowName(const WholeBodyIkData& w, int row);
 /// deficient or the result is not finite.
 void wholeBodyAcceleration(const Model& model, WholeBodyIkData& w, const WholeBodyTargets& targets, double t,
                            const Eigen::VectorXd& q, const Eigen::VectorXd& u, Eigen::VectorXd& udot);
+
+/// d(trunk pitch acceleration)/d(sagittal momentum rate) at the last wholeBodyAcceleration
+/// solve, 1/(kg m^2) (the sagittal momentum update's gain; computed only where it is used, at
+/// the output samples, not at every right-hand side). Uses w's scratch vectors.
+double trunkPitchGain(WholeBodyIkData& w);
 
 /// Task errors at the state and targets of the last wholeBodyAcceleration call (no realize).
 TaskErrors wholeBodyTaskErrors(const Model& model, WholeBodyIkData& w);

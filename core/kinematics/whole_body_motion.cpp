@@ -185,6 +185,12 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
     gainSum = 0;
     gainCount = 0;
     nextUpdate += P;
+    // CVodeReInit zeroes CVODE's counters: keep those of the part before.
+    long nst = 0, nfe = 0;
+    CVodeGetNumSteps(cv.mem, &nst);
+    CVodeGetNumRhsEvals(cv.mem, &nfe);
+    mo.steps += nst;
+    mo.rhs_evals += nfe;
     check(CVodeReInit(cv.mem, t, cv.y), "CVodeReInit", t);
     check(CVodeSetStopTime(cv.mem, pending() ? nextUpdate : t1), "CVodeSetStopTime", t);
   };
@@ -209,7 +215,7 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
     }
     // Sample: accelerations at the sampled state, ranges and task errors.
     wholeBodyAcceleration(model, w, targets, tout, q, u, ctx.udot);
-    gainSum += w.pitchGain;
+    gainSum += trunkPitchGain(w);
     ++gainCount;
     if (settings.check_ranges) checkRanges(model, tout, q);
     mo.time[k] = tout;
@@ -224,8 +230,8 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
   long nst = 0, nfe = 0;
   CVodeGetNumSteps(cv.mem, &nst);
   CVodeGetNumRhsEvals(cv.mem, &nfe);
-  mo.steps = nst;
-  mo.rhs_evals = nfe;
+  mo.steps += nst;
+  mo.rhs_evals += nfe;
   mo.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return mo;
 }
