@@ -22,6 +22,7 @@ struct JointCache {
   Real qKey[6] = {}, uKey[6] = {};        // q, u the entries below were computed for
   Real value[6] = {}, d1[6] = {}, d2[6] = {};  // per axis f, df/dq, d2f/dq2 (rad or m per q^k)
   Vec3 w[3];                              // rotation axes in F: a1, R1 a2, R1 R2 a3
+  SimTK::Rotation R12;                    // R1 R2: rotation of the first two axes
   SpatialVec H[6], HDot[6];               // columns of H_FM and HDot_FM, in F
 };
 
@@ -35,6 +36,9 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
       GAITAPP_DEMAND(axes_[i].mobility < 0 || axes_[i].function, "a TransformAxis with a coordinate needs a function");
       unit_[i] = SimTK::UnitVec3(axes_[i].direction);
     }
+    // The rotation about a constant axis is constant.
+    for (int i = 0; i < 3; ++i)
+      if (axes_[i].mobility < 0) fixedRotation_[i] = SimTK::Rotation(axes_[i].constant, unit_[i]);
   }
 
   // Set once the body is in the tree: the implementation reads its own q and u through the
@@ -50,17 +54,12 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
     GAITAPP_DEMAND(nq == nu_, "CustomJoint mobilizer: wrong nq");
     // At the state's own q (as in realizePosition) the values come from (and fill) the cache
     // that H needs next; at any other q they are computed here.
-    Real v[6];
-    const Real* qs = stateQ(s);
-    if (sameValues(qs, q)) {
-      const JointCache& c = positionCache(s);
-      for (int i = 0; i < 6; ++i) v[i] = c.value[i];
-    } else {
-      for (int i = 0; i < 6; ++i) v[i] = axisValue(i, q);
-    }
     // Rotation first: body-fixed sequence about the three rotation axes.
-    const SimTK::Rotation R = SimTK::Rotation(v[0], unit_[0]) * SimTK::Rotation(v[1], unit_[1]) *
-                              SimTK::Rotation(v[2], unit_[2]);
+    const JointCache* c = sameValues(stateQ(s), q) ? &positionCache(s) : nullptr;
+    Real v[6];
+    for (int i = 0; i < 6; ++i) v[i] = c ? c->value[i] : axisValue(i, q);
+    const SimTK::Rotation R = c ? c->R12 * axisRotation(2, v[2])
+                                : axisRotation(0, v[0]) * axisRotation(1, v[1]) * axisRotation(2, v[2]);
     const Vec3 p = v[3] * unit_[3] + v[4] * unit_[4] + v[5] * unit_[5];
     return SimTK::Transform(R, p);
   }
@@ -125,6 +124,11 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
     return a.mobility < 0 ? a.constant : a.function->value(q[a.mobility]);
   }
 
+  // Rotation about rotation axis i (0..2) by v, rad.
+  SimTK::Rotation axisRotation(int i, Real v) const {
+    return axes_[i].mobility < 0 ? fixedRotation_[i] : SimTK::Rotation(v, unit_[i]);
+  }
+
   JointCache& cache(const SimTK::State& s) const {
     GAITAPP_DEMAND(matter_ != nullptr, "CustomJoint mobilizer used before attach()");
     // The entry is the Value<JointCache> allocated in realizeTopology (no dynamic_cast needed).
@@ -160,11 +164,11 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
     }
     // Rotation axes in F: each is turned by the rotations that precede it (computed as
     // FunctionBased does, so that the results agree to the last bit).
-    const SimTK::Rotation R1(c.value[0], unit_[0]);
-    const SimTK::Rotation R12 = R1 * SimTK::Rotation(c.value[1], unit_[1]);
+    const SimTK::Rotation R1 = axisRotation(0, c.value[0]);
+    c.R12 = R1 * axisRotation(1, c.value[1]);
     c.w[0] = Vec3(unit_[0]);
     c.w[1] = Vec3(R1 * unit_[1]);
-    c.w[2] = Vec3(R12 * unit_[2]);
+    c.w[2] = Vec3(c.R12 * unit_[2]);
     // Column j of H: sum over the axes driven by coordinate j of axis * slope.
     for (int j = 0; j < nu_; ++j) c.H[j] = SpatialVec(Vec3(0), Vec3(0));
     for (int i = 0; i < 3; ++i)
@@ -218,6 +222,7 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
   SimTK::SubsystemIndex subsystem_;
   std::array<CustomJointAxis, 6> axes_;
   SimTK::UnitVec3 unit_[6];                                   // normalized axes
+  SimTK::Rotation fixedRotation_[3];                          // rotation about each constant rotation axis
   const SimTK::SimbodyMatterSubsystem* matter_ = nullptr;     // owner of this mobilizer
   SimTK::MobilizedBodyIndex mbx_;                             // this body
   mutable SimTK::CacheEntryIndex cacheIndex_;                 // the JointCache entry
