@@ -26,7 +26,9 @@ struct CentroidalData {
   std::vector<int> mobilityToCoord;           // nu: coordinate index of each mobility
   std::vector<std::vector<int>> chain;        // nbody: mobilities that move the body (its path to ground)
   std::vector<const SimTK::MobilizedBody*> mobod;  // nbody: the body's mobilized body (null for ground)
-  std::vector<SimTK::Vec3> origin;            // nbody: body origin in ground (last computeCentroidal), m
+  std::vector<SimTK::Transform> X;            // nbody: body frame in ground X_GB (last computeCentroidal), m
+  std::vector<SimTK::Vec3> com;               // nbody: body COM in ground (last computeCentroidal), m
+  std::vector<int> bodyOfMobod;               // nbody: Model body index of each MobilizedBodyIndex
 
   // Results (coordinate order columns).
   Eigen::Vector3d cog;       // COG position in ground, m
