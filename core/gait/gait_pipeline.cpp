@@ -102,7 +102,6 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
                              (settings_.muscleStrength.empty() ? 1.0 : settings_.muscleStrength[m]);
   for (int c : driven_) r.drivenCoordinates.push_back(model_.coordinates()[c].name);
 
-  WholeBodyIkData ikw(model_, settings_.ik);
   ModelData& data = ws.so.data();
   Eigen::VectorXd q, u, udot, tau;
   std::array<FootLoad, 2> loads;
@@ -127,12 +126,13 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
     r.zmpPlan.row(i) = ps.zmp.transpose();
     r.angMomPlan.row(i) = ps.angMom.transpose();
     peakL = std::max(peakL, std::hypot(ps.angMom.x(), ps.angMom.z()));
-    TaskErrors te = wholeBodyTaskErrors(model_, ikw, targets, t, q, u);
+    // Task errors as the whole-body IK measured them at this sample.
+    const TaskErrors& te = wm.errors[k];
     r.comMaxError = std::max(r.comMaxError, te.cog.norm());
     for (int s = 0; s < 2; ++s)
       // Slip of the contact body: the heel point, or the toe tip in push-off.
       if (wm.stance[k][s])
-        r.stanceFootMaxSlip = std::max(r.stanceFootMaxSlip, (ikw.targets.feet[s].toes ? te.toes_pos[s] : te.foot_pos[s]).norm());
+        r.stanceFootMaxSlip = std::max(r.stanceFootMaxSlip, (wm.push_off[k][s] ? te.toes_pos[s] : te.foot_pos[s]).norm());
     r.angMom.row(i) = (ps.angMom + te.ang_mom).transpose();
     r.cog.row(i) = (ps.cog + te.cog).transpose();
     setCoordinatesAndSpeeds(model_, data, q, u);

@@ -87,15 +87,6 @@ struct WholeBodyIkSettings {
   double newton_tol = 1e-10;  // m (and rad)
 };
 
-/// The kinematic result (a Motion in coordinate order) with the stance flags and the
-/// integrator's statistics.
-struct WholeBodyMotion : Motion {
-  std::vector<std::array<bool, 2>> stance;  // nsample: right, left foot in stance
-  std::vector<double> sagittal_offset;      // nsample: sagittal momentum constant c (ground z), kg m^2/s
-  long rhs_evals = 0, steps = 0;            // CVODE statistics over [t0, t1] (all restarts)
-  double wall_seconds = 0;                  // time spent in solveWholeBodyMotion, s
-};
-
 /// Task errors at one state (actual minus target), for monitoring and tests.
 struct TaskErrors {
   Eigen::Vector3d cog = Eigen::Vector3d::Zero();      // m
@@ -107,6 +98,17 @@ struct TaskErrors {
   // Toes frame at the toe tip, in push-off (FootState::toes); zero otherwise.
   std::array<Eigen::Vector3d, 2> toes_pos;            // m
   std::array<Eigen::Vector3d, 2> toes_rot;            // rotation vector, rad
+};
+
+/// The kinematic result (a Motion in coordinate order) with the stance flags and the
+/// integrator's statistics.
+struct WholeBodyMotion : Motion {
+  std::vector<std::array<bool, 2>> stance;  // nsample: right, left foot in stance
+  std::vector<double> sagittal_offset;      // nsample: sagittal momentum constant c (ground z), kg m^2/s
+  std::vector<TaskErrors> errors;           // nsample: task errors at the sample (wholeBodyTaskErrors)
+  std::vector<std::array<bool, 2>> push_off;  // nsample: right, left toes carry the contact (FootState::toes)
+  long rhs_evals = 0, steps = 0;            // CVODE statistics over [t0, t1] (all restarts)
+  double wall_seconds = 0;                  // time spent in solveWholeBodyMotion, s
 };
 
 /// Per-evaluation workspace: sized once, reused by every step (no allocation per step).

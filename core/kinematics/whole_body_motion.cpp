@@ -1,5 +1,6 @@
 // solveWholeBodyMotion (declared in whole_body_ik.h): CVODE integration of (q, u) with the
 // accelerations of the whole-body QP, sampled into a Motion.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -68,9 +69,7 @@ void checkRanges(const Model& model, double t, const Eigen::VectorXd& q) {
 }
 
 // Throws NumericalError naming the task whose error exceeds the settings' bounds.
-void checkTasks(const Model& model, WholeBodyIkData& w, double t) {
-  const TaskErrors e = wholeBodyTaskErrors(model, w);
-  const WholeBodyIkSettings& s = w.settings;
+void checkTasks(const TaskErrors& e, const WholeBodyIkSettings& s, double t) {
   auto fail = [&](const char* task, double err) {
     std::ostringstream os;
     os << "task error " << err << " exceeds its bound: the plan cannot be followed";
@@ -165,7 +164,19 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
   auto pending = [&]() {
     return nextUpdate < t1 - 1e-9 && nextUpdate + settings.sagittal_blend <= settings.sagittal_freeze + 1e-9;
   };
-  check(CVodeSetStopTime(cv.mem, pending() ? nextUpdate : t1), "CVodeSetStopTime", t0);
+  // Where the integration must stop next: a pending update or the end.
+  auto nextStop = [&]() { return pending() ? std::min(nextUpdate, t1) : t1; };
+  // CVodeReInit zeroes CVODE's counters: keep those of the part before.
+  auto restart = [&]() {
+    long nst = 0, nfe = 0;
+    CVodeGetNumSteps(cv.mem, &nst);
+    CVodeGetNumRhsEvals(cv.mem, &nfe);
+    mo.steps += nst;
+    mo.rhs_evals += nfe;
+    check(CVodeReInit(cv.mem, t, cv.y), "CVodeReInit", t);
+    check(CVodeSetStopTime(cv.mem, nextStop()), "CVodeSetStopTime", t);
+  };
+  check(CVodeSetStopTime(cv.mem, nextStop()), "CVodeSetStopTime", t0);
   auto update = [&]() {
     const double pitch = w.pitchRow.dot(Eigen::Map<const Eigen::VectorXd>(Y, n));
     double cNow = 0, cdot = 0;
@@ -185,14 +196,7 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
     gainSum = 0;
     gainCount = 0;
     nextUpdate += P;
-    // CVodeReInit zeroes CVODE's counters: keep those of the part before.
-    long nst = 0, nfe = 0;
-    CVodeGetNumSteps(cv.mem, &nst);
-    CVodeGetNumRhsEvals(cv.mem, &nfe);
-    mo.steps += nst;
-    mo.rhs_evals += nfe;
-    check(CVodeReInit(cv.mem, t, cv.y), "CVodeReInit", t);
-    check(CVodeSetStopTime(cv.mem, pending() ? nextUpdate : t1), "CVodeSetStopTime", t);
+    restart();
   };
   auto advance = [&](double tout) {
     const int flag = CVode(cv.mem, tout, cv.y, &t, CV_NORMAL);
@@ -200,6 +204,8 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
     check(flag, "CVode", t);
   };
   mo.sagittal_offset.resize(ns);
+  mo.errors.resize(ns);
+  mo.push_off.resize(ns);
   for (int k = 0; k < ns; ++k) {
     const double tout = std::min(t0 + k * dt, t1);
     if (k > 0) {
@@ -225,7 +231,9 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
     mo.stance[k] = {w.targets.feet[0].stance, w.targets.feet[1].stance};
     double cdot = 0;
     sagittalOffset(w, tout, mo.sagittal_offset[k], cdot);
-    checkTasks(model, w, tout);
+    mo.errors[k] = wholeBodyTaskErrors(model, w);
+    mo.push_off[k] = {w.targets.feet[0].toes, w.targets.feet[1].toes};
+    checkTasks(mo.errors[k], settings, tout);
   }
   long nst = 0, nfe = 0;
   CVodeGetNumSteps(cv.mem, &nst);
