@@ -17,13 +17,23 @@ void checkVector(const Model& model, const Eigen::VectorXd& v, const char* what)
     if (!std::isfinite(v[i]))
       throw InputError(std::string(what) + ": " + model.coordinates()[i].name + " is not finite");
 }
+// Writes v (coordinate order) into the state vector X (Q or U) at the given indices; through
+// a raw pointer when X is contiguous (SimTK's element access is an out-of-line call).
+template <class Index>
+void scatter(const Model& model, const Eigen::VectorXd& v, SimTK::Vector& X, Index index) {
+  if (X.size() > 0 && X.hasContiguousData()) {
+    double* x = &X[0];
+    for (int i = 0; i < model.ncoord(); ++i) x[index(model.coordinates()[i])] = v[i];
+  } else {
+    for (int i = 0; i < model.ncoord(); ++i) X[index(model.coordinates()[i])] = v[i];
+  }
+}
 }  // namespace
 
 void setCoordinates(const Model& model, ModelData& data, const Eigen::VectorXd& q) {
   checkVector(model, q, "coordinates");
   data.q = q;
-  SimTK::Vector& Q = data.state.updQ();
-  for (int i = 0; i < model.ncoord(); ++i) Q[model.coordinates()[i].qIndex] = q[i];
+  scatter(model, q, data.state.updQ(), [](const CoordinateInfo& c) { return c.qIndex; });
   model.system().realize(data.state, SimTK::Stage::Position);
 }
 
@@ -33,10 +43,8 @@ void setCoordinatesAndSpeeds(const Model& model, ModelData& data, const Eigen::V
   checkVector(model, u, "speeds");
   data.q = q;
   data.u = u;
-  SimTK::Vector& Q = data.state.updQ();
-  for (int i = 0; i < model.ncoord(); ++i) Q[model.coordinates()[i].qIndex] = q[i];
-  SimTK::Vector& U = data.state.updU();
-  for (int i = 0; i < model.ncoord(); ++i) U[model.coordinates()[i].uIndex] = u[i];
+  scatter(model, q, data.state.updQ(), [](const CoordinateInfo& c) { return c.qIndex; });
+  scatter(model, u, data.state.updU(), [](const CoordinateInfo& c) { return c.uIndex; });
   model.system().realize(data.state, SimTK::Stage::Velocity);
 }
 
