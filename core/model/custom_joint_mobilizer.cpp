@@ -18,9 +18,11 @@ using SimTK::Vec3;
 // Per-state cache: function values and derivatives at qKey, and H, HDot.
 struct JointCache {
   bool positionValid = false, velocityValid = false;
+  int firstQ = -1, firstU = -1;           // the joint's first q and u index in the state (-1: not looked up)
   Real qKey[6] = {}, uKey[6] = {};        // q, u the entries below were computed for
   Real value[6] = {}, d1[6] = {}, d2[6] = {};  // per axis f, df/dq, d2f/dq2 (rad or m per q^k)
   Vec3 w[3];                              // rotation axes in F: a1, R1 a2, R1 R2 a3
+  SimTK::Rotation R12;                    // R1 R2: rotation of the first two axes
   SpatialVec H[6], HDot[6];               // columns of H_FM and HDot_FM, in F
 };
 
@@ -34,6 +36,9 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
       GAITAPP_DEMAND(axes_[i].mobility < 0 || axes_[i].function, "a TransformAxis with a coordinate needs a function");
       unit_[i] = SimTK::UnitVec3(axes_[i].direction);
     }
+    // The rotation about a constant axis is constant.
+    for (int i = 0; i < 3; ++i)
+      if (axes_[i].mobility < 0) fixedRotation_[i] = SimTK::Rotation(axes_[i].constant, unit_[i]);
   }
 
   // Set once the body is in the tree: the implementation reads its own q and u through the
@@ -45,13 +50,16 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
 
   Implementation* clone() const override { return new CustomJointMobilizer(*this); }
 
-  SimTK::Transform calcMobilizerTransformFromQ(const SimTK::State&, int nq, const Real* q) const override {
+  SimTK::Transform calcMobilizerTransformFromQ(const SimTK::State& s, int nq, const Real* q) const override {
     GAITAPP_DEMAND(nq == nu_, "CustomJoint mobilizer: wrong nq");
-    Real v[6];
-    for (int i = 0; i < 6; ++i) v[i] = axisValue(i, q);
+    // At the state's own q (as in realizePosition) the values come from (and fill) the cache
+    // that H needs next; at any other q they are computed here.
     // Rotation first: body-fixed sequence about the three rotation axes.
-    const SimTK::Rotation R = SimTK::Rotation(v[0], unit_[0]) * SimTK::Rotation(v[1], unit_[1]) *
-                              SimTK::Rotation(v[2], unit_[2]);
+    const JointCache* c = sameValues(stateQ(s), q) ? &positionCache(s) : nullptr;
+    Real v[6];
+    for (int i = 0; i < 6; ++i) v[i] = c ? c->value[i] : axisValue(i, q);
+    const SimTK::Rotation R = c ? c->R12 * axisRotation(2, v[2])
+                                : axisRotation(0, v[0]) * axisRotation(1, v[1]) * axisRotation(2, v[2]);
     const Vec3 p = v[3] * unit_[3] + v[4] * unit_[4] + v[5] * unit_[5];
     return SimTK::Transform(R, p);
   }
@@ -102,6 +110,13 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
     cacheIndex_ = s.allocateCacheEntry(subsystem_, SimTK::Stage::Topology, new SimTK::Value<JointCache>());
   }
 
+  // The q and u indices are Model-stage quantities: looked up again after each realizeModel.
+  void realizeModel(SimTK::State& s) const override {
+    JointCache& c = cache(s);
+    c.firstQ = c.firstU = -1;
+    c.positionValid = c.velocityValid = false;
+  }
+
  private:
   // f_i(q) of axis i at the joint's coordinates q.
   Real axisValue(int i, const Real* q) const {
@@ -109,16 +124,36 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
     return a.mobility < 0 ? a.constant : a.function->value(q[a.mobility]);
   }
 
+  // Rotation about rotation axis i (0..2) by v, rad.
+  SimTK::Rotation axisRotation(int i, Real v) const {
+    return axes_[i].mobility < 0 ? fixedRotation_[i] : SimTK::Rotation(v, unit_[i]);
+  }
+
   JointCache& cache(const SimTK::State& s) const {
     GAITAPP_DEMAND(matter_ != nullptr, "CustomJoint mobilizer used before attach()");
-    return SimTK::Value<JointCache>::updDowncast(s.updCacheEntry(subsystem_, cacheIndex_)).upd();
+    // The entry is the Value<JointCache> allocated in realizeTopology (no dynamic_cast needed).
+    return static_cast<SimTK::Value<JointCache>&>(s.updCacheEntry(subsystem_, cacheIndex_)).upd();
+  }
+
+  // This joint's q (u) in the state; the indices are looked up once per Model realization.
+  const Real* stateQ(const SimTK::State& s) const {
+    JointCache& c = cache(s);
+    if (c.firstQ < 0) {
+      const SimTK::MobilizedBody& mb = matter_->getMobilizedBody(mbx_);
+      c.firstQ = mb.getFirstQIndex(s);
+      c.firstU = mb.getFirstUIndex(s);
+    }
+    return &s.getQ()[c.firstQ];
+  }
+  const Real* stateU(const SimTK::State& s) const {
+    stateQ(s);
+    return &s.getU()[cache(s).firstU];
   }
 
   // Function values and slopes and H at the state's q (recomputed when q changed).
   const JointCache& positionCache(const SimTK::State& s) const {
     JointCache& c = cache(s);
-    const SimTK::MobilizedBody& mb = matter_->getMobilizedBody(mbx_);
-    const Real* q = &s.getQ()[mb.getFirstQIndex(s)];
+    const Real* q = stateQ(s);
     if (c.positionValid && sameValues(c.qKey, q)) return c;
     for (int j = 0; j < nu_; ++j) c.qKey[j] = q[j];
     // Values and slopes of every axis.
@@ -129,11 +164,11 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
     }
     // Rotation axes in F: each is turned by the rotations that precede it (computed as
     // FunctionBased does, so that the results agree to the last bit).
-    const SimTK::Rotation R1(c.value[0], unit_[0]);
-    const SimTK::Rotation R12 = R1 * SimTK::Rotation(c.value[1], unit_[1]);
+    const SimTK::Rotation R1 = axisRotation(0, c.value[0]);
+    c.R12 = R1 * axisRotation(1, c.value[1]);
     c.w[0] = Vec3(unit_[0]);
     c.w[1] = Vec3(R1 * unit_[1]);
-    c.w[2] = Vec3(R12 * unit_[2]);
+    c.w[2] = Vec3(c.R12 * unit_[2]);
     // Column j of H: sum over the axes driven by coordinate j of axis * slope.
     for (int j = 0; j < nu_; ++j) c.H[j] = SpatialVec(Vec3(0), Vec3(0));
     for (int i = 0; i < 3; ++i)
@@ -148,8 +183,7 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
   // HDot at the state's q and u (recomputed when either changed).
   const JointCache& velocityCache(const SimTK::State& s) const {
     JointCache& c = const_cast<JointCache&>(positionCache(s));
-    const SimTK::MobilizedBody& mb = matter_->getMobilizedBody(mbx_);
-    const Real* u = &s.getU()[mb.getFirstUIndex(s)];
+    const Real* u = stateU(s);
     if (c.velocityValid && sameValues(c.uKey, u)) return c;
     for (int j = 0; j < nu_; ++j) c.uKey[j] = u[j];
     // Curvatures of every axis; angular velocity of each rotation, (axis * slope) * speed.
@@ -188,6 +222,7 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
   SimTK::SubsystemIndex subsystem_;
   std::array<CustomJointAxis, 6> axes_;
   SimTK::UnitVec3 unit_[6];                                   // normalized axes
+  SimTK::Rotation fixedRotation_[3];                          // rotation about each constant rotation axis
   const SimTK::SimbodyMatterSubsystem* matter_ = nullptr;     // owner of this mobilizer
   SimTK::MobilizedBodyIndex mbx_;                             // this body
   mutable SimTK::CacheEntryIndex cacheIndex_;                 // the JointCache entry
