@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace gaitapp {
 
@@ -28,22 +29,22 @@ std::vector<PointValue> CachedObjective::evaluate(const std::vector<Eigen::Vecto
   std::vector<GaitResult> results(todo.size());
   pool_.run(static_cast<int>(todo.size()), [&](int i, int worker) {
     PointValue& v = values[i];
+    auto fail = [&](const std::exception& e, std::string cause) {
+      v.failed = true;
+      v.error = e.what();
+      v.cause = std::move(cause);
+      v.exception = std::current_exception();
+      v.terms = Eigen::VectorXd::Zero(objective_.nterm());
+    };
     try {
       results[i] = evaluator_(todo[i], worker);
       if (results[i].p.size() == 0) results[i].p = todo[i];
       v.objective = objective_.evaluate(results[i], v.terms);
     } catch (const InputError& e) {
-      v.failed = true;
-      v.error = e.what();
-      v.cause = "input";
-      v.exception = std::current_exception();
+      fail(e, "input");
     } catch (const NumericalError& e) {
-      v.failed = true;
-      v.error = e.what();
-      v.cause = e.stage() + ": " + e.quantity();
-      v.exception = std::current_exception();
+      fail(e, e.stage() + ": " + e.quantity());
     }
-    if (v.failed) v.terms = Eigen::VectorXd::Zero(objective_.nterm());
   });
   // Record in point order (independent of which worker ran what).
   for (size_t i = 0; i < todo.size(); ++i) {

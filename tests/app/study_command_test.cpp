@@ -13,6 +13,13 @@
 namespace gaitapp {
 namespace {
 
+// lo <= summary[key] <= hi.
+void expectWithin(const nlohmann::json& summary, const char* key, double lo, double hi) {
+  const double v = summary[key].get<double>();
+  EXPECT_GE(v, lo) << key;
+  EXPECT_LE(v, hi) << key;
+}
+
 namespace fs = std::filesystem;
 
 const std::string kStudy = test::sourceDir() + "/examples/normal_gait/study.xml";
@@ -46,17 +53,12 @@ TEST(StudyCommand, DefaultStudyWritesEveryOutput) {
   EXPECT_LE(n["com_max_error_m"].get<double>(), 1e-3);
   EXPECT_LE(n["stance_foot_max_slip_m"].get<double>(), 1e-3);
   EXPECT_LE(n["angular_momentum_max_rel_error"].get<double>(), 0.01);
-  EXPECT_GE(n["speed_m_s"].get<double>(), 1.1);
-  EXPECT_LE(n["speed_m_s"].get<double>(), 1.5);
-  EXPECT_GE(n["stance_fraction"].get<double>(), 0.58);
-  EXPECT_LE(n["stance_fraction"].get<double>(), 0.65);
+  expectWithin(n, "speed_m_s", 1.1, 1.5);
+  expectWithin(n, "stance_fraction", 0.58, 0.65);
   // Issue 5's "looks like normal walking" and dynamic-consistency criteria.
-  EXPECT_GE(n["knee_peak_flexion_deg"].get<double>(), 50);
-  EXPECT_LE(n["knee_peak_flexion_deg"].get<double>(), 70);
-  EXPECT_GE(n["ankle_range_deg"].get<double>(), 20);
-  EXPECT_LE(n["ankle_range_deg"].get<double>(), 35);
-  EXPECT_GE(n["hip_flexion_range_deg"].get<double>(), 35);
-  EXPECT_LE(n["hip_flexion_range_deg"].get<double>(), 50);
+  expectWithin(n, "knee_peak_flexion_deg", 50, 70);
+  expectWithin(n, "ankle_range_deg", 20, 35);
+  expectWithin(n, "hip_flexion_range_deg", 35, 50);
   EXPECT_LE(n["thorax_frontal_range_deg"].get<double>(), 6);
   EXPECT_LE(n["max_pelvis_residual_force_n"].get<double>(), 0.01 * 75.1646 * 9.80665);
   EXPECT_LE(n["max_pelvis_residual_moment_nm"].get<double>(), 2);
