@@ -46,11 +46,18 @@ std::string sourceDir() { return GAITAPP_SOURCE_DIR; }
 
 std::string dataPath(const std::string& rel) { return sourceDir() + "/tests/data/" + rel; }
 
-std::string referencePath(const std::string& rel) {
+std::string sharedPath(const std::string& rel) {
   const char* env = std::getenv("GAITAPP_SHARED_DIR");
   fs::path shared = env ? fs::path(env) : fs::path(sourceDir()).parent_path() / "shared";
-  fs::path p = shared / "reference" / "opensim46" / rel;
+  fs::path p = shared / rel;
   return fs::exists(p) ? p.string() : std::string();
+}
+
+std::string referencePath(const std::string& rel) { return sharedPath("reference/opensim46/" + rel); }
+
+bool skipsAreFailures() {
+  const char* env = std::getenv("GAITAPP_REQUIRE_SHARED");
+  return env && std::string(env) == "1";
 }
 
 std::string tempDir(const std::string& tag) {

@@ -21,11 +21,34 @@ void startCountingAllocations();
 long stopCountingAllocations();
 }  // namespace gaitapp::test
 
-/// Skips the test, saying why, when ../shared reference data is missing.
-#define GAITAPP_REQUIRE_REFERENCE(var, rel)                                          \
-  const std::string var = ::gaitapp::test::referencePath(rel);                        \
-  if (var.empty()) GTEST_SKIP() << "../shared/reference/opensim46/" << (rel)          \
-                                << " is absent (reference data is not part of the project)"
+namespace gaitapp::test {
+/// ../shared/<rel> next to the source folder (or under GAITAPP_SHARED_DIR), or "" if absent.
+std::string sharedPath(const std::string& rel);
+/// True when GAITAPP_REQUIRE_SHARED=1 (set by .ci/run): a test that cannot find what it needs
+/// in ../shared, or a tool it needs (mpirun, ffprobe), then fails instead of skipping.
+bool skipsAreFailures();
+}  // namespace gaitapp::test
+
+/// Skips the test, saying why (or fails under GAITAPP_REQUIRE_SHARED=1, as in CI, where
+/// ../shared must be present): use it for every environmental precondition.
+#define GAITAPP_SKIP_UNLESS(cond, why)                                                      \
+  if (!(cond)) {                                                                            \
+    if (::gaitapp::test::skipsAreFailures())                                                \
+      GTEST_FAIL() << "GAITAPP_REQUIRE_SHARED=1 and " << why;                               \
+    else                                                                                    \
+      GTEST_SKIP() << why;                                                                  \
+  }
+
+/// `var` = ../shared/reference/opensim46/<rel>; skips (or fails, see above) when absent.
+#define GAITAPP_REQUIRE_REFERENCE(var, rel)                                                 \
+  const std::string var = ::gaitapp::test::referencePath(rel);                              \
+  GAITAPP_SKIP_UNLESS(!var.empty(), "../shared/reference/opensim46/"                         \
+                                        << (rel) << " is absent (reference data is not part of the project)")
+
+/// `var` = ../shared/<rel> (any file or folder of ../shared); skips (or fails) when absent.
+#define GAITAPP_REQUIRE_SHARED(var, rel)                                                    \
+  const std::string var = ::gaitapp::test::sharedPath(rel);                                 \
+  GAITAPP_SKIP_UNLESS(!var.empty(), "../shared/" << (rel) << " is absent (shared data is not part of the project)")
 
 namespace gaitapp {
 class Registry;

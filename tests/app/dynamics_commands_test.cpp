@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/io/table.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -110,11 +111,11 @@ TEST(IdCommand, Subject01FromIkMatchesOpenSim) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   Table mine = readStorage(out + "/id.sto"), ref = readStorage(dir + "/subject01_walk1_InverseDynamics.sto");
   ASSERT_EQ(mine.nrow(), ref.nrow());
-  double worst = 0;
+  test::MaxError worst;
   for (int c = 0; c < ref.ncol(); ++c)
     for (int f = 0; f < ref.nrow(); ++f)
-      worst = std::max(worst, std::abs(mine.data(f, mine.columnIndex(ref.labels[c])) - ref.data(f, c)));
-  EXPECT_LE(worst, 1e-4);
+      worst.add(std::abs(mine.data(f, mine.columnIndex(ref.labels[c])) - ref.data(f, c)));
+  EXPECT_TRUE(worst.within(1e-4));
   fs::remove_all(out);
 }
 
@@ -131,7 +132,7 @@ TEST(SoCommand, Subject01WritesOpenSimFiles) {
   Table act = readStorage(out + "/subject01_StaticOptimization_activation.sto");
   Table ref = readStorage(dir + "/subject01_walk1_StaticOptimization_activation.sto");
   ASSERT_EQ(act.labels, ref.labels);  // muscles, then FX..MZ, as OpenSim writes them
-  EXPECT_LE((act.data - ref.data).cwiseAbs().maxCoeff(), 0.01);
+  EXPECT_LE(test::maxAbs(act.data - ref.data), 0.01);
   fs::remove_all(out);
 }
 
@@ -226,12 +227,12 @@ TEST(CentroidalCommand, StillAndSwingingBody) {
   Table c = readStorage(t.dir + "/still.sto");
   EXPECT_EQ(c.nrow(), 21);
   for (const char* l : {"L_x", "L_y", "L_z", "cog_vx", "cog_vy", "cog_vz"})
-    EXPECT_LE(c.column(l).cwiseAbs().maxCoeff(), 1e-9) << l;
+    EXPECT_LE(test::maxAbs(c.column(l)), 1e-9) << l;
   EXPECT_NEAR(c.column("cog_z").mean(), 0.0, 0.01);  // the body is symmetric but for the bent knee
   r = test::runGaitapp({"centroidal", "--model", kBundled, "--coordinates", t.motion, "--out", t.dir + "/swing.sto"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   Table w = readStorage(t.dir + "/swing.sto");
-  EXPECT_GT(w.column("L_z").cwiseAbs().maxCoeff(), 0.01);  // sagittal component (about ground z)
+  EXPECT_GT(test::maxAbs(w.column("L_z")), 0.01);  // sagittal component (about ground z)
   fs::remove_all(t.dir);
 }
 

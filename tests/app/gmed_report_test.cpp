@@ -108,7 +108,7 @@ TEST(GmedReport, VideoIsH264Yuv420pAt720pWithDurationTimesRateFrames) {
 // The same container checks through ffprobe (the criterion), when it is installed.
 TEST(GmedReport, FfprobeSeesH264Yuv420pAndDurationTimesRateFrames) {
   GAITAPP_REQUIRE_GMED_REPORT();
-  if (std::system("command -v ffprobe >/dev/null 2>&1") != 0) GTEST_SKIP() << "ffprobe is not installed";
+  GAITAPP_SKIP_UNLESS(std::system("command -v ffprobe >/dev/null 2>&1") == 0, "ffprobe is not installed");
   const std::string cmd = "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
                           "stream=codec_name,pix_fmt,width,height,nb_read_frames,avg_frame_rate:format=duration "
                           "-of default=noprint_wrappers=1 '" + dir + "/gait.mp4'";

@@ -70,11 +70,11 @@ TEST(SweepCommand, OneAndTwoThreadsGiveTheSameRows) {
 }
 
 TEST(SweepCommand, MpiRanksGiveTheSameRows) {
-  if (!test::mpirunAvailable()) GTEST_SKIP() << "mpirun is not installed (Debian: openmpi-bin)";
+  GAITAPP_SKIP_UNLESS(test::mpirunAvailable(), "mpirun is not installed (Debian: openmpi-bin)");
   const std::string dir = tinySweep("sweep_mpi");
   const auto r = test::mpirunSweep(dir);
   const std::string& log = r.out;
-  if (log.find("built without MPI") != std::string::npos) GTEST_SKIP() << "gaitapp was built without MPI (GAITAPP_MPI)";
+  GAITAPP_SKIP_UNLESS(log.find("built without MPI") == std::string::npos, "gaitapp was built without MPI (GAITAPP_MPI)");
   ASSERT_EQ(r.exitCode, 0) << log;
   EXPECT_NE(log.find("on 2 MPI worker ranks"), std::string::npos) << log;
   EXPECT_EQ(test::occurrences(log, "ran: "), 6) << log;

@@ -78,12 +78,12 @@ TEST(SweepContinuationCommand, EachStudyStartsFromThePreviousOptimum) {
 }
 
 TEST(SweepContinuationCommand, MpiRanksGiveTheSameRows) {
-  if (!test::mpirunAvailable()) GTEST_SKIP() << "mpirun is not installed (Debian: openmpi-bin)";
+  GAITAPP_SKIP_UNLESS(test::mpirunAvailable(), "mpirun is not installed (Debian: openmpi-bin)");
   const std::string dir = chainSweep("sweep_chain_mpi");
   // Two worker ranks, one chain: one rank waits while the other runs the chain in order.
   const auto r = test::mpirunSweep(dir);
   const std::string& log = r.out;
-  if (log.find("built without MPI") != std::string::npos) GTEST_SKIP() << "gaitapp was built without MPI (GAITAPP_MPI)";
+  GAITAPP_SKIP_UNLESS(log.find("built without MPI") == std::string::npos, "gaitapp was built without MPI (GAITAPP_MPI)");
   ASSERT_EQ(r.exitCode, 0) << log;
   EXPECT_EQ(test::occurrences(log, "ran: "), 3) << log;
   EXPECT_EQ(test::sweepRowsWithoutTimes(dir + "/out/sweep.tsv"), reference().rows);

@@ -10,6 +10,7 @@
 #include "core/plugin/plugin_loader.h"
 #include "examples/zajac_plugin_support.h"
 #include "plugins/builtin/register_builtins.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -95,7 +96,7 @@ TEST(ZajacExamplePlugin, FixtureModelForcesMatchZajacCurves) {
   ASSERT_EQ(model->nmuscle(), 3);
   ModelData data(*model);
   PathData paths(*model);
-  double maxErr = 0;
+  test::MaxError maxErr;
   int zeroActive = 0, passive = 0, shortening = 0, lengthening = 0, samples = 0;
   for (int i = 0; i <= 40; ++i)
     for (double qdot : {-3.0, 0.0, 0.5, 3.0}) {
@@ -120,8 +121,10 @@ TEST(ZajacExamplePlugin, FixtureModelForcesMatchZajacCurves) {
         const double x = lM / ref.l0, v = paths.speed(k) * cosA / (ref.vmax * ref.l0);
         const double active = ref.F0 * cosA * ref.fl(x) * ref.fv(v);
         const double pas = ref.F0 * cosA * ref.fp(x);
-        maxErr = std::max({maxErr, std::abs(f.activeMax - active) / ref.F0,
-                           std::abs(f.passive - pas) / ref.F0, std::abs(f.fiberLength - lM)});
+        const auto where = [&] { return mi.name + " at q " + std::to_string(q[0]); };
+        maxErr.add((f.activeMax - active) / ref.F0, where);
+        maxErr.add((f.passive - pas) / ref.F0, where);
+        maxErr.add(f.fiberLength - lM, where);
         ++samples;
         zeroActive += ref.fl(x) == 0;
         passive += pas > 0.05 * ref.F0;
@@ -129,14 +132,14 @@ TEST(ZajacExamplePlugin, FixtureModelForcesMatchZajacCurves) {
         lengthening += v > 0.05;
       }
     }
-  EXPECT_LT(maxErr, 1e-12);
+  EXPECT_TRUE(maxErr.within(1e-12));
   // The sweep covers every branch of the curves.
   EXPECT_EQ(samples, 2 * 41 * 4);
   EXPECT_GT(zeroActive, 0);
   EXPECT_GT(passive, 0);
   EXPECT_GT(shortening, 0);
   EXPECT_GT(lengthening, 0);
-  std::printf("[ zajac ] %d samples, max |F - F_ref| / F0 = %.2e\n", samples, maxErr);
+  std::printf("[ zajac ] %d samples, max |F - F_ref| / F0 = %.2e\n", samples, maxErr.value());
 }
 
 TEST(ZajacExamplePlugin, ModelIsRefusedWithoutThePlugin) {

@@ -2,19 +2,20 @@
 // golden data (tests/data/bundled, always present) and gait2392's reference states
 // (../shared, skipped when absent).
 #include <cmath>
+#include <iostream>
 
 #include <gtest/gtest.h>
 
 #include "core/dynamics/inverse_dynamics.h"
 #include "core/io/table.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
 namespace {
 
 struct IdErrors {
-  double maxAbs = 0;
-  std::string where;
+  test::MaxError tau;  // |tau - OpenSim|, N m or N
   int states = 0;
 };
 
@@ -35,8 +36,9 @@ IdErrors runStates(const std::string& modelPath, const std::string& statesPath) 
     setCoordinatesAndSpeeds(*model, data, q, u);
     inverseDynamics(*model, data, id, a, {}, tau);
     for (int c = 0; c < model->ncoord(); ++c) {
-      double err = std::abs(tau[c] - t.data(r, t.columnIndex("tau_" + model->coordinates()[c].name)));
-      if (err > e.maxAbs) e.maxAbs = err, e.where = model->coordinates()[c].name;
+      const std::string& n = model->coordinates()[c].name;
+      e.tau.add(tau[c] - t.data(r, t.columnIndex("tau_" + n)),
+                [&] { return n + " at state " + std::to_string(r); });
     }
     ++e.states;
   }
@@ -46,18 +48,18 @@ IdErrors runStates(const std::string& modelPath, const std::string& statesPath) 
 TEST(InverseDynamicsStates, BundledModelMatchesOpenSimGolden) {
   IdErrors e = runStates(test::sourceDir() + "/models/osim/komura2004_29dof86.osim",
                          test::dataPath("bundled/komura2004_29dof86_id_states.tsv"));
-  std::printf("bundled: max |tau - OpenSim| = %.3g (%s) over %d states\n", e.maxAbs, e.where.c_str(), e.states);
+  std::cout << "bundled: max |tau - OpenSim| = " << e.tau << " over " << e.states << " states\n";
   EXPECT_GE(e.states, 100);
-  EXPECT_LE(e.maxAbs, 1e-9);
+  EXPECT_TRUE(e.tau.within(1e-9));
 }
 
 TEST(InverseDynamicsStates, Gait2392MatchesOpenSimReference) {
   GAITAPP_REQUIRE_REFERENCE(states, "inverse_dynamics/gait2392_thelen2003muscle_id_states.tsv");
   GAITAPP_REQUIRE_REFERENCE(model, "models/gait2392_thelen2003muscle.osim");
   IdErrors e = runStates(model, states);
-  std::printf("gait2392: max |tau - OpenSim| = %.3g (%s) over %d states\n", e.maxAbs, e.where.c_str(), e.states);
+  std::cout << "gait2392: max |tau - OpenSim| = " << e.tau << " over " << e.states << " states\n";
   EXPECT_GE(e.states, 150);
-  EXPECT_LE(e.maxAbs, 1e-9);
+  EXPECT_TRUE(e.tau.within(1e-9));
 }
 
 }  // namespace

@@ -1,21 +1,22 @@
 // Inverse dynamics on OpenSim's subject01 walking trial with its ground reaction forces,
 // against OpenSim 4.6's InverseDynamicsTool (../shared; skipped when absent).
 #include <cmath>
+#include <iostream>
 
 #include <gtest/gtest.h>
 
 #include "core/dynamics/inverse_dynamics.h"
 #include "core/dynamics/kinematics_input.h"
 #include "core/io/table.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
 namespace {
 
 struct Result {
-  double maxAbs = 0;       // over all coordinates and frames
-  double worstRelRms = 0;  // max over coordinates of RMS error / peak |tau|
-  std::string where;
+  test::MaxError tau;          // |tau - OpenSim| over all coordinates and frames, N m or N
+  test::MaxError worstRelRms;  // over coordinates: RMS error / peak |tau|
   int frames = 0;
 };
 
@@ -40,15 +41,15 @@ Result compareWithTool(const Motion& m, const Model& model, const ExternalLoadsS
       const CoordinateInfo& ci = model.coordinates()[c];
       std::string label = ci.name + (ci.motionType == MotionType::Rotational ? "_moment" : "_force");
       double refv = ref.data(r, ref.columnIndex(label));
-      double err = std::abs(tau[c] - refv);
-      if (err > res.maxAbs) res.maxAbs = err, res.where = label;
+      double err = tau[c] - refv;
+      res.tau.add(err, [&] { return label + " at t " + std::to_string(ref.time[r]); });
       sq[c] += err * err;
       peak[c] = std::max(peak[c], std::abs(refv));
     }
     ++res.frames;
   }
   for (int c = 0; c < model.ncoord(); ++c)
-    if (peak[c] > 1e-3) res.worstRelRms = std::max(res.worstRelRms, std::sqrt(sq[c] / res.frames) / peak[c]);
+    if (peak[c] > 1e-3) res.worstRelRms.add(std::sqrt(sq[c] / res.frames) / peak[c], model.coordinates()[c].name);
   return res;
 }
 
@@ -64,9 +65,9 @@ TEST(InverseDynamicsSubject01, ExplicitKinematicsMatchTool) {
   ExternalLoadsSpec loads = readExternalLoads(dir + "/subject01_walk1_grf.xml");
   Table ref = readStorage(dir + "/subject01_walk1_InverseDynamics.sto");
   Result r = compareWithTool(m, *model, loads, ref);
-  std::printf("subject01 explicit: max |tau - OpenSim| = %.3g (%s) over %d frames\n", r.maxAbs, r.where.c_str(), r.frames);
+  std::cout << "subject01 explicit: max |tau - OpenSim| = " << r.tau << " over " << r.frames << " frames\n";
   EXPECT_EQ(r.frames, 37);
-  EXPECT_LE(r.maxAbs, 1e-4);
+  EXPECT_TRUE(r.tau.within(1e-9));  // measured 2.8e-13
 }
 
 TEST(InverseDynamicsSubject01, FromIkWithLowpassWithinOnePercent) {
@@ -80,9 +81,11 @@ TEST(InverseDynamicsSubject01, FromIkWithLowpassWithinOnePercent) {
   ExternalLoadsSpec loads = readExternalLoads(dir + "/subject01_walk1_grf.xml");
   Table ref = readStorage(dir + "/subject01_walk1_InverseDynamics.sto");
   Result r = compareWithTool(m, *model, loads, ref);
-  std::printf("subject01 from ik.mot: max |tau - OpenSim| = %.3g (%s), worst RMS/peak = %.3g over %d frames\n",
-              r.maxAbs, r.where.c_str(), r.worstRelRms, r.frames);
-  EXPECT_LE(r.worstRelRms, 0.01);
+  std::cout << "subject01 from ik.mot: max |tau - OpenSim| = " << r.tau << ", worst RMS/peak = " << r.worstRelRms
+            << " over " << r.frames << " frames\n";
+  // Measured 5.8e-8 N m peak, 5.0e-10 RMS/peak: the same 6 Hz filter and GCV splines as the tool.
+  EXPECT_TRUE(r.tau.within(1e-6));
+  EXPECT_TRUE(r.worstRelRms.within(1e-8));
 }
 
 }  // namespace

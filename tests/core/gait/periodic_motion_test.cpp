@@ -8,6 +8,7 @@
 #include "core/study/study.h"
 #include "core/study/study_setup.h"
 #include "example_study.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -64,13 +65,13 @@ TEST_F(PeriodicMotionTest, AdaptedConstantGivesAPeriodicThirdCycle) {
   const double T = plan->cycleTime(), rate = study->sampleRate, stride = 2 * plan->stepLength();
   const int itx = model->coordinateIndex("pelvis_tx");
   // max |q(t) - q(t - T)| over the third cycle (pelvis_tx advances by one stride).
-  double worst = 0;
+  test::MaxError worst;
   for (int k = 0; k < static_cast<int>(mo.time.size()); ++k) {
     if (mo.time[k] < 2 * T - 1e-9) continue;
     for (int i = 0; i < model->ncoord(); ++i)
-      worst = std::max(worst, std::abs(mo.q(k, i) - qAt(mo, mo.time[k] - T, i, rate) - (i == itx ? stride : 0)));
+      worst.add(std::abs(mo.q(k, i) - qAt(mo, mo.time[k] - T, i, rate) - (i == itx ? stride : 0)));
   }
-  EXPECT_LT(worst, 0.03);  // rad or m; measured 0.019 (arm flexion, the slowest mode)
+  EXPECT_TRUE(worst.within(0.03));  // rad or m; measured 0.019 (arm flexion, the slowest mode)
   // The constant is fixed in the reported cycle, nonzero (the legs' loops about the COG).
   const double cLast = mo.sagittal_offset.back();
   for (int k = 0; k < static_cast<int>(mo.time.size()); ++k)

@@ -7,6 +7,7 @@
 #include "core/common/error.h"
 #include "core/study/study.h"
 #include "core/study/study_setup.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -70,20 +71,25 @@ TEST_F(PlanTargetsTest, WholeBodyIkFollowsAnEipmCycle) {
   const PlanTargets tg(*model, *plan, FootMotionParams{}, 0.0, plan->cycleTime());
   const WholeBodyMotion mo = solveWholeBodyMotion(*model, tg, 0.0, plan->cycleTime());
   WholeBodyIkData w(*model, WholeBodyIkSettings{});
-  double cog = 0, foot = 0, h = 0, hPeak = 0;
+  double hPeak = 0;
+  test::MaxError cog;
+  test::MaxError foot;
+  test::MaxError h;
   for (int k = 0; k < mo.time.size(); ++k) {
     const TaskErrors e =
         wholeBodyTaskErrors(*model, w, tg, mo.time[k], mo.q.row(k).transpose(), mo.u.row(k).transpose());
-    cog = std::max(cog, e.cog.norm());
-    foot = std::max({foot, e.foot_pos[0].norm(), e.foot_pos[1].norm()});
-    h = std::max({h, std::abs(e.ang_mom.x()), std::abs(e.ang_mom.z())});
+    cog.add(e.cog.norm());
+    foot.add(e.foot_pos[0].norm());
+    foot.add(e.foot_pos[1].norm());
+    h.add(std::abs(e.ang_mom.x()));
+    h.add(std::abs(e.ang_mom.z()));
     hPeak = std::max({hPeak, std::abs(w.targets.ang_mom.x()), std::abs(w.targets.ang_mom.z())});
   }
   std::printf("EIPM cycle %.3f s (%.2f m/s): cog %.3g m, feet %.3g m, h %.3g of peak %.3g; %.1f ms\n",
               plan->cycleTime(), plan->speed(), cog, foot, h, hPeak, 1e3 * mo.wall_seconds);
-  EXPECT_LT(cog, 1e-3);
-  EXPECT_LT(foot, 1e-3);
-  EXPECT_LT(h, 0.01 * hPeak);
+  EXPECT_TRUE(cog.within(1e-3));
+  EXPECT_TRUE(foot.within(1e-3));
+  EXPECT_TRUE(h.within(0.01 * hPeak));
 }
 
 // The EIPM's own defaults (H = 0.97 m, L = 0.68 m) are out of the bundled model's reach: a

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/common/error.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -57,8 +58,8 @@ TEST(Table, StorageRoundTripIsExact) {
   writeStorage(t, d + "/rt.sto");
   Table back = readStorage(d + "/rt.sto");
   EXPECT_EQ(back.labels, t.labels);
-  EXPECT_EQ((back.data - t.data).cwiseAbs().maxCoeff(), 0.0);
-  EXPECT_EQ((back.time - t.time).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(test::maxAbs(back.data - t.data), 0.0);
+  EXPECT_EQ(test::maxAbs(back.time - t.time), 0.0);
   EXPECT_FALSE(back.inDegrees());
 }
 
@@ -74,7 +75,7 @@ TEST(Table, TsvRoundTripIsExact) {
   Table back = readTsv(d + "/rt.tsv");
   EXPECT_EQ(back.firstLabel, "pose_id");
   EXPECT_EQ(back.comments.at(0), "made by a test");
-  EXPECT_EQ((back.data - t.data).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(test::maxAbs(back.data - t.data), 0.0);
 }
 
 TEST(Table, FormatDoubleIsShortestRoundTrip) {

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "core/common/registry.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -36,17 +37,17 @@ TEST_F(CentroidalTest, CogJacobianTimesSpeedIsMassCenterVelocity) {
   ModelData d(*model);
   CentroidalData c(*model);
   Eigen::VectorXd q, u, a;
-  double worst = 0;
+  test::MaxError worst;
   for (int seed = 0; seed < 5; ++seed) {
     randomState(seed, q, u, a);
     setCoordinatesAndSpeeds(*model, d, q, u);
     computeCentroidal(*model, d, c);
     const SimTK::Vec3 v = model->matter().calcSystemMassCenterVelocityInGround(d.state);
     const Eigen::Vector3d Ju = c.Jcog * u;
-    for (int i = 0; i < 3; ++i) worst = std::max(worst, std::abs(Ju[i] - v[i]));
+    for (int i = 0; i < 3; ++i) worst.add(std::abs(Ju[i] - v[i]));
     EXPECT_NEAR((c.cogVel - Ju).norm(), 0, 1e-12);
   }
-  EXPECT_LT(worst, 1e-12);
+  EXPECT_TRUE(worst.within(1e-12));
 }
 
 TEST_F(CentroidalTest, CogJacobianEqualsFiniteDifferenceInQ) {
@@ -58,7 +59,7 @@ TEST_F(CentroidalTest, CogJacobianEqualsFiniteDifferenceInQ) {
   computeCentroidal(*model, d, c);
   const Eigen::MatrixXd J = c.Jcog;
   const double h = 1e-6;
-  double worst = 0;
+  test::MaxError worst;
   for (int i = 0; i < q.size(); ++i) {
     Eigen::VectorXd qp = q, qm = q;
     qp[i] += h;
@@ -67,16 +68,17 @@ TEST_F(CentroidalTest, CogJacobianEqualsFiniteDifferenceInQ) {
     const SimTK::Vec3 cp = model->matter().calcSystemMassCenterLocationInGround(d.state);
     setCoordinates(*model, d, qm);
     const SimTK::Vec3 cm = model->matter().calcSystemMassCenterLocationInGround(d.state);
-    for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs((cp[k] - cm[k]) / (2 * h) - J(k, i)));
+    for (int k = 0; k < 3; ++k) worst.add(std::abs((cp[k] - cm[k]) / (2 * h) - J(k, i)));
   }
-  EXPECT_LT(worst, 1e-8);
+  EXPECT_TRUE(worst.within(1e-8));
 }
 
 TEST_F(CentroidalTest, MomentumMatrixTimesSpeedIsCentralAngularMomentum) {
   ModelData d(*model);
   CentroidalData c(*model);
   Eigen::VectorXd q, u, a;
-  double worst = 0, scale = 0;
+  double scale = 0;
+  test::MaxError worst;
   for (int seed = 20; seed < 25; ++seed) {
     randomState(seed, q, u, a);
     setCoordinatesAndSpeeds(*model, d, q, u);
@@ -84,13 +86,13 @@ TEST_F(CentroidalTest, MomentumMatrixTimesSpeedIsCentralAngularMomentum) {
     const SimTK::SpatialVec h = model->matter().calcSystemCentralMomentum(d.state);
     const Eigen::Vector3d Au = c.A * u;
     for (int i = 0; i < 3; ++i) {
-      worst = std::max(worst, std::abs(Au[i] - h[0][i]));
-      worst = std::max(worst, std::abs(c.angMom[i] - h[0][i]));
+      worst.add(std::abs(Au[i] - h[0][i]));
+      worst.add(std::abs(c.angMom[i] - h[0][i]));
       scale = std::max(scale, std::abs(h[0][i]));
     }
   }
   EXPECT_GT(scale, 1.0);
-  EXPECT_LT(worst, 1e-11);
+  EXPECT_TRUE(worst.within(1e-11));
 }
 
 // d/dt (J u) - J udot along q(t) = q0 + u0 t + a t^2 / 2 equals the analytic bias.

@@ -8,6 +8,7 @@
 #include "core/common/error.h"
 #include "core/common/registry.h"
 #include "core/model/model_data.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -71,27 +72,30 @@ TEST_F(FootTrajectoryTest, MtpAxisMatchesTheModelFile) {
 TEST_F(FootTrajectoryTest, DerivativesEqualFiniteDifferences) {
   const FootTrajectory ft = make();
   const double h = 1e-6;
-  double worstV = 0, worstA = 0, worstW = 0, worstAl = 0;
+  test::MaxError worstAl;
+  test::MaxError worstV;
+  test::MaxError worstW;
+  test::MaxError worstA;
   for (double t = 0.003; t < 1.76; t += 0.0137) {
     FootState s, sp, sm;
     ft.eval(t, s);
     ft.eval(t + h, sp);
     ft.eval(t - h, sm);
-    worstV = std::max(worstV, ((sp.p - sm.p) / (2 * h) - s.v).norm());
-    worstA = std::max(worstA, ((sp.v - sm.v) / (2 * h) - s.a).norm());
-    worstW = std::max(worstW, (rotVec(sp.R * sm.R.transpose()) / (2 * h) - s.w).norm());
-    worstAl = std::max(worstAl, ((sp.w - sm.w) / (2 * h) - s.alpha).norm());
-    worstV = std::max(worstV, std::abs((sp.mtp - sm.mtp) / (2 * h) - s.mtp_v));
-    worstA = std::max(worstA, std::abs((sp.mtp_v - sm.mtp_v) / (2 * h) - s.mtp_a));
+    worstV.add(((sp.p - sm.p) / (2 * h) - s.v).norm());
+    worstA.add(((sp.v - sm.v) / (2 * h) - s.a).norm());
+    worstW.add((rotVec(sp.R * sm.R.transpose()) / (2 * h) - s.w).norm());
+    worstAl.add(((sp.w - sm.w) / (2 * h) - s.alpha).norm());
+    worstV.add(std::abs((sp.mtp - sm.mtp) / (2 * h) - s.mtp_v));
+    worstA.add(std::abs((sp.mtp_v - sm.mtp_v) / (2 * h) - s.mtp_a));
     if (s.toes && sp.toes && sm.toes) {
-      worstW = std::max(worstW, (rotVec(sp.tR * sm.tR.transpose()) / (2 * h) - s.tw).norm());
-      worstAl = std::max(worstAl, ((sp.tw - sm.tw) / (2 * h) - s.talpha).norm());
+      worstW.add((rotVec(sp.tR * sm.tR.transpose()) / (2 * h) - s.tw).norm());
+      worstAl.add(((sp.tw - sm.tw) / (2 * h) - s.talpha).norm());
     }
   }
-  EXPECT_LT(worstV, 1e-6);
-  EXPECT_LT(worstA, 1e-4);
-  EXPECT_LT(worstW, 1e-6);
-  EXPECT_LT(worstAl, 1e-4);
+  EXPECT_TRUE(worstV.within(1e-6));
+  EXPECT_TRUE(worstA.within(1e-4));
+  EXPECT_TRUE(worstW.within(1e-6));
+  EXPECT_TRUE(worstAl.within(1e-4));
 }
 
 TEST_F(FootTrajectoryTest, PoseAndVelocityAreContinuousAtKeyframes) {
@@ -148,28 +152,30 @@ TEST_F(FootTrajectoryTest, StanceRotatesAboutHeelThenToesThenTipAndSwingArrivesA
   const Eigen::Vector3d heel(p.x, 0, p.z), tip = heel + g.R_flat * (g.tipInCalcn - g.heel);
   const Eigen::Vector3d ball = heel + g.R_flat * (g.ball - g.heel);
   FootState s;
-  double slip = 0, toesTurn = 0, ballLift = 0;
+  test::MaxError toesTurn;
+  test::MaxError ballLift;
+  test::MaxError slip;
   for (double t = p.t_ic; t <= p.t_to; t += 0.005) {
     ft.eval(t, s);
     EXPECT_TRUE(s.stance);
     EXPECT_EQ(s.toes, t >= p.t_hr);
     if (t < p.t_hr) {
-      slip = std::max(slip, (s.p - heel).norm());
+      slip.add((s.p - heel).norm());
       continue;
     }
     // Push-off: the tip never moves; before the roll the toes are flat and the ball stays down.
-    slip = std::max(slip, (s.tp - tip).norm());
+    slip.add((s.tp - tip).norm());
     const Eigen::Vector3d ballNow = s.tp + s.tR * (g.ballInToes - g.tip);
     if (t <= tsw) {
-      toesTurn = std::max(toesTurn, rotVec(s.tR * g.R_toes_flat.transpose()).norm());
-      ballLift = std::max(ballLift, (ballNow - ball).norm());
+      toesTurn.add(rotVec(s.tR * g.R_toes_flat.transpose()).norm());
+      ballLift.add((ballNow - ball).norm());
     } else {
       EXPECT_GT(ballNow.y(), 0) << t;  // the toes lift behind the tip
     }
   }
-  EXPECT_LT(slip, 1e-12);
-  EXPECT_LT(toesTurn, 1e-12);
-  EXPECT_LT(ballLift, 1e-12);
+  EXPECT_TRUE(slip.within(1e-12));
+  EXPECT_TRUE(toesTurn.within(1e-12));
+  EXPECT_TRUE(ballLift.within(1e-12));
   // Pitched up at contact; at toe off the toes pitched by |pitch_to| - mtp_to, the mtp at mtp_to.
   ft.eval(p.t_ic, s);
   EXPECT_NEAR(std::atan2(s.R(1, 0), s.R(0, 0)) - std::atan2(g.R_flat(1, 0), g.R_flat(0, 0)), 0.25, 1e-12);
@@ -235,7 +241,8 @@ TEST_F(FootTrajectoryTest, PushOffTargetsAgreeWithTheMtpJoint) {
     Eigen::VectorXd q = model->defaultCoordinates();
     const auto& calcn = model->matter().getMobilizedBody(model->bodies()[g.body].mobod);
     const auto& toes = model->matter().getMobilizedBody(model->bodies()[g.toes].mobod);
-    double worstR = 0, worstP = 0;
+    test::MaxError worstP;
+    test::MaxError worstR;
     for (double t = 0.35; t <= 0.66; t += 0.01) {
       FootState s;
       ft.eval(t, s);
@@ -248,11 +255,11 @@ TEST_F(FootTrajectoryTest, PushOffTargetsAgreeWithTheMtpJoint) {
       Eigen::Matrix3d R;
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) R(i, j) = Rct[i][j];
-      worstR = std::max(worstR, rotVec((s.R * R) * s.tR.transpose()).norm());
-      worstP = std::max(worstP, (s.p + s.R * (Eigen::Vector3d(tipC[0], tipC[1], tipC[2]) - g.heel) - s.tp).norm());
+      worstR.add(rotVec((s.R * R) * s.tR.transpose()).norm());
+      worstP.add((s.p + s.R * (Eigen::Vector3d(tipC[0], tipC[1], tipC[2]) - g.heel) - s.tp).norm());
     }
-    EXPECT_LT(worstR, 1e-9) << side;
-    EXPECT_LT(worstP, 1e-9) << side;
+    EXPECT_TRUE(worstR.within(1e-9)) << side;
+    EXPECT_TRUE(worstP.within(1e-9)) << side;
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include "core/common/error.h"
 #include "core/common/registry.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -67,7 +68,12 @@ TEST_F(WholeBodyIkTest, FollowsSyntheticWalkingTargets) {
   ASSERT_EQ(mo.q.cols(), model->ncoord());
   ASSERT_EQ(mo.time.size(), 111);
   WholeBodyIkData w(*model, WholeBodyIkSettings{});
-  double cogErr = 0, hErr = 0, hPeak = 0, stanceErr = 0, swingErr = 0, rotErr = 0;
+  double hPeak = 0;
+  test::MaxError stanceErr;
+  test::MaxError swingErr;
+  test::MaxError rotErr;
+  test::MaxError hErr;
+  test::MaxError cogErr;
   int nStance = 0, nSwing = 0;
   for (int k = 0; k < mo.time.size(); ++k) {
     const Eigen::VectorXd q = mo.q.row(k).transpose(), u = mo.u.row(k).transpose();
@@ -78,16 +84,17 @@ TEST_F(WholeBodyIkTest, FollowsSyntheticWalkingTargets) {
       EXPECT_LE(q[i], ci.rangeMax) << ci.name;
     }
     const TaskErrors e = wholeBodyTaskErrors(*model, w, tg, mo.time[k], q, u);
-    cogErr = std::max(cogErr, e.cog.norm());
-    hErr = std::max({hErr, std::abs(e.ang_mom.x()), std::abs(e.ang_mom.z())});
+    cogErr.add(e.cog.norm());
+    hErr.add(std::abs(e.ang_mom.x()));
+    hErr.add(std::abs(e.ang_mom.z()));
     hPeak = std::max({hPeak, std::abs(w.targets.ang_mom.x()), std::abs(w.targets.ang_mom.z())});
     for (int s = 0; s < 2; ++s) {
-      rotErr = std::max(rotErr, e.foot_rot[s].norm());
+      rotErr.add(e.foot_rot[s].norm());
       if (w.targets.feet[s].stance) {
-        stanceErr = std::max(stanceErr, e.foot_pos[s].norm());
+        stanceErr.add(e.foot_pos[s].norm());
         ++nStance;
       } else {
-        swingErr = std::max(swingErr, e.foot_pos[s].norm());
+        swingErr.add(e.foot_pos[s].norm());
         ++nSwing;
       }
     }
@@ -98,11 +105,11 @@ TEST_F(WholeBodyIkTest, FollowsSyntheticWalkingTargets) {
               1e3 * mo.wall_seconds, 1e3 * mo.wall_seconds / t1);
   EXPECT_GT(nStance, 0);
   EXPECT_GT(nSwing, 0);
-  EXPECT_LT(cogErr, 1e-3);
-  EXPECT_LT(hErr, 0.01 * hPeak);
-  EXPECT_LT(stanceErr, 1e-3);
-  EXPECT_LT(swingErr, 1e-3);
-  EXPECT_LT(rotErr, 1e-3);
+  EXPECT_TRUE(cogErr.within(1e-3));
+  EXPECT_TRUE(hErr.within(0.01 * hPeak));
+  EXPECT_TRUE(stanceErr.within(1e-3));
+  EXPECT_TRUE(swingErr.within(1e-3));
+  EXPECT_TRUE(rotErr.within(1e-3));
 }
 
 // Push-off with 0.4 rad of mtp dorsiflexion: from heel rise to the toe-tip roll the toes
@@ -123,7 +130,10 @@ TEST_F(WholeBodyIkTest, ToesStayFlatAndStillInPushOff) {
   ft.eval(ph.t_hr, flat);  // toes pose at heel rise
   ModelData d(*model);
   const auto& toes = model->matter().getMobilizedBody(model->bodies()[g.toes].mobod);
-  double flatRot = 0, flatPos = 0, rollPos = 0, mtpAtTo = 0;
+  double mtpAtTo = 0;
+  test::MaxError rollPos;
+  test::MaxError flatRot;
+  test::MaxError flatPos;
   int nFlat = 0, nRoll = 0;
   for (int k = 0; k < mo.time.size(); ++k) {
     const double t = mo.time[k];
@@ -135,11 +145,11 @@ TEST_F(WholeBodyIkTest, ToesStayFlatAndStillInPushOff) {
     const SimTK::Vec3 tip = toes.findStationLocationInGround(d.state, SimTK::Vec3(g.tip.x(), g.tip.y(), g.tip.z()));
     const double pos = (Eigen::Vector3d(tip[0], tip[1], tip[2]) - flat.tp).norm();
     if (t <= tsw) {
-      flatRot = std::max(flatRot, Eigen::AngleAxisd(Eigen::Matrix3d(R * g.R_toes_flat.transpose())).angle());
-      flatPos = std::max(flatPos, pos);
+      flatRot.add(Eigen::AngleAxisd(Eigen::Matrix3d(R * g.R_toes_flat.transpose())).angle());
+      flatPos.add(pos);
       ++nFlat;
     } else {
-      rollPos = std::max(rollPos, pos);
+      rollPos.add(pos);
       ++nRoll;
     }
     if (std::abs(t - ph.t_to) < 1e-9) mtpAtTo = mo.q(k, g.mtp);
@@ -148,9 +158,9 @@ TEST_F(WholeBodyIkTest, ToesStayFlatAndStillInPushOff) {
               "mtp at toe off %.4f rad\n", nFlat, flatRot, flatPos, nRoll, rollPos, mtpAtTo);
   EXPECT_GT(nFlat, 5);
   EXPECT_GT(nRoll, 5);
-  EXPECT_LT(flatRot, 1e-3);
-  EXPECT_LT(flatPos, 1e-3);
-  EXPECT_LT(rollPos, 1e-3);
+  EXPECT_TRUE(flatRot.within(1e-3));
+  EXPECT_TRUE(flatPos.within(1e-3));
+  EXPECT_TRUE(rollPos.within(1e-3));
   EXPECT_NEAR(mtpAtTo, g.mtpSign * fp.mtp_to, 1e-3);
 }
 
@@ -203,18 +213,19 @@ TEST_F(WholeBodyIkTest, SampledSpeedsAndAccelerationsAreDerivatives) {
     return false;
   };
   // The sampled speeds and accelerations are the derivatives of the sampled q and u.
-  double dq = 0, du = 0, uMax = 0, aMax = 0;
+  test::MaxError dq, du;
+  double uMax = 0, aMax = 0;
   const double dt = mo.time[1] - mo.time[0];
   for (int k = 1; k + 1 < mo.time.size(); ++k) {
     if (nearJump(mo.time[k])) continue;
-    dq = std::max(dq, ((mo.q.row(k + 1) - mo.q.row(k - 1)) / (2 * dt) - mo.u.row(k)).cwiseAbs().maxCoeff());
-    du = std::max(du, ((mo.u.row(k + 1) - mo.u.row(k - 1)) / (2 * dt) - mo.udot.row(k)).cwiseAbs().maxCoeff());
-    uMax = std::max(uMax, mo.u.row(k).cwiseAbs().maxCoeff());
-    aMax = std::max(aMax, mo.udot.row(k).cwiseAbs().maxCoeff());
+    dq.add(test::maxAbs((mo.q.row(k + 1) - mo.q.row(k - 1)) / (2 * dt) - mo.u.row(k)));
+    du.add(test::maxAbs((mo.u.row(k + 1) - mo.u.row(k - 1)) / (2 * dt) - mo.udot.row(k)));
+    uMax = std::max(uMax, test::maxAbs(mo.u.row(k)));
+    aMax = std::max(aMax, test::maxAbs(mo.udot.row(k)));
   }
-  std::printf("q' - u %.3g (|u| <= %.3g), u' - udot %.3g (|udot| <= %.3g)\n", dq, uMax, du, aMax);
-  EXPECT_LT(dq, 1e-3 * uMax);
-  EXPECT_LT(du, 1e-2 * aMax);
+  std::printf("q' - u %.3g (|u| <= %.3g), u' - udot %.3g (|udot| <= %.3g)\n", dq.value(), uMax, du.value(), aMax);
+  EXPECT_TRUE(dq.within(1e-3 * uMax));
+  EXPECT_TRUE(du.within(1e-2 * aMax));
 }
 
 // The rank test: with a tolerance no Jacobian can meet, the solve names the time and a task row.

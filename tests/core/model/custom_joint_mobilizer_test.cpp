@@ -14,6 +14,7 @@
 #include "core/model/model.h"
 #include "core/model/model_data.h"
 #include "core/model/osim_reader.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -210,12 +211,14 @@ TEST(CustomJointMobilizer, VelocitiesAndAccelerationsAreDerivativesOfPoses) {
   auto unusual = Model::build(unusualJoints(), test::builtinRegistry());
   auto unusualSimbody = Model::build(unusualJoints(), test::builtinRegistry(), simbodyOpt);
   std::mt19937 rng(7);
-  double errBundled = 0, errUnusual = 0, errUnusualSimbody = 0, errHipSimbody = 0, errKneeSimbody = 0;
+  double errUnusualSimbody = 0, errHipSimbody = 0, errKneeSimbody = 0;
+  test::MaxError errBundled;
+  test::MaxError errUnusual;
   for (int k = 0; k < 10; ++k) {
     RandomState r = randomState(*bundled, rng);
     r.udot /= 10;
-    errBundled = std::max(errBundled, finiteDifferenceError(*bundled, r));
-    errUnusual = std::max(errUnusual, finiteDifferenceError(*unusual, r));
+    errBundled.add(finiteDifferenceError(*bundled, r));
+    errUnusual.add(finiteDifferenceError(*unusual, r));
     errUnusualSimbody = std::max(errUnusualSimbody, finiteDifferenceError(*unusualSimbody, r));
     errHipSimbody = std::max(errHipSimbody, finiteDifferenceError(*unusualSimbody, r, "femur_r"));
     errKneeSimbody = std::max(errKneeSimbody, finiteDifferenceError(*unusualSimbody, r, "tibia_r"));
@@ -223,8 +226,8 @@ TEST(CustomJointMobilizer, VelocitiesAndAccelerationsAreDerivativesOfPoses) {
   std::printf("finite differences: bundled %.2e, unusual joints %.2e; FunctionBased on them %.2e "
               "(femur_r %.2e, tibia_r %.2e)\n",
               errBundled, errUnusual, errUnusualSimbody, errHipSimbody, errKneeSimbody);
-  EXPECT_LT(errBundled, 1e-7);
-  EXPECT_LT(errUnusual, 1e-7);
+  EXPECT_TRUE(errBundled.within(1e-7));
+  EXPECT_TRUE(errUnusual.within(1e-7));
   // FunctionBased is exact only when rotation k is driven by coordinate k and constant
   // rotations before a driven one are zero (true of every gait model checked): the test
   // does see its errors on both unusual joints.

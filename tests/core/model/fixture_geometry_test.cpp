@@ -10,6 +10,7 @@
 #include "core/model/model.h"
 #include "core/model/model_data.h"
 #include "core/muscle/muscle_paths.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -30,7 +31,8 @@ TEST(FixtureGeometry, PendulumTwoPointMuscleHasAnalyticMomentArm) {
   auto model = fixture("pendulum.osim");
   ModelData data(*model);
   PathData paths(*model);
-  double worstL = 0, worstR = 0;
+  test::MaxError worstL;
+  test::MaxError worstR;
   for (double th = -1.4; th <= 1.4; th += 0.1) {
     Eigen::VectorXd q(1);
     q[0] = th;
@@ -40,19 +42,19 @@ TEST(FixtureGeometry, PendulumTwoPointMuscleHasAnalyticMomentArm) {
     Eigen::Vector3d p2(0.05 * c + 0.3 * s, 1 + 0.05 * s - 0.3 * c, 0), p1(0.1, 0.9, 0);
     Eigen::Vector3d dp2(-0.05 * s + 0.3 * c, 0.05 * c + 0.3 * s, 0);
     const double L = (p2 - p1).norm(), r = -(p2 - p1).dot(dp2) / L;
-    worstL = std::max(worstL, std::abs(paths.length[0] - L));
-    worstR = std::max(worstR, std::abs(paths.momentArm(0, 0) - r));
+    worstL.add(std::abs(paths.length[0] - L));
+    worstR.add(std::abs(paths.momentArm(0, 0) - r));
   }
-  EXPECT_LE(worstL, 1e-14);
-  EXPECT_LE(worstR, 1e-14);
+  EXPECT_TRUE(worstL.within(1e-14));
+  EXPECT_TRUE(worstR.within(1e-14));
 }
 
 // r = -dL/dq by central differences at seeded random poses, for every muscle and coordinate.
-double worstFiniteDifferenceError(const Model& model, int poses, unsigned seed, double avoidWithin) {
+test::MaxError worstFiniteDifferenceError(const Model& model, int poses, unsigned seed, double avoidWithin) {
   ModelData data(model);
   PathData paths(model);
   std::mt19937 rng(seed);
-  double worst = 0;
+  test::MaxError worst;
   for (int k = 0; k < poses; ++k) {
     Eigen::VectorXd q = model.defaultCoordinates();
     for (int c = 0; c < model.ncoord(); ++c) {
@@ -92,7 +94,8 @@ double worstFiniteDifferenceError(const Model& model, int poses, unsigned seed, 
           qm[d] = model.coordinates()[d].coupling->value(qm[c]);
         }
       Eigen::VectorXd dL = (lengths(model, data, paths, qp) - lengths(model, data, paths, qm)) / (2 * h);
-      for (int m = 0; m < model.nmuscle(); ++m) worst = std::max(worst, std::abs(r(m, c) + dL[m]));
+      for (int m = 0; m < model.nmuscle(); ++m)
+        worst.add(r(m, c) + dL[m], [&] { return model.muscles()[m].name + " / " + model.coordinates()[c].name; });
     }
   }
   return worst;
@@ -100,17 +103,17 @@ double worstFiniteDifferenceError(const Model& model, int poses, unsigned seed, 
 
 TEST(FixtureGeometry, SplineDrivenJointMomentArmsEqualFiniteDifferences) {
   auto model = fixture("pendulum_custom.osim");
-  EXPECT_LE(worstFiniteDifferenceError(*model, 30, 7, 0), 1e-8);
+  EXPECT_TRUE(worstFiniteDifferenceError(*model, 30, 7, 0).within(1e-8));
 }
 
 TEST(FixtureGeometry, ChainOfEveryJointTypeMomentArmsEqualFiniteDifferences) {
   auto model = fixture("chain.osim");
-  EXPECT_LE(worstFiniteDifferenceError(*model, 30, 11, 1e-3), 1e-8);
+  EXPECT_TRUE(worstFiniteDifferenceError(*model, 30, 11, 1e-3).within(1e-8));
 }
 
 TEST(FixtureGeometry, BundledModelMomentArmsEqualFiniteDifferences) {
   auto model = loadModel(test::sourceDir() + "/models/osim/komura2004_29dof86.osim", test::builtinRegistry());
-  EXPECT_LE(worstFiniteDifferenceError(*model, 5, 13, 1e-3), 1e-7);
+  EXPECT_TRUE(worstFiniteDifferenceError(*model, 5, 13, 1e-3).within(1e-7));
 }
 
 TEST(FixtureGeometry, ConditionalPointSwitchesAtItsRangeLimit) {

@@ -3,6 +3,7 @@
 // model against the project's own OpenSim golden data (tests/data/bundled).
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <sstream>
 
@@ -12,13 +13,14 @@
 #include "core/model/model.h"
 #include "core/model/model_data.h"
 #include "core/muscle/muscle_paths.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
 namespace {
 
 struct Errors {
-  double length = 0, momentArm = 0;
+  test::MaxError length, momentArm;  // m
   int lengthRows = 0, momentArmRows = 0;
 };
 
@@ -60,14 +62,14 @@ Errors compare(const std::string& mp, const std::string& dir, const std::string&
       auto it = lengths.find(pid + mn + "|");
       EXPECT_NE(it, lengths.end()) << pid << mn;
       if (it == lengths.end()) continue;
-      e.length = std::max(e.length, std::abs(paths.length[m] - it->second));
+      e.length.add(paths.length[m] - it->second, [&] { return pid + mn; });
       ++e.lengthRows;
       for (int c = 0; c < model->ncoord(); ++c) {
         auto a = arms.find(pid + mn + "|" + model->coordinates()[c].name + "|");
         double ref = a == arms.end() ? 0.0 : a->second;
-        double err = std::abs(paths.momentArm(m, c) - ref);
+        double err = paths.momentArm(m, c) - ref;
         if (a == arms.end() && std::abs(paths.momentArm(m, c)) <= 1e-6) err = 0;  // below print threshold
-        e.momentArm = std::max(e.momentArm, err);
+        e.momentArm.add(err, [&] { return pid + mn + "|" + model->coordinates()[c].name; });
         if (a != arms.end()) ++e.momentArmRows;
       }
     }
@@ -79,32 +81,32 @@ TEST(MusclePathsReference, Gait2392MatchesOpenSim) {
   GAITAPP_REQUIRE_REFERENCE(dir, "muscle_paths/gait2392_thelen2003muscle_poses.tsv");
   Errors e = compare(test::referencePath("models/gait2392_thelen2003muscle.osim"), test::referencePath("muscle_paths"),
                      "gait2392_thelen2003muscle");
-  std::printf("gait2392: max |dL| = %.3g m over %d rows, max |dr| = %.3g m over %d rows\n", e.length,
-              e.lengthRows, e.momentArm, e.momentArmRows);
+  std::cout << "gait2392: max |dL| = " << e.length << " m over " << e.lengthRows << " rows, max |dr| = "
+            << e.momentArm << " m over " << e.momentArmRows << " rows\n";
   EXPECT_GT(e.lengthRows, 18000);
-  EXPECT_LE(e.length, 1e-6);
-  EXPECT_LE(e.momentArm, 1e-5);
+  EXPECT_TRUE(e.length.within(1e-9));
+  EXPECT_TRUE(e.momentArm.within(1e-8));
 }
 
 TEST(MusclePathsReference, Leg6Dof9MuscMatchesOpenSim) {
   GAITAPP_REQUIRE_REFERENCE(dir, "muscle_paths/leg6dof9musc_poses.tsv");
   Errors e = compare(test::referencePath("models/leg6dof9musc.osim"), test::referencePath("muscle_paths"),
                      "leg6dof9musc");
-  std::printf("leg6dof9musc: max |dL| = %.3g m over %d rows, max |dr| = %.3g m over %d rows\n", e.length,
-              e.lengthRows, e.momentArm, e.momentArmRows);
+  std::cout << "leg6dof9musc: max |dL| = " << e.length << " m over " << e.lengthRows << " rows, max |dr| = "
+            << e.momentArm << " m over " << e.momentArmRows << " rows\n";
   EXPECT_GT(e.lengthRows, 400);
-  EXPECT_LE(e.length, 1e-6);
-  EXPECT_LE(e.momentArm, 1e-5);
+  EXPECT_TRUE(e.length.within(1e-9));
+  EXPECT_TRUE(e.momentArm.within(1e-8));
 }
 
 TEST(MusclePathsReference, BundledModelMatchesOpenSimGolden) {
   Errors e = compare(test::sourceDir() + "/models/osim/komura2004_29dof86.osim", test::dataPath("bundled"),
                      "komura2004_29dof86");
-  std::printf("bundled: max |dL| = %.3g m over %d rows, max |dr| = %.3g m over %d rows\n", e.length,
-              e.lengthRows, e.momentArm, e.momentArmRows);
+  std::cout << "bundled: max |dL| = " << e.length << " m over " << e.lengthRows << " rows, max |dr| = "
+            << e.momentArm << " m over " << e.momentArmRows << " rows\n";
   EXPECT_GE(e.lengthRows, 86 * 101);
-  EXPECT_LE(e.length, 1e-6);
-  EXPECT_LE(e.momentArm, 1e-5);
+  EXPECT_TRUE(e.length.within(1e-9));
+  EXPECT_TRUE(e.momentArm.within(1e-8));
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "core/model/model_data.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -44,7 +45,9 @@ void compareWithSimbody(const std::string& path) {
   const SimTK::SimbodyMatterSubsystem& matter = model->matter();
   std::mt19937 rng(11);
   SimTK::Matrix_<SimTK::SpatialVec> J, Js;
-  double diff = 0, scale = 0, velDiff = 0;
+  double scale = 0;
+  test::MaxError velDiff;
+  test::MaxError diff;
   for (int k = 0; k < 20; ++k) {
     randomPose(*model, d, rng);
     calcSystemJacobian(*model, d.state, J);
@@ -57,14 +60,14 @@ void compareWithSimbody(const std::string& path) {
       for (int c = 0; c < J.ncol(); ++c) {
         for (int h = 0; h < 2; ++h)
           for (int i = 0; i < 3; ++i) {
-            diff = std::max(diff, std::abs(J(r, c)[h][i] - Js(r, c)[h][i]));
+            diff.add(std::abs(J(r, c)[h][i] - Js(r, c)[h][i]));
             scale = std::max(scale, std::abs(Js(r, c)[h][i]));
           }
         V += J(r, c) * d.state.getU()[c];
       }
       const SimTK::SpatialVec& Vr = matter.getMobilizedBody(SimTK::MobilizedBodyIndex(r)).getBodyVelocity(d.state);
       for (int h = 0; h < 2; ++h)
-        for (int i = 0; i < 3; ++i) velDiff = std::max(velDiff, std::abs(V[h][i] - Vr[h][i]));
+        for (int i = 0; i < 3; ++i) velDiff.add(std::abs(V[h][i] - Vr[h][i]));
     }
   }
   // Allocations of one call at a new pose, after the first (which sizes J).
@@ -97,8 +100,8 @@ void compareWithSimbody(const std::string& path) {
               "calcSystemJacobian %.2f us, %d x multiplyBySystemJacobian %.2f us (bias %.2f us)\n",
               model->name().c_str(), diff, scale, velDiff, nOurs, nSimbody, nBias, 1e6 * tOurs, 1e6 * tSimbody,
               model->nu(), 1e6 * tColumns, 1e6 * tBias);
-  EXPECT_LE(diff, 1e-13 * std::max(1.0, scale));
-  EXPECT_LE(velDiff, 1e-12);
+  EXPECT_TRUE(diff.within(1e-13 * std::max(1.0, scale)));
+  EXPECT_TRUE(velDiff.within(1e-12));
   if (test::allocationCounterAvailable()) EXPECT_EQ(nOurs, 0);
   if (test::allocationCounterAvailable()) EXPECT_GT(nSimbody, 0);  // the counter sees Simbody's allocations
 }

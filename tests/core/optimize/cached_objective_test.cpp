@@ -5,6 +5,7 @@
 
 #include "core/common/registry.h"
 #include "synthetic_gait.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -43,7 +44,7 @@ TEST_F(CachedObjectiveTest, ForwardGradientErrorIsTheQuadraticsTruncationTerm) {
   EXPECT_EQ(f.evaluations(), 4);  // x and three steps
   // Central differences are exact for a quadratic up to rounding.
   const Eigen::VectorXd gc = finiteDifferenceGradient(f, x, lower, upper, 1e-4, true);
-  EXPECT_LT((gc - analytic(x)).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT(test::maxAbs(gc - analytic(x)), 1e-6);
   EXPECT_EQ(f.evaluations(), 7);  // the forward points are reused
 }
 
@@ -101,7 +102,7 @@ TEST_F(CachedObjectiveTest, InadmissibleStepsGoTheOtherWayWithoutBeingEvaluated)
   // Central differences leave the inadmissible side out: one-sided on p_0, exact elsewhere.
   const Eigen::VectorXd gc = finiteDifferenceGradient(f, x, lower, upper, 1e-4, true, nullptr, admissible);
   EXPECT_NEAR(gc[0] - analytic(x)[0], -gait.c[0] * h[0], 1e-6);
-  EXPECT_LT((gc - analytic(x)).tail(2).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT(test::maxAbs((gc - analytic(x)).tail(2)), 1e-6);
   for (const auto& p : seen) EXPECT_LE(p[0], x[0]);
 }
 

@@ -9,6 +9,7 @@
 
 #include "core/common/registry.h"
 #include "synthetic_gait.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -70,7 +71,7 @@ TEST_F(OuterOptimizerTest, FindsTheKnownMinimumWithTheBoundActive) {
   EXPECT_EQ(r.history.front().iteration, 0);
   EXPECT_NEAR(gait.A(r.best.p), r.objectiveBest, 1e-9);
   std::printf("minimum: status %s, %d iterations, %d evaluations, max |p - p*| %.2e, J %.9g (exact 204.5)\n",
-              r.status.c_str(), r.iterations, r.evaluations, (r.pFinal - expected).cwiseAbs().maxCoeff(),
+              r.status.c_str(), r.iterations, r.evaluations, test::maxAbs(r.pFinal - expected),
               r.objectiveFinal);
 }
 

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "core/common/error.h"
+#include "tests/max_error.h"
 
 namespace gaitapp {
 namespace {
@@ -43,7 +44,8 @@ EipmParams randomParams(std::mt19937& rng) {
 TEST(EipmMargins, EqualThePlansNumbersWhereItSucceeds) {
   std::mt19937 rng(11);
   int planned = 0;
-  double worstMs = 0, worstSpeed = 0;
+  test::MaxError worstMs;
+  test::MaxError worstSpeed;
   for (int n = 0; n < 1500; ++n) {
     const EipmParams p = randomParams(rng);
     const EipmMargins m = eipmMargins(p, kFloor);
@@ -54,7 +56,8 @@ TEST(EipmMargins, EqualThePlansNumbersWhereItSucceeds) {
     EXPECT_NEAR(m.hr_after_oto, x[1] - x[0], 1e-15);
     EXPECT_NEAR(m.oic_after_hr, x[2] - x[1], 1e-15);
     EXPECT_NEAR(m.accel_drop, (plan.a_events[2] - plan.a_events[4]) * (p.height + p.pivot_height) / p.gravity, 1e-12);
-    worstMs = std::max({worstMs, std::abs(m.ms_after_oic - (x[3] - x[2])), std::abs(m.ms_before_to - (x[4] - x[3]))});
+    worstMs.add(m.ms_after_oic - (x[3] - x[2]));
+    worstMs.add(m.ms_before_to - (x[4] - x[3]));
     // Smallest v^2 against the plan sampled densely (an upper bound that converges to it).
     double vmin2 = 1e300;
     for (int k = 0; k <= 4000; ++k) {
@@ -63,13 +66,13 @@ TEST(EipmMargins, EqualThePlansNumbersWhereItSucceeds) {
     }
     const double stopped = 1e-6 * p.v_oto * p.v_oto;  // the plan's standstill threshold
     EXPECT_LE(m.min_speed_sq + stopped, vmin2 + 1e-12);
-    worstSpeed = std::max(worstSpeed, vmin2 - m.min_speed_sq - stopped);
+    worstSpeed.add(vmin2 - m.min_speed_sq - stopped);
   }
   EXPECT_GT(planned, 100);
-  EXPECT_LT(worstMs, 1e-12);
-  EXPECT_LT(worstSpeed, 1e-4);
+  EXPECT_TRUE(worstMs.within(1e-12));
+  EXPECT_TRUE(worstSpeed.within(1e-4));
   std::printf("%d planned p: |MS margins - plan| <= %.1e m, sampled min v^2 - margin <= %.1e m^2/s^2\n", planned,
-              worstMs, worstSpeed);
+              worstMs.value(), worstSpeed.value());
 }
 
 TEST(EipmMargins, AreFiniteAndPositiveExactlyWherePlanEipmSucceeds) {

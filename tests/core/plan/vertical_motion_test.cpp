@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/common/error.h"
+#include "tests/max_error.h"
 
 namespace gaitapp {
 namespace {
@@ -78,17 +79,18 @@ TEST(VerticalMotion, QuinticJoinMatchesBothEnds) {
 TEST(VerticalMotion, ConstantHeightReproducesTheEipmMomentum) {
   const EipmPlan plan = planEipm(walk());
   const VerticalMotion vm(plan, VerticalProfile{});
-  double peak = 0, worst = 0;
+  double peak = 0;
+  test::MaxError worst;
   for (double t = 0; t < plan.cycle; t += 0.0037) {
     const EipmSample s = sampleEipm(plan, t);
     Eigen::Vector3d L, Ld;
     vm.momentum(s.tau, s.half, L, Ld);
     peak = std::max(peak, s.ang_mom.norm());
-    worst = std::max(worst, (L - s.ang_mom).norm());
+    worst.add((L - s.ang_mom).norm());
     EXPECT_NEAR(Ld.y(), s.ang_mom_rate.y(), 1e-3) << t;
     EXPECT_NEAR(Ld.x(), s.ang_mom_rate.x(), 1e-3) << t;
   }
-  EXPECT_LT(worst, 1e-6 * peak);
+  EXPECT_TRUE(worst.within(1e-6 * peak));
   EXPECT_LT(std::abs(vm.sagittalImbalance()), 1e-8);
 }
 
@@ -118,7 +120,8 @@ TEST(VerticalMotion, MomentIsGroundForceAtPlannedZmpUnderTheHeight) {
     // L is the integral of its rate (trapezoid over 1 ms), and periodic over the cycle with
     // the frontal component continuous across the mirrored half cycles.
     Eigen::Vector3d L0, Ld0, L1, Ld1;
-    double maxErr = 0, peak = 0;
+    double peak = 0;
+    test::MaxError maxErr;
     for (double t = 0; t + 1e-3 < 2 * plan.cycle; t += 1e-3) {
       const EipmSample a = sampleEipm(plan, t), b = sampleEipm(plan, t + 1e-3);
       vm.momentum(a.tau, a.half, L0, Ld0);
@@ -127,10 +130,10 @@ TEST(VerticalMotion, MomentIsGroundForceAtPlannedZmpUnderTheHeight) {
       // holds on the steps between them; L itself is continuous everywhere.
       EXPECT_LT((L1 - L0).norm(), 1e-3 * std::max(Ld0.norm(), Ld1.norm()) * 1.05 + 1e-6) << t;
       if (a.stage != b.stage || a.half != b.half) continue;
-      maxErr = std::max(maxErr, (L1 - L0 - 0.5e-3 * (Ld0 + Ld1)).norm());
+      maxErr.add((L1 - L0 - 0.5e-3 * (Ld0 + Ld1)).norm());
       peak = std::max(peak, L0.norm());
     }
-    EXPECT_LT(maxErr, 1e-3 * peak + 1e-6);  // the clamp puts kinks inside 1 ms steps
+    EXPECT_TRUE(maxErr.within(1e-3 * peak + 1e-6));  // the clamp puts kinks inside 1 ms steps
     EXPECT_GT(peak, 0.01);
   }
 }
@@ -141,7 +144,7 @@ TEST(VerticalMotion, PeriodicityCorrectionIsSmallAndInDoubleSupport) {
   const EipmPlan plan = planEipm(walk());
   const VerticalMotion vm(plan, arc(1.1, 0.03));
   const EipmParams& p = plan.params;
-  double worstShift = 0;
+  test::MaxError worstShift;
   for (double t = plan.events[2] + 1e-4; t < plan.half_cycle; t += 0.002) {
     const EipmSample s = sampleEipm(plan, t);
     const HeightSample h = heightAt(plan, vm, t);
@@ -149,10 +152,10 @@ TEST(VerticalMotion, PeriodicityCorrectionIsSmallAndInDoubleSupport) {
     vm.momentum(s.tau, s.half, L, Ld);
     // zmp_x the sagittal rate implies: M_y = m [(g + z'')(x - zmp) - z x''].
     const double zmp = s.cog.x() - (Ld.y() / p.mass + h.z * s.cog_acc.x()) / (p.gravity + h.zdd);
-    worstShift = std::max(worstShift, std::abs(zmp - s.zmp.x()));
+    worstShift.add(std::abs(zmp - s.zmp.x()));
   }
-  EXPECT_GT(worstShift, 1e-5);
-  EXPECT_LT(worstShift, 0.01);
+  EXPECT_GT(worstShift.value(), 1e-5);
+  EXPECT_TRUE(worstShift.within(0.01));
 }
 
 // Frontally the EIPM's momentum is kept while the ZMP it implies stays within the lateral
@@ -161,22 +164,24 @@ TEST(VerticalMotion, FrontalZmpStaysWithinTheLateralLimit) {
   const EipmPlan plan = planEipm(walk());
   const EipmParams& p = plan.params;
   const VerticalMotion keep(plan, cosine(0.03, HUGE_VAL)), lim(plan, cosine(0.03, 0.03));
-  double worstFree = 0, worstLim = 0, maxKeepErr = 0;
+  test::MaxError worstFree;
+  test::MaxError maxKeepErr;
+  test::MaxError worstLim;
   for (double t = 0.005; t < plan.cycle; t += 0.0071) {
     const EipmSample s = sampleEipm(plan, t);
     const HeightSample h = heightAt(plan, keep, t);
     Eigen::Vector3d L, Ld, L2, Ld2;
     keep.momentum(s.tau, s.half, L, Ld);
     lim.momentum(s.tau, s.half, L2, Ld2);
-    maxKeepErr = std::max(maxKeepErr, std::abs(Ld.x() - s.ang_mom_rate.x()));
+    maxKeepErr.add(std::abs(Ld.x() - s.ang_mom_rate.x()));
     if (s.support == EipmSupport::kDouble) continue;
-    worstFree = std::max(worstFree, std::abs(frontalZmp(p, s, h, Ld.x()) - s.zmp.y()));
-    worstLim = std::max(worstLim, std::abs(frontalZmp(p, s, h, Ld2.x()) - s.zmp.y()));
+    worstFree.add(std::abs(frontalZmp(p, s, h, Ld.x()) - s.zmp.y()));
+    worstLim.add(std::abs(frontalZmp(p, s, h, Ld2.x()) - s.zmp.y()));
   }
-  EXPECT_LT(maxKeepErr, 1e-3);     // unlimited: the EIPM's frontal rate
-  EXPECT_GT(worstFree, 0.05);      // which, under the cosine's z'' = -5.5 m/s^2, leaves the foot
-  EXPECT_LT(worstLim, 0.03 + 1e-3);  // the limit holds it (Hermite interpolation error < 1 mm)
-  EXPECT_GT(worstLim, 0.029);
+  EXPECT_TRUE(maxKeepErr.within(1e-3));     // unlimited: the EIPM's frontal rate
+  EXPECT_GT(worstFree.value(), 0.05);      // which, under the cosine's z'' = -5.5 m/s^2, leaves the foot
+  EXPECT_TRUE(worstLim.within(0.03 + 1e-3));  // the limit holds it (Hermite interpolation error < 1 mm)
+  EXPECT_GT(worstLim.value(), 0.029);
 }
 
 TEST(VerticalMotion, HeightIsContinuousWithItsRates) {

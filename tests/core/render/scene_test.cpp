@@ -5,6 +5,7 @@
 #include "core/muscle/muscle_paths.h"
 #include "core/render/colormap.h"
 #include "render_fixture.h"
+#include "tests/max_error.h"
 
 namespace gaitapp {
 namespace {
@@ -17,15 +18,15 @@ TEST(Scene, ActivePathPointsSumToMuscleLength) {
   PathData paths(model);
   computeMusclePaths(model, data, paths);
   Eigen::Matrix<double, 3, Eigen::Dynamic> pts;
-  double maxErr = 0;
+  test::MaxError maxErr;
   for (int m = 0; m < model.nmuscle(); ++m) {
     const int n = activePathPoints(model, data, m, pts);
     ASSERT_GE(n, 2);
     double L = 0;
     for (int k = 0; k + 1 < n; ++k) L += (pts.col(k + 1) - pts.col(k)).norm();
-    maxErr = std::max(maxErr, std::abs(L - paths.length[m]));
+    maxErr.add(std::abs(L - paths.length[m]));
   }
-  EXPECT_LT(maxErr, 1e-12);
+  EXPECT_TRUE(maxErr.within(1e-12));
   EXPECT_THROW(activePathPoints(model, data, model.nmuscle(), pts), InputError);
 }
 

@@ -6,6 +6,7 @@
 #include "core/common/error.h"
 #include "core/render/render_fixture.h"
 #include "synthetic_gait.h"
+#include "tests/max_error.h"
 
 namespace gaitapp {
 namespace {
@@ -94,7 +95,7 @@ TEST(GaitSeries, GroupForceSumsTheNamedMuscles) {
   const auto col = [&](const char* name) {
     return r.muscleForce.col(std::find(r.muscleNames.begin(), r.muscleNames.end(), name) - r.muscleNames.begin());
   };
-  EXPECT_NEAR((gmed - col("glut_med1_r") - col("glut_med2_r") - col("glut_med3_r")).cwiseAbs().maxCoeff(), 0, 1e-12);
+  EXPECT_NEAR(test::maxAbs(gmed - col("glut_med1_r") - col("glut_med2_r") - col("glut_med3_r")), 0, 1e-12);
   EXPECT_EQ(supportLegGroups().size(), 8u);
   for (const MuscleGroup& g : supportLegGroups()) EXPECT_NO_THROW(groupForce(r, g.muscles)) << g.label;
   EXPECT_THROW(groupForce(r, {"no_such_muscle"}), InputError);

@@ -4,6 +4,7 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include "tests/max_error.h"
 
 namespace gaitapp {
 namespace {
@@ -17,18 +18,21 @@ TEST(GcvSpline, InterpolatesAndDifferentiatesSmoothFunction) {
   for (int i = 0; i < n; ++i) x[i] = 0.01 * i + (i > 0 && i < n - 1 ? jitter(rng) : 0.0);
   for (int i = 0; i < n; ++i) y[i] = std::sin(2 * x[i]) + 0.3 * x[i] * x[i];
   GcvSpline s = GcvSpline::fit(x, y);
-  double e0 = 0, e1 = 0, e2 = 0, eKnot = 0;
-  for (int i = 0; i < n; ++i) eKnot = std::max(eKnot, std::abs(s.eval(x[i]) - y[i]));
+  test::MaxError e1;
+  test::MaxError e2;
+  test::MaxError eKnot;
+  test::MaxError e0;
+  for (int i = 0; i < n; ++i) eKnot.add(std::abs(s.eval(x[i]) - y[i]));
   // Away from the ends (natural end conditions bias the last few intervals).
   for (double t = 0.3; t <= 1.7; t += 0.00731) {
-    e0 = std::max(e0, std::abs(s.eval(t, 0) - (std::sin(2 * t) + 0.3 * t * t)));
-    e1 = std::max(e1, std::abs(s.eval(t, 1) - (2 * std::cos(2 * t) + 0.6 * t)));
-    e2 = std::max(e2, std::abs(s.eval(t, 2) - (-4 * std::sin(2 * t) + 0.6)));
+    e0.add(std::abs(s.eval(t, 0) - (std::sin(2 * t) + 0.3 * t * t)));
+    e1.add(std::abs(s.eval(t, 1) - (2 * std::cos(2 * t) + 0.6 * t)));
+    e2.add(std::abs(s.eval(t, 2) - (-4 * std::sin(2 * t) + 0.6)));
   }
-  EXPECT_LT(eKnot, 1e-12);
-  EXPECT_LT(e0, 1e-10);
-  EXPECT_LT(e1, 1e-8);
-  EXPECT_LT(e2, 1e-6);
+  EXPECT_TRUE(eKnot.within(1e-12));
+  EXPECT_TRUE(e0.within(1e-10));
+  EXPECT_TRUE(e1.within(1e-8));
+  EXPECT_TRUE(e2.within(1e-6));
 }
 
 TEST(GcvSpline, DerivativesAgreeWithFiniteDifferences) {

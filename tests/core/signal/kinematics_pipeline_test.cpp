@@ -3,12 +3,14 @@
 // tool's own q, u, udot (reference data; skipped when ../shared is absent).
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 
 #include <gtest/gtest.h>
 
 #include "core/io/table.h"
 #include "core/signal/gcv_spline.h"
 #include "core/signal/lowpass.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -31,19 +33,19 @@ Pipeline runPipeline(const std::string& ikPath) {
   return {filtered};
 }
 
-// Largest |a - b| over matching labels, and the column where it occurs.
-double maxAbsDiff(const Table& a, const Table& ref, std::string* where, double* refScale) {
-  double worst = 0, scale = 0;
+// Largest |a - b| over matching labels, relative to the largest |ref|, with where it occurs.
+test::MaxError maxRelativeDiff(const Table& a, const Table& ref) {
+  double scale = 0;
+  for (int c = 0; c < ref.ncol(); ++c)
+    for (int r = 0; r < ref.nrow(); ++r) scale = std::max(scale, std::abs(ref.data(r, c)));
+  test::MaxError e;
   for (int c = 0; c < ref.ncol(); ++c) {
     int ca = a.columnIndex(ref.labels[c]);
-    for (int r = 0; r < ref.nrow(); ++r) {
-      double d = std::abs(a.data(r, ca) - ref.data(r, c));
-      scale = std::max(scale, std::abs(ref.data(r, c)));
-      if (d > worst) worst = d, *where = ref.labels[c];
-    }
+    for (int r = 0; r < ref.nrow(); ++r)
+      e.add((a.data(r, ca) - ref.data(r, c)) / scale,
+            [&] { return ref.labels[c] + " at t " + std::to_string(ref.time[r]); });
   }
-  *refScale = scale;
-  return worst;
+  return e;
 }
 
 TEST(KinematicsPipeline, ReproducesInverseDynamicsToolKinematics) {
@@ -55,13 +57,13 @@ TEST(KinematicsPipeline, ReproducesInverseDynamicsToolKinematics) {
   Table qRef = readStorage(qPath), uRef = readStorage(uPath), aRef = readStorage(aPath);
 
   // The filtered time stamps are the tool's frame times.
-  double worstTime = 0;
+  test::MaxError worstTime;
   for (int r = 0; r < qRef.nrow(); ++r) {
     double best = 1e9;
     for (int k = 0; k < p.filtered.nrow(); ++k) best = std::min(best, std::abs(p.filtered.time[k] - qRef.time[r]));
-    worstTime = std::max(worstTime, best);
+    worstTime.add(best, [&] { return "row " + std::to_string(r); });
   }
-  EXPECT_LT(worstTime, 1e-12);
+  EXPECT_TRUE(worstTime.within(1e-12));
 
   GcvSplineSet splines(p.filtered);
   const char* names[3] = {"q", "u", "udot"};
@@ -69,12 +71,9 @@ TEST(KinematicsPipeline, ReproducesInverseDynamicsToolKinematics) {
   const double tol[3] = {1e-10, 1e-10, 1e-9};  // relative to the largest |ref| (measured 7e-14, 8e-13, 9e-12)
   for (int order = 0; order < 3; ++order) {
     Table mine = splines.evalTable(refs[order]->time, order);
-    std::string where;
-    double scale = 0;
-    double err = maxAbsDiff(mine, *refs[order], &where, &scale);
-    std::printf("[pipeline] %-4s max |err| = %.3e (at %s), max |ref| = %.3e, relative %.3e, time %.1e\n",
-                names[order], err, where.c_str(), scale, err / scale, worstTime);
-    EXPECT_LT(err / scale, tol[order]) << names[order] << " worst column " << where;
+    test::MaxError err = maxRelativeDiff(mine, *refs[order]);
+    std::cout << "[pipeline] " << names[order] << " max |err| / max |ref| = " << err << "\n";
+    EXPECT_TRUE(err.within(tol[order])) << names[order];
   }
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include "tests/max_error.h"
 
 namespace gaitapp {
 namespace {
@@ -10,7 +11,7 @@ namespace {
 // Amplitude of a zero-mean sinusoid over the middle half of a signal.
 double midAmplitude(const Eigen::VectorXd& y) {
   int n = static_cast<int>(y.size());
-  return y.segment(n / 4, n / 2).cwiseAbs().maxCoeff();
+  return test::maxAbs(y.segment(n / 4, n / 2));
 }
 
 Eigen::VectorXd sine(int n, double dt, double f) {
@@ -26,7 +27,7 @@ TEST(Lowpass, PassesLowFrequencyWithZeroPhase) {
   // Forward-backward 3rd-order Butterworth: |H| = 1/(1+(f/fc)^6) in the analogue limit.
   EXPECT_NEAR(midAmplitude(f), 1.0, 1e-3);
   // Zero phase: the filtered signal lines up with the input in the middle.
-  EXPECT_LT((f - y).segment(250, 500).cwiseAbs().maxCoeff(), 2e-3);
+  EXPECT_LT(test::maxAbs((f - y).segment(250, 500)), 2e-3);
 }
 
 TEST(Lowpass, RejectsHighFrequency) {
@@ -50,7 +51,7 @@ TEST(Lowpass, PadReflectsAndNegates) {
   // Front: 2*y0 - y[2], 2*y0 - y[1]; back: 2*y4 - y[3], 2*y4 - y[2].
   Eigen::VectorXd expect(9);
   expect << 2 - 4, 2 - 2, 1, 2, 4, 7, 11, 22 - 7, 22 - 4;
-  EXPECT_EQ((p - expect).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(test::maxAbs(p - expect), 0.0);
 }
 
 TEST(Lowpass, PadKeepsALineALine) {

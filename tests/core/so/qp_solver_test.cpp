@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -84,17 +85,23 @@ struct KktErrors {
 // be >= 0 at lb and <= 0 at ub (then the bound multipliers are complementary by construction).
 KktErrors kkt(const Qp& q, const VectorXd& x, const VectorXd& lambda) {
   KktErrors e;
-  e.feasibility = (q.A * x - q.b).lpNorm<Eigen::Infinity>();
+  e.feasibility = test::maxAbs(q.A * x - q.b);
   VectorXd g = q.w.cwiseProduct(x) - q.A.transpose() * lambda;
   if (q.c.size()) g += q.c;
+  // NaN-aware maxima: a NaN x or lambda makes the errors NaN, which every EXPECT_LE fails.
+  test::MaxError bounds, stationarity;
   for (int i = 0; i < x.size(); ++i) {
-    e.bounds = std::max({e.bounds, q.lb[i] - x[i], x[i] - q.ub[i]});
+    bounds.add(std::max({0.0, q.lb[i] - x[i], x[i] - q.ub[i]}));
+    if (!std::isfinite(x[i])) bounds.add(x[i]);
     double s = std::abs(g[i]);
     if (q.lb[i] == q.ub[i]) s = 0;
     else if (x[i] == q.lb[i]) s = std::max(0.0, -g[i]);
     else if (x[i] == q.ub[i]) s = std::max(0.0, g[i]);
-    e.stationarity = std::max(e.stationarity, s / (1.0 + lambda.lpNorm<Eigen::Infinity>()));
+    if (!std::isfinite(g[i])) s = g[i];
+    stationarity.add(s / (1.0 + test::maxAbs(lambda)));
   }
+  e.bounds = bounds.value();
+  e.stationarity = stationarity.value();
   return e;
 }
 
@@ -185,7 +192,7 @@ TEST(BoxEqualityQp, SoLikeProblemsSatisfyKkt) {
     VectorXd x = VectorXd::Zero(98);
     ASSERT_TRUE(solve(s, q, x).converged()) << "seed " << seed;
     const KktErrors e = kkt(q, x, s.multipliers());
-    EXPECT_LE(e.feasibility, 1e-9 * (1 + q.b.lpNorm<Eigen::Infinity>())) << "seed " << seed;
+    EXPECT_LE(e.feasibility, 1e-9 * (1 + test::maxAbs(q.b))) << "seed " << seed;
     EXPECT_LE(e.stationarity, 1e-9) << "seed " << seed;
     worst.feasibility = std::max(worst.feasibility, e.feasibility);
     worst.stationarity = std::max(worst.stationarity, e.stationarity);
@@ -203,8 +210,8 @@ TEST(BoxEqualityQp, MatchesBruteForceOnTinyProblems) {
     ASSERT_TRUE(solve(s, q, x).converged()) << "seed " << seed;
     const VectorXd ref = bruteForce(q);
     ASSERT_EQ(ref.size(), 7);
-    EXPECT_LE((x - ref).lpNorm<Eigen::Infinity>(), 1e-9) << "seed " << seed;
-    worst = std::max(worst, (x - ref).lpNorm<Eigen::Infinity>());
+    EXPECT_LE(test::maxAbs(x - ref), 1e-9) << "seed " << seed;
+    worst = std::max(worst, test::maxAbs(x - ref));
   }
   std::printf("[qp] 30 tiny QPs vs brute force over active sets: max |x - x_ref| %.2e\n", worst);
 }
@@ -234,7 +241,7 @@ TEST(BoxEqualityQp, InfeasibleReportsShortfallOnTheRightRow) {
   EXPECT_NEAR(st.shortfall[2], 0.0, 1e-9);
   EXPECT_NEAR(st.equalityResidual, 12.3, 1e-9);
   // Among least-squares compromises, the minimum-norm one on the feasible rows.
-  EXPECT_LE((x - bruteForce(q)).lpNorm<Eigen::Infinity>(), 1e-9);
+  EXPECT_LE(test::maxAbs(x - bruteForce(q)), 1e-9);
 }
 
 TEST(BoxEqualityQp, UnspannedCoordinateIsInfeasible) {
@@ -245,8 +252,8 @@ TEST(BoxEqualityQp, UnspannedCoordinateIsInfeasible) {
   const QpStatus& st = solve(s, q, x);
   ASSERT_EQ(st.code, QpStatus::Code::Infeasible);
   EXPECT_NEAR(st.shortfall[3], 7.5, 1e-12);
-  EXPECT_NEAR(st.shortfall.head(3).lpNorm<Eigen::Infinity>(), 0.0, 1e-9);
-  EXPECT_LE((x - bruteForce(q)).lpNorm<Eigen::Infinity>(), 1e-9);
+  EXPECT_NEAR(test::maxAbs(st.shortfall.head(3)), 0.0, 1e-9);
+  EXPECT_LE(test::maxAbs(x - bruteForce(q)), 1e-9);
   // The same zero row with b = 0 is fine: rank-deficient but consistent.
   q.b[3] = 0.0;
   EXPECT_TRUE(solve(s, q, x).converged());
@@ -269,9 +276,9 @@ TEST(BoxEqualityQp, InfeasibleTinyMatchesBruteForceShortfall) {
     const VectorXd refShort = q.b - q.A * ref;
     if (refShort.norm() < 1e-9) continue;  // happened to stay feasible
     ASSERT_EQ(st.code, QpStatus::Code::Infeasible) << "seed " << seed;
-    EXPECT_LE((st.shortfall - refShort).lpNorm<Eigen::Infinity>(), 1e-9) << "seed " << seed;
-    EXPECT_LE((x - ref).lpNorm<Eigen::Infinity>(), 1e-8) << "seed " << seed;
-    worst = std::max(worst, (st.shortfall - refShort).lpNorm<Eigen::Infinity>());
+    EXPECT_LE(test::maxAbs(st.shortfall - refShort), 1e-9) << "seed " << seed;
+    EXPECT_LE(test::maxAbs(x - ref), 1e-8) << "seed " << seed;
+    worst = std::max(worst, test::maxAbs(st.shortfall - refShort));
     ++checked;
   }
   EXPECT_GE(checked, 15);
@@ -285,15 +292,16 @@ TEST(BoxEqualityQp, InfeasibleTinyMatchesBruteForceShortfall) {
 double leastSquaresKkt(const Qp& q, const VectorXd& x) {
   const VectorXd r = q.b - q.A * x;
   const VectorXd g = q.A.transpose() * r;
-  double worst = 0;
+  test::MaxError worst;
   for (int i = 0; i < x.size(); ++i) {
     double e = std::abs(g[i]);
     if (q.lb[i] == q.ub[i]) e = 0;
     else if (x[i] == q.lb[i]) e = std::max(0.0, g[i]);
     else if (x[i] == q.ub[i]) e = std::max(0.0, -g[i]);
-    worst = std::max(worst, e / (1e-300 + q.A.col(i).norm() * r.norm()));
+    if (!std::isfinite(g[i])) e = g[i];
+    worst.add(e / (1e-300 + q.A.col(i).norm() * r.norm()));
   }
-  return worst;
+  return worst.value();  // NaN when any component was non-finite
 }
 
 TEST(BoxEqualityQp, InfeasibleSoLikeIsLeastSquaresOptimal) {
@@ -346,7 +354,7 @@ TEST(BoxEqualityQp, MixedProblemsStress) {
       continue;
     }
     const KktErrors e = kkt(q, x, s.multipliers());
-    const double rel = e.feasibility / (1 + q.b.lpNorm<Eigen::Infinity>());
+    const double rel = e.feasibility / (1 + test::maxAbs(q.b));
     EXPECT_LE(rel, 1e-9) << "seed " << seed;
     EXPECT_LE(e.stationarity, 1e-9) << "seed " << seed;
     worstKkt = std::max({worstKkt, rel, e.stationarity});
@@ -368,7 +376,7 @@ TEST(BoxEqualityQp, IterationLimitKeepsBoundsAndReportsResidual) {
   EXPECT_TRUE(((x - q.lb).array() >= 0).all() && ((q.ub - x).array() >= 0).all());
   EXPECT_NEAR(st.equalityResidual, (q.A * x - q.b).norm(), 1e-9);
   EXPECT_GT(st.equalityResidual, 1e-6);
-  EXPECT_EQ(st.shortfall.lpNorm<Eigen::Infinity>(), 0.0);
+  EXPECT_EQ(test::maxAbs(st.shortfall), 0.0);
 }
 
 TEST(BoxEqualityQp, SeedsMultipliersFromXWithoutWarmState) {
@@ -381,7 +389,7 @@ TEST(BoxEqualityQp, SeedsMultipliersFromXWithoutWarmState) {
   const int itCold = solve(fresh, b, x0).iterations;
   const int itSeeded = solve(seeded, b, xs).iterations;
   ASSERT_TRUE(fresh.status().converged() && seeded.status().converged());
-  EXPECT_LE((x0 - xs).lpNorm<Eigen::Infinity>(), 1e-9);
+  EXPECT_LE(test::maxAbs(x0 - xs), 1e-9);
   // Seeding from the neighbouring frame's x helps (or at least does not hurt).
   EXPECT_LE(itSeeded, itCold);
   std::printf("[qp] seeded from x: %d iterations, from zero: %d\n", itSeeded, itCold);
@@ -402,7 +410,7 @@ TEST(BoxEqualityQp, DegenerateDuplicateColumnsAndFixedBounds) {
   ASSERT_TRUE(solve(s, q, x).converged());
   EXPECT_EQ(x[2], 0.05);
   EXPECT_NEAR(x[4], x[1], 1e-12);
-  EXPECT_LE((x - bruteForce(q)).lpNorm<Eigen::Infinity>(), 1e-9);
+  EXPECT_LE(test::maxAbs(x - bruteForce(q)), 1e-9);
   const KktErrors e = kkt(q, x, s.multipliers());
   EXPECT_LE(e.feasibility, 1e-12);
   EXPECT_LE(e.stationarity, 1e-12);
@@ -421,7 +429,7 @@ TEST(BoxEqualityQp, WeakActiveBoundIsNotCycled) {
   VectorXd x = VectorXd::Constant(2, 0.3);
   const QpStatus& st = solve(s, q, x);
   ASSERT_TRUE(st.converged());
-  EXPECT_EQ(x.lpNorm<Eigen::Infinity>(), 0.0);
+  EXPECT_EQ(test::maxAbs(x), 0.0);
   EXPECT_LE(st.iterations, 3);
 }
 
@@ -444,7 +452,7 @@ TEST(BoxEqualityQp, WarmStartMatchesColdInFewerIterations) {
   BoxEqualityQp warm(98, 23), cold(98, 23);
   VectorXd xw = VectorXd::Zero(98), xc(98);
   int itWarm = 0, itCold = 0;
-  double worst = 0;
+  test::MaxError worst;
   for (const Qp& q : seq) {
     itWarm += solve(warm, q, xw).iterations;
     ASSERT_TRUE(warm.status().converged());
@@ -452,12 +460,12 @@ TEST(BoxEqualityQp, WarmStartMatchesColdInFewerIterations) {
     cold.resetWarmStart();
     itCold += solve(cold, q, xc).iterations;
     ASSERT_TRUE(cold.status().converged());
-    worst = std::max(worst, (xw - xc).lpNorm<Eigen::Infinity>());
+    worst.add(test::maxAbs(xw - xc));
   }
-  EXPECT_LE(worst, 1e-9);
+  EXPECT_TRUE(worst.within(1e-9));
   EXPECT_LT(itWarm, itCold);
   std::printf("[qp] 40 frames: iterations warm %d, cold %d; max |x_warm - x_cold| %.2e\n",
-              itWarm, itCold, worst);
+              itWarm, itCold, worst.value());
 }
 
 TEST(BoxEqualityQp, SolveDoesNotAllocate) {

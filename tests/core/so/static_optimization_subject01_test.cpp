@@ -1,12 +1,14 @@
 // Static optimization on subject01's walk against OpenSim 4.6's StaticOptimization
 // (../shared; skipped when absent), and the torque cross-check at every frame.
 #include <cmath>
+#include <iostream>
 
 #include <gtest/gtest.h>
 
 #include "core/dynamics/kinematics_input.h"
 #include "core/io/table.h"
 #include "core/so/static_optimization.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -36,7 +38,7 @@ bool loadFixture(Fixture& fx) {
 
 TEST(StaticOptimizationSubject01, MatchesOpenSimActivationsAndForces) {
   Fixture fx;
-  if (!loadFixture(fx)) GTEST_SKIP() << "../shared/reference/opensim46 is absent";
+  GAITAPP_SKIP_UNLESS(loadFixture(fx), "../shared/reference/opensim46/subject01_walk1 is absent");
   BoundExternalLoads loads = bindExternalLoads(*fx.model, fx.loadsSpec);
   SoResult r = runStaticOptimization(*fx.model, fx.motion, &loads, fx.actuators, SoOptions{});
   ASSERT_TRUE(r.issues.empty()) << r.issues[0].describe();
@@ -44,70 +46,69 @@ TEST(StaticOptimizationSubject01, MatchesOpenSimActivationsAndForces) {
   Table act = readStorage(dir + "/subject01_walk1_StaticOptimization_activation.sto");
   Table force = readStorage(dir + "/subject01_walk1_StaticOptimization_force.sto");
   ASSERT_EQ(act.nrow(), r.time.size());
-  double worstAct = 0, worstForceRel = 0;
-  std::string wa, wf;
+  test::MaxError worstAct, worstForceRel;
   for (int m = 0; m < fx.model->nmuscle(); ++m) {
     const std::string& n = r.muscleNames[m];
     double f0 = fx.model->muscles()[m].model->params().maxIsometricForce, sq = 0;
     for (int f = 0; f < act.nrow(); ++f) {
       EXPECT_NEAR(r.time[f], act.time[f], 1e-9);
-      double da = std::abs(r.activation(f, m) - act.data(f, act.columnIndex(n)));
-      if (da > worstAct) worstAct = da, wa = n;
+      worstAct.add(r.activation(f, m) - act.data(f, act.columnIndex(n)),
+                   [&] { return n + " at frame " + std::to_string(f); });
       double df = r.force(f, m) - force.data(f, force.columnIndex(n));
       sq += df * df;
     }
-    double rel = std::sqrt(sq / act.nrow()) / f0;
-    if (rel > worstForceRel) worstForceRel = rel, wf = n;
+    worstForceRel.add(std::sqrt(sq / act.nrow()) / f0, n);
   }
-  double worstCtrl = 0;
+  test::MaxError worstCtrl;
   for (size_t k = 0; k < r.actuatorNames.size(); ++k)
     for (int f = 0; f < act.nrow(); ++f)
-      worstCtrl = std::max(worstCtrl, std::abs(r.activation(f, fx.model->nmuscle() + k) -
-                                               act.data(f, act.columnIndex(r.actuatorNames[k]))));
-  std::printf("SO subject01: max |da| = %.3g (%s), worst RMS force / F0 = %.3g (%s), max |dcontrol| = %.3g, %d frames\n",
-              worstAct, wa.c_str(), worstForceRel, wf.c_str(), worstCtrl, act.nrow());
-  EXPECT_LE(worstAct, 0.01);
-  EXPECT_LE(worstForceRel, 0.01);
-  EXPECT_LE(worstCtrl, 0.01);
+      worstCtrl.add(r.activation(f, fx.model->nmuscle() + k) - act.data(f, act.columnIndex(r.actuatorNames[k])),
+                    r.actuatorNames[k]);
+  std::cout << "SO subject01: max |da| = " << worstAct << ", worst RMS force / F0 = " << worstForceRel
+            << ", max |dcontrol| = " << worstCtrl << ", " << act.nrow() << " frames\n";
+  // Measured 0.006 / 0.0028 / 0.006: OpenSim's SO and ours stop at different tolerances.
+  EXPECT_TRUE(worstAct.within(0.01));
+  EXPECT_TRUE(worstForceRel.within(0.005));
+  EXPECT_TRUE(worstCtrl.within(0.01));
 }
 
 TEST(StaticOptimizationSubject01, SuppliedForcesEqualInverseDynamicsEveryFrame) {
   Fixture fx;
-  if (!loadFixture(fx)) GTEST_SKIP() << "../shared/reference/opensim46 is absent";
+  GAITAPP_SKIP_UNLESS(loadFixture(fx), "../shared/reference/opensim46/subject01_walk1 is absent");
   BoundExternalLoads loads = bindExternalLoads(*fx.model, fx.loadsSpec);
   StaticOptimizer so(*fx.model, fx.actuators, SoOptions{});
   std::vector<BodyLoad> bl;
-  double worst = 0;
+  test::MaxError worst;
   for (int f = 0; f < fx.motion.nframe(); ++f) {
     setCoordinatesAndSpeeds(*fx.model, so.data(), fx.motion.q.row(f).transpose(), fx.motion.u.row(f).transpose());
     sampleBodyLoads(*fx.model, so.data(), loads, fx.motion.time[f], bl);
     const SoFrame& fr = so.solveFrame(fx.motion.time[f], fx.motion.udot.row(f).transpose(), bl);
     ASSERT_TRUE(fr.status.converged());
     Eigen::VectorXd g = so.suppliedGeneralizedForce();
-    for (int j : so.rows()) worst = std::max(worst, std::abs(g[j] - fr.tau[j]));
+    for (int j : so.rows()) worst.add(g[j] - fr.tau[j], [&] { return "frame " + std::to_string(f); });
   }
-  std::printf("SO cross-check: max |sum r F + actuators - tau| = %.3g\n", worst);
-  EXPECT_LE(worst, 1e-6);
+  std::cout << "SO cross-check: max |sum r F + actuators - tau| = " << worst << "\n";
+  EXPECT_TRUE(worst.within(1e-6));
 }
 
 TEST(StaticOptimizationSubject01, FullActivationForceMatchesOpenSim) {
   Fixture fx;
-  if (!loadFixture(fx)) GTEST_SKIP() << "../shared/reference/opensim46 is absent";
+  GAITAPP_SKIP_UNLESS(loadFixture(fx), "../shared/reference/opensim46/subject01_walk1 is absent");
   Table fopt = readStorage(test::referencePath("subject01_walk1") + "/subject01_walk1_SO_muscle_fOpt.sto");
   ModelData data(*fx.model);
   PathData paths(*fx.model);
-  double worst = 0;
+  test::MaxError worst;
   for (int f = 0; f < fx.motion.nframe(); ++f) {
     setCoordinatesAndSpeeds(*fx.model, data, fx.motion.q.row(f).transpose(), fx.motion.u.row(f).transpose());
     computeMusclePaths(*fx.model, data, paths);
     for (int m = 0; m < fx.model->nmuscle(); ++m) {
       double mine = fx.model->muscles()[m].model->rigidTendonForce(paths.length[m], paths.speed[m]).activeMax;
       double ref = fopt.data(f, fopt.columnIndex(fx.model->muscles()[m].name));
-      worst = std::max(worst, std::abs(mine - ref) / std::max(1.0, std::abs(ref)));
+      worst.add((mine - ref) / std::max(1.0, std::abs(ref)), fx.model->muscles()[m].name);
     }
   }
-  std::printf("fOpt: max relative |activeMax - OpenSim| = %.3g\n", worst);
-  EXPECT_LE(worst, 1e-6);
+  std::cout << "fOpt: max relative |activeMax - OpenSim| = " << worst << "\n";
+  EXPECT_TRUE(worst.within(1e-6));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "plugins/builtin/register_builtins.h"
+#include "max_error.h"
 #include "test_support.h"
 #include "tests/plugins/muscles/muscle_golden.h"
 
@@ -31,41 +32,41 @@ const SmoothSegmentedCurve& curveByName(const Millard2012Muscle& m, const std::s
 TEST(Millard2012Muscle, CurvesMatchOpenSim) {
   Millard2012Muscle m(golden().specs.at("soleus_r"));
   ASSERT_GE(golden().curves.size(), 200u);
-  double worstV = 0, worstD = 0;
+  test::MaxError worstV, worstD;
   for (const auto& c : golden().curves) {
     const SmoothSegmentedCurve& k = curveByName(m, c.curve);
-    worstV = std::max(worstV, std::abs(k.value(c.x) - c.value));
-    worstD = std::max(worstD, std::abs(k.derivative(c.x) - c.derivative) /
+    worstV.add(std::abs(k.value(c.x) - c.value));
+    worstD.add(std::abs(k.derivative(c.x) - c.derivative) /
                                   std::max(1.0, std::abs(c.derivative)));
   }
-  EXPECT_LE(worstV, 1e-12);
-  EXPECT_LE(worstD, 1e-9);
+  EXPECT_TRUE(worstV.within(1e-12));
+  EXPECT_TRUE(worstD.within(1e-9));
   std::cout << "[ millard curves max abs err value " << worstV << ", derivative " << worstD
             << " ]\n";
 }
 
 TEST(Millard2012Muscle, ActiveMaxMatchesOpenSim) {
-  double worst = 0;
+  test::MaxError worst;
   int nonzero = 0;
   for (const auto& st : golden().states) {
     Millard2012Muscle m(golden().specs.at(st.muscle));
     const double got = m.rigidTendonForce(st.lMT, st.vMT).activeMax;
-    worst = std::max(worst, relErr(got, st.activeMax, m.params().maxIsometricForce));
+    worst.add(relErr(got, st.activeMax, m.params().maxIsometricForce));
     nonzero += st.activeMax > 0;
   }
   EXPECT_GT(nonzero, 100);
-  EXPECT_LE(worst, 1e-9) << "max relative error " << worst;
+  EXPECT_TRUE(worst.within(1e-9));
   std::cout << "[ millard activeMax max rel err " << worst << " ]\n";
 }
 
 TEST(Millard2012Muscle, PassiveMatchesOpenSimCurve) {
-  double worst = 0;
+  test::MaxError worst;
   for (const auto& st : golden().states) {
     Millard2012Muscle m(golden().specs.at(st.muscle));
-    worst = std::max(worst, relErr(m.rigidTendonForce(st.lMT, st.vMT).passive, st.passive,
+    worst.add(relErr(m.rigidTendonForce(st.lMT, st.vMT).passive, st.passive,
                                    m.params().maxIsometricForce));
   }
-  EXPECT_LE(worst, 1e-9) << worst;
+  EXPECT_TRUE(worst.within(1e-9));
 }
 
 TEST(Millard2012Muscle, ActivationRateMatchesOpenSim) {

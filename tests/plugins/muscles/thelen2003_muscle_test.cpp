@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "plugins/builtin/register_builtins.h"
+#include "max_error.h"
 #include "test_support.h"
 #include "tests/plugins/muscles/muscle_golden.h"
 
@@ -28,27 +29,27 @@ TEST(Thelen2003Muscle, GoldenHasEnoughMusclesAndStates) {
 }
 
 TEST(Thelen2003Muscle, ActiveMaxMatchesOpenSim) {
-  double worst = 0;
+  test::MaxError worst;
   int nonzero = 0;
   for (const auto& st : golden().states) {
     Thelen2003Muscle m(golden().specs.at(st.muscle));
     const double got = m.rigidTendonForce(st.lMT, st.vMT).activeMax;
-    worst = std::max(worst, relErr(got, st.activeMax, m.params().maxIsometricForce));
+    worst.add(relErr(got, st.activeMax, m.params().maxIsometricForce));
     nonzero += st.activeMax > 0;
   }
   EXPECT_GT(nonzero, 100);
-  EXPECT_LE(worst, 1e-9) << "max relative error " << worst;
+  EXPECT_TRUE(worst.within(1e-9));
   std::cout << "[ thelen activeMax max rel err " << worst << " ]\n";
 }
 
 TEST(Thelen2003Muscle, PassiveMatchesOpenSimPennation) {
-  double worst = 0;
+  test::MaxError worst;
   for (const auto& st : golden().states) {
     Thelen2003Muscle m(golden().specs.at(st.muscle));
-    worst = std::max(worst, relErr(m.rigidTendonForce(st.lMT, st.vMT).passive, st.passive,
+    worst.add(relErr(m.rigidTendonForce(st.lMT, st.vMT).passive, st.passive,
                                    m.params().maxIsometricForce));
   }
-  EXPECT_LE(worst, 1e-12) << worst;
+  EXPECT_TRUE(worst.within(1e-12));
 }
 
 TEST(Thelen2003Muscle, ActivationRateMatchesOpenSim) {

@@ -12,6 +12,7 @@
 #include "core/study/study.h"
 #include "core/study/study_setup.h"
 #include "example_study.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -101,19 +102,19 @@ TEST_F(EipmConstraintsTest, ZmpSupportMarginIsTheEipmZmpsDistanceFromTheFootLine
   e.x_oto = p[0], e.x_hr = p[1], e.x_oic = p[2], e.v_oto = p[3], e.s = p[4], e.c_y = p[5];
   const EipmPlan plan = planEipm(e);
   const double lateral = 0.5 * plan.step_width, back = e.toe, front = e.step_length + e.heel;
-  double worst = 0;
+  test::MaxError worst;
   for (int k = 0; k < 20000; ++k) {
     const double t = plan.events[2] + (plan.events[4] - plan.events[2]) * k / 20000.0;
     const EipmSample smp = sampleEipm(plan, t);
     // EIPM frame: the right (stance) foot at y = -lateral, the left one at +lateral.
     const double u = std::min(1.0, std::max(0.0, (smp.zmp.x() - back) / (front - back)));
-    worst = std::max(worst, std::abs(smp.zmp.y() - (-lateral + 2 * lateral * u)));
+    worst.add(std::abs(smp.zmp.y() - (-lateral + 2 * lateral * u)));
   }
   const double halfWidth = PipelineSettings{}.footHalfWidth;
   const int j = index("zmp_support");
-  EXPECT_NEAR(g[j] + 0.01, halfWidth - worst, 5e-5);
+  EXPECT_NEAR(g[j] + 0.01, halfWidth - worst.value(), 5e-5);
   std::printf("zmp_support margin %.5f m (plugin, 2 x 24 samples of the implied ZMP) vs %.5f m (EIPM ZMP, 20000)\n",
-              g[j] + 0.01, halfWidth - worst);
+              g[j] + 0.01, halfWidth - worst.value());
 }
 
 // The pelvis residual moment of the pipeline: ~0 where the ZMP stays 1 cm inside the
