@@ -12,6 +12,19 @@ namespace {
 SimTK::Vec3 toVec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
 }  // namespace
 
+GroundWrench wrenchAtCentreOfPressure(const Eigen::Vector3d& force, const Eigen::Vector3d& momentAboutOrigin,
+                                      const Eigen::Vector3d& fallback, double minVertical) {
+  GroundWrench w;
+  w.force = force;
+  if (std::abs(force.y()) > minVertical)
+    w.point = Eigen::Vector3d(momentAboutOrigin.z() / force.y(), 0.0, -momentAboutOrigin.x() / force.y());
+  else
+    w.point = fallback;
+  w.torque = momentAboutOrigin - w.point.cross(force);
+  if (std::abs(force.y()) > minVertical) w.torque.x() = w.torque.z() = 0;  // zero up to rounding
+  return w;
+}
+
 std::array<FootContact, 2> defaultFootContacts(const Model& model, double halfWidth) {
   std::array<FootContact, 2> out;
   const char* side[2] = {"r", "l"};
@@ -26,10 +39,14 @@ std::array<FootContact, 2> defaultFootContacts(const Model& model, double halfWi
     // The toe tip line along ground z (in the toes frame): the line the foot rolls about at the
     // end of push-off (FootTrajectory), so both tip corners stay on the ground during the roll.
     const Eigen::Vector3d latToes = g.R_toes_flat.transpose() * Eigen::Vector3d::UnitZ();
+    // The forefoot pad: the ball line moved back along the flat foot, on the calcn.
+    const Eigen::Vector3d dc = g.R_flat.transpose() * d;
+    const Eigen::Vector3d pad = g.ball - kForefootPadLength * (g.R_flat.transpose() * Eigen::Vector3d::UnitX());
     FootContact& f = out[s];
     f.corners = {BodyPoint{g.body, g.heel - halfWidth * lat}, BodyPoint{g.body, g.heel + halfWidth * lat},
                  BodyPoint{g.toes, g.ballInToes - halfWidth * dt}, BodyPoint{g.toes, g.ballInToes + halfWidth * dt},
-                 BodyPoint{g.toes, g.tip - halfWidth * latToes},   BodyPoint{g.toes, g.tip + halfWidth * latToes}};
+                 BodyPoint{g.toes, g.tip - halfWidth * latToes},   BodyPoint{g.toes, g.tip + halfWidth * latToes},
+                 BodyPoint{g.body, pad - halfWidth * dc},          BodyPoint{g.body, pad + halfWidth * dc}};
     f.center = BodyPoint{g.body, 0.5 * (g.heel + g.ball)};
     f.toesCenter = BodyPoint{g.toes, 0.5 * (g.ballInToes + g.tip)};
   }
@@ -138,7 +155,7 @@ bool ContactSplitter::solve(ModelData& data, const Eigen::VectorXd& udot, const 
     bool heelDown = false;
     for (int k = 0; k < kCorners; ++k) {
       const bool active = stance[s] && cornersG_[s][k].y() <= std::max(lowest, 0.0) + settings_.contactHeight;
-      if (active && f.corners[k].body == f.center.body) heelDown = true;
+      if (active && k < FootContact::kHeelCorners) heelDown = true;
       lb_[base + k] = 0;
       ub_[base + k] = active ? SimTK::Infinity : 0;
     }
@@ -177,30 +194,45 @@ bool ContactSplitter::solve(ModelData& data, const Eigen::VectorXd& udot, const 
   const bool ok = solveBoxLeastSquares();
   tau = tau0_ - B_ * x_;
   x_ *= forceScale_;
-  // Foot loads and the equivalent body loads.
+  // Foot loads and the equivalent body loads. The horizontal forces act at the loaded part's
+  // centre, not at the COP: stated at the COP their moment about the vertical joins the free
+  // moment (the ExternalLoads form OpenSim applies, a force at the COP plus a vertical torque).
   bodyLoads_.clear();
+  const double minVertical = 1e-6 * forceScale_;
   for (int s = 0; s < 2; ++s) {
     const int base = s * kPerFoot;
-    FootLoad& l = loads[s];
-    double fy = 0;
-    Eigen::Vector3d cop = Eigen::Vector3d::Zero();
-    for (int k = 0; k < kCorners; ++k) {
-      fy += x_[base + k];
-      cop += x_[base + k] * cornersG_[s][k];
+    const size_t first = bodyLoads_.size();
+    if (stance[s]) {
+      for (int k = 0; k < kCorners; ++k)
+        if (x_[base + k] > 0) {
+          Eigen::Vector3d p = cornersG_[s][k];
+          p.y() = std::max(p.y(), 0.0);
+          bodyLoads_.push_back(BodyLoad{feet_[s].corners[k].body, Eigen::Vector3d(0, x_[base + k], 0), p, Eigen::Vector3d::Zero()});
+        }
+      bodyLoads_.push_back(BodyLoad{centerBody_[s], Eigen::Vector3d(x_[base + kCorners], 0, x_[base + kCorners + 1]),
+                                    centerG_[s], Eigen::Vector3d(0, x_[base + kCorners + 2], 0)});
     }
-    l.force = Eigen::Vector3d(x_[base + kCorners], fy, x_[base + kCorners + 1]);
-    l.freeMoment = x_[base + kCorners + 2];
-    l.loaded = fy > 1e-6;
-    l.cop = l.loaded ? Eigen::Vector3d(cop.x() / fy, 0.0, cop.z() / fy) : Eigen::Vector3d::Zero();
-    if (!stance[s]) continue;
-    for (int k = 0; k < kCorners; ++k)
-      if (x_[base + k] > 0) {
-        Eigen::Vector3d p = cornersG_[s][k];
-        p.y() = std::max(p.y(), 0.0);
-        bodyLoads_.push_back(BodyLoad{feet_[s].corners[k].body, Eigen::Vector3d(0, x_[base + k], 0), p, Eigen::Vector3d::Zero()});
-      }
-    bodyLoads_.push_back(BodyLoad{centerBody_[s], Eigen::Vector3d(x_[base + kCorners], 0, x_[base + kCorners + 1]),
-                                  centerG_[s], Eigen::Vector3d(0, x_[base + kCorners + 2], 0)});
+    // Force and moment about the ground origin: the whole foot, and by body (calcn, toes).
+    Eigen::Vector3d F = Eigen::Vector3d::Zero(), M = Eigen::Vector3d::Zero();
+    std::array<Eigen::Vector3d, 2> Fb = {F, F}, Mb = {F, F};
+    const int calcn = feet_[s].center.body;
+    for (size_t i = first; i < bodyLoads_.size(); ++i) {
+      const BodyLoad& b = bodyLoads_[i];
+      const Eigen::Vector3d m = b.point.cross(b.force) + b.torque;
+      const int part = b.body == calcn ? 0 : 1;
+      F += b.force;
+      M += m;
+      Fb[part] += b.force;
+      Mb[part] += m;
+    }
+    FootLoad& l = loads[s];
+    Eigen::Vector3d centre = centerG_[s];
+    const GroundWrench whole = wrenchAtCentreOfPressure(F, M, centre, minVertical);
+    l.force = F;
+    l.loaded = F.y() > minVertical;
+    l.cop = l.loaded ? whole.point : Eigen::Vector3d::Zero();
+    l.freeMoment = l.loaded ? whole.torque.y() : 0.0;
+    for (int part = 0; part < 2; ++part) l.bodies[part] = wrenchAtCentreOfPressure(Fb[part], Mb[part], centre, minVertical);
   }
   x_ /= forceScale_;  // back to the solver's units (warm start)
   return ok;

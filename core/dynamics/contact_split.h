@@ -5,8 +5,8 @@
 // (heavily weighted) pelvis residuals near zero — with each foot's vertical force >= 0 and its
 // centre of pressure inside the foot. Derivation in docs/gait_pipeline.md.
 //
-// Each stance foot carries a vertical force >= 0 at each of six corners on the ground (heel,
-// ball and toe tip, medial and lateral; the heel corners on calcn, the ball and tip corners on
+// Each stance foot carries a vertical force >= 0 at each of eight corners on the ground (heel,
+// ball, toe tip and forefoot pad, medial and lateral; the heel corners on calcn, the ball and tip corners on
 // the toes, so the centre of pressure is inside the convex hull of the corners touching the
 // ground -- in push-off, with the heel up, the toes' footprint from the mtp line to the tip),
 // two horizontal forces and a vertical free moment at the centre of the loaded part (calcn,
@@ -32,8 +32,10 @@ struct BodyPoint {
 
 /// Where a foot touches the ground.
 struct FootContact {
-  static constexpr int kCorners = 6;
-  // Heel medial/lateral (calcn), ball medial/lateral, toe tip medial/lateral (toes).
+  static constexpr int kCorners = 8;
+  // Heel medial/lateral (calcn), ball medial/lateral, toe tip medial/lateral (toes), forefoot
+  // pad medial/lateral (calcn: behind the ball line, under the metatarsal heads).
+  static constexpr int kHeelCorners = 2;  // the first two: the heel is down when one touches
   std::array<BodyPoint, kCorners> corners;
   BodyPoint center;      // horizontal forces act under it when the heel corners touch (calcn)
   BodyPoint toesCenter;  // ... and under this one when only the toes touch (toes)
@@ -45,12 +47,35 @@ struct ContactSplitSettings {
   double contactHeight = 0.01;      // a corner this close to the ground can push, m
 };
 
+/// Length of the forefoot pad behind the ball line (defaultFootContacts), m.
+inline constexpr double kForefootPadLength = 0.01;
+
+/// A ground wrench on one body as OpenSim's ExternalForce states it (ground frame): a force
+/// at a point on the ground plus a torque. The point is the centre of pressure of that wrench
+/// (where the torque has no horizontal component: a free moment about the vertical) when the
+/// vertical force is large enough, otherwise a given fallback point (the torque is then the
+/// whole moment about it).
+struct GroundWrench {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // N
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   // on the ground (y = 0), m
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // about point, N m
+};
+
+/// The wrench (force F, moment M about the ground origin) stated at its centre of pressure on
+/// the ground y = 0 (docs/gait_pipeline.md): p = (M_z / F_y, 0, -M_x / F_y), torque M - p x F,
+/// whose x and z components vanish; at `fallback` when |F_y| <= minVertical.
+GroundWrench wrenchAtCentreOfPressure(const Eigen::Vector3d& force, const Eigen::Vector3d& momentAboutOrigin,
+                                      const Eigen::Vector3d& fallback, double minVertical);
+
 /// One foot's load at a frame (ground frame).
 struct FootLoad {
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();  // on the body, N
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  // on the foot, N
   Eigen::Vector3d cop = Eigen::Vector3d::Zero();    // centre of pressure on the ground, m
-  double freeMoment = 0;                            // about the vertical, N m
+  double freeMoment = 0;                            // about the vertical through the COP, N m
   bool loaded = false;
+  // The same load by the body that carries it: 0 = calcn, 1 = toes. Their sum is the foot's
+  // (force, cop, freeMoment).
+  std::array<GroundWrench, 2> bodies;
 };
 
 class ContactSplitter {
@@ -95,7 +120,9 @@ class ContactSplitter {
 /// The bundled-model (gait2392-style) feet from core/kinematics/foot_trajectory's FootGeometry:
 /// heel corners at the heel point +-halfWidth laterally, ball corners on the mtp line (the
 /// ground line under the oblique mtp axis) and tip corners on the parallel line through the toe
-/// tip, both spanning +-halfWidth laterally.
+/// tip, both spanning +-halfWidth laterally, and the forefoot pad: the ball corners moved
+/// kForefootPadLength back along the flat foot, on the calcn (the metatarsal heads' plantar
+/// pad, which stays within the contact band while the heel rises about the mtp axis).
 std::array<FootContact, 2> defaultFootContacts(const Model& model, double halfWidth = 0.04);
 
 }  // namespace gaitapp

@@ -3,8 +3,11 @@
 #include <cmath>
 #include <filesystem>
 
+#include <tinyxml2.h>
+
 #include "core/io/atomic_file.h"
 #include "core/io/table.h"
+#include "core/kinematics/foot_trajectory.h"
 
 namespace gaitapp {
 
@@ -22,6 +25,59 @@ void addColumns(Table& t, const std::vector<std::string>& labels, const Eigen::M
   t.labels.insert(t.labels.end(), labels.begin(), labels.end());
   t.data.conservativeResize(m.rows(), c0 + m.cols());
   t.data.rightCols(m.cols()) = m;
+}
+// grf.mot and external_loads.xml: the ground reaction as OpenSim's ExternalLoads, one
+// ExternalForce per foot body (calcn_r, toes_r, calcn_l, toes_l) with the force, its centre
+// of pressure and the torque about it, all in ground (docs/gait_pipeline.md, "Outputs").
+void writeExternalLoads(const Model& model, const GaitResult& r, const OutputDir& out) {
+  Table grf = timeTable(r, "ground reaction");
+  std::vector<std::string> bodies;
+  const char* side[2] = {"r", "l"};
+  for (int s = 0; s < 2; ++s) {
+    const FootGeometry g = footGeometryFromModel(model, side[s]);
+    const int index[2] = {g.body, g.toes};
+    for (int b = 0; b < 2; ++b) {
+      const std::string& name = model.bodies()[index[b]].name;
+      bodies.push_back(name);
+      const BodyWrenches& w = r.feet[s].bodies[b];
+      addColumns(grf, {name + "_force_vx", name + "_force_vy", name + "_force_vz"}, w.force);
+      addColumns(grf, {name + "_force_px", name + "_force_py", name + "_force_pz"}, w.point);
+      addColumns(grf, {name + "_torque_x", name + "_torque_y", name + "_torque_z"}, w.torque);
+    }
+  }
+  writeStorage(grf, out.file("grf.mot"));
+
+  tinyxml2::XMLPrinter x;
+  x.PushDeclaration("xml version=\"1.0\" encoding=\"UTF-8\"");
+  x.OpenElement("OpenSimDocument");
+  x.PushAttribute("Version", "40000");
+  x.OpenElement("ExternalLoads");
+  x.PushAttribute("name", "ground_reaction");
+  x.OpenElement("objects");
+  auto leaf = [&](const char* tag, const std::string& text) {
+    x.OpenElement(tag);
+    x.PushText(text.c_str());
+    x.CloseElement();
+  };
+  for (const std::string& b : bodies) {
+    x.OpenElement("ExternalForce");
+    x.PushAttribute("name", b.c_str());
+    leaf("applied_to_body", b);
+    leaf("force_expressed_in_body", "ground");
+    leaf("point_expressed_in_body", "ground");
+    leaf("force_identifier", b + "_force_v");
+    leaf("point_identifier", b + "_force_p");
+    leaf("torque_identifier", b + "_torque_");
+    leaf("data_source_name", "grf.mot");
+    x.CloseElement();
+  }
+  x.CloseElement();  // objects
+  x.OpenElement("groups");
+  x.CloseElement();
+  leaf("datafile", "grf.mot");
+  x.CloseElement();  // ExternalLoads
+  x.CloseElement();  // OpenSimDocument
+  writeTextAtomically(out.file("external_loads.xml"), x.CStr());
 }
 }  // namespace
 
@@ -48,6 +104,7 @@ void writeGaitFiles(const Model& model, const GaitResult& r, const std::string& 
     addColumns(com, {p + "free_moment"}, r.feet[s].freeMoment);
   }
   writeStorage(com, out.file("com.sto"));
+  writeExternalLoads(model, r, out);
 
   Table am = timeTable(r, "Angular momentum about the COG (kg m^2/s)");
   addColumns(am, {"L_x", "L_y", "L_z"}, r.angMom);

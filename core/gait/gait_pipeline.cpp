@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/dynamics/sampled_motion.h"
 #include "core/gait/plan_targets.h"
 
 namespace gaitapp {
@@ -90,6 +91,7 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
     f.force.setZero(nf, 3);
     f.cop.setZero(nf, 3);
     f.freeMoment.setZero(nf);
+    for (auto& b : f.bodies) b.force.setZero(nf, 3), b.point.setZero(nf, 3), b.torque.setZero(nf, 3);
   }
   r.tau.resize(nf, nc);
   r.muscleForce.resize(nf, nm);
@@ -102,6 +104,18 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
                              (settings_.muscleStrength.empty() ? 1.0 : settings_.muscleStrength[m]);
   for (int c : driven_) r.drivenCoordinates.push_back(model_.coordinates()[c].name);
 
+  for (int i = 0; i < nf; ++i) {
+    r.motion.time[i] = wm.time[frames[i]];
+    r.motion.q.row(i) = wm.q.row(frames[i]);
+    r.motion.u.row(i) = wm.u.row(frames[i]);
+    r.motion.udot.row(i) = wm.udot.row(frames[i]);
+  }
+  // The dynamics of the motion as written (docs/gait_pipeline.md, "The motion as written"):
+  // speeds and accelerations from the spline through the reported samples, as OpenSim's ID
+  // and `gaitapp id` reconstruct them from motion.mot, so that motion.mot, the ground
+  // reaction files and joint_torques.sto are one dynamically consistent set.
+  if (settings_.dynamicsAsWritten && nf >= 6) differentiateAsWritten(r.motion);
+
   ModelData& data = ws.so.data();
   Eigen::VectorXd q, u, udot, tau;
   std::array<FootLoad, 2> loads;
@@ -111,13 +125,9 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
   for (int i = 0; i < nf; ++i) {
     const int k = frames[i];
     const double t = wm.time[k];
-    q = wm.q.row(k).transpose();
-    u = wm.u.row(k).transpose();
-    udot = wm.udot.row(k).transpose();
-    r.motion.time[i] = t;
-    r.motion.q.row(i) = q.transpose();
-    r.motion.u.row(i) = u.transpose();
-    r.motion.udot.row(i) = udot.transpose();
+    q = r.motion.q.row(i).transpose();
+    u = r.motion.u.row(i).transpose();
+    udot = r.motion.udot.row(i).transpose();
     r.stance.push_back(wm.stance[k]);
 
     // Planned and achieved centroidal quantities, trunk tilt, task errors.
@@ -151,6 +161,11 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
       r.feet[s].force.row(i) = loads[s].force.transpose();
       r.feet[s].cop.row(i) = loads[s].cop.transpose();
       r.feet[s].freeMoment[i] = loads[s].freeMoment;
+      for (int b = 0; b < 2; ++b) {
+        r.feet[s].bodies[b].force.row(i) = loads[s].bodies[b].force.transpose();
+        r.feet[s].bodies[b].point.row(i) = loads[s].bodies[b].point.transpose();
+        r.feet[s].bodies[b].torque.row(i) = loads[s].bodies[b].torque.transpose();
+      }
     }
     for (int c = 0; c < nc; ++c) {
       if (model_.coordinates()[c].body != 1) continue;

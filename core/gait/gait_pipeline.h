@@ -22,6 +22,9 @@ struct PipelineSettings {
   // Re-estimate the sagittal angular momentum constant every half cycle so that the motion
   // settles on a periodic one (docs/whole_body_ik.md, "Periodic motion"); false: the EIPM's.
   bool adaptSagittalMomentum = true;
+  // Dynamics (split, ID, SO) from the speeds and accelerations of the motion as written: the
+  // spline through the reported samples (docs/gait_pipeline.md); false: the whole-body IK's own.
+  bool dynamicsAsWritten = true;
   FootMotionParams foot;                 // swing and heel/toe rocker shape
   WholeBodyIkSettings ik;
   ContactSplitSettings contact;

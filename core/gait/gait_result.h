@@ -13,11 +13,19 @@
 
 namespace gaitapp {
 
+/// A ground wrench on one body over the frames, as OpenSim's ExternalForce states it.
+struct BodyWrenches {
+  Eigen::MatrixXd force;   // nframe x 3, N, ground frame
+  Eigen::MatrixXd point;   // nframe x 3, application point on the ground (its COP), m
+  Eigen::MatrixXd torque;  // nframe x 3, about the point, N m, ground frame
+};
+
 /// The ground reaction on one foot: force, centre of pressure and free vertical moment.
 struct FootLoads {
   Eigen::MatrixXd force;      // nframe x 3, N, ground frame (on the body)
   Eigen::MatrixXd cop;        // nframe x 3, centre of pressure on the ground, m (0 in swing)
-  Eigen::VectorXd freeMoment; // nframe, vertical free moment, N m
+  Eigen::VectorXd freeMoment; // nframe, free moment about the vertical through the COP, N m
+  std::array<BodyWrenches, 2> bodies;  // the same by body: calcn, toes (FootLoad::bodies)
 };
 
 struct GaitResult {

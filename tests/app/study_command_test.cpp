@@ -29,7 +29,7 @@ TEST(StudyCommand, DefaultStudyWritesEveryOutput) {
   auto r = test::runGaitapp({kStudy, "--out", out});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   for (const char* f : {"motion.mot", "com.sto", "angular_momentum.sto", "joint_torques.sto", "muscle_forces.sto",
-                        "activations.sto"})
+                        "activations.sto", "grf.mot", "external_loads.xml"})
     EXPECT_TRUE(fs::exists(out + "/normal/" + f)) << f;
   // motion.mot has every model coordinate, in degrees, and one cycle of frames.
   Table mot = readStorage(out + "/normal/motion.mot");
@@ -176,7 +176,7 @@ TEST(StudyCommand, TwoRunsGiveByteIdenticalDataFiles) {
     EXPECT_EQ(test::slurp(e.path().string()), test::slurp(b + "/normal/" + name)) << name;
     ++files;
   }
-  EXPECT_EQ(files, 6);
+  EXPECT_EQ(files, 8);  // the six tables, grf.mot and external_loads.xml
   auto ja = nlohmann::json::parse(test::slurp(a + "/summary.json")), jb = nlohmann::json::parse(test::slurp(b + "/summary.json"));
   for (auto* j : {&ja, &jb}) {
     j->erase("wall_s");
