@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <ctime>
 #include <functional>
+#include <memory>
 
 #include "core/gait/gait_pipeline.h"
 #include "core/gait/plan_targets.h"
@@ -102,6 +103,26 @@ void benchPipeline(const Registry& registry, int reps, bool stages, const std::s
   std::snprintf(label, sizeof label, "pipeline p -> muscle forces, one cycle (%d frames)", frames);
   line(label, tEval, 50e-3);
   if (!dumpPath.empty()) dump(dumpPath, pipeline.evaluate(p0, ws));
+
+  // Issue 17: one cycle from rest (the session-4 mode, baseline) against one cycle from the
+  // stored steady state (PipelineSettings::steadyStart), measured in the same run.
+  {
+    PipelineSettings s1 = settings;
+    s1.cycles = 1;
+    s1.steadyStart = false;
+    GaitPipeline rest(*model, *planner, s1);
+    PipelineWorkspace wr(rest);
+    s1.steadyStart = true;
+    std::unique_ptr<GaitPipeline> steady;
+    const Timing tBuild = time(reps, 1, [&] { steady = std::make_unique<GaitPipeline>(*model, *planner, s1); });
+    PipelineWorkspace wsd(*steady);
+    const Timing tRest = time(reps, 1, [&] { rest.evaluate(p0, wr); });
+    const Timing tSteady = time(reps, 1, [&] { steady->evaluate(p0, wsd); });
+    line("  one cycle from rest (baseline)", tRest, 0);
+    line("  one cycle from the stored steady state", tSteady, 0);
+    line("  (once per pipeline: storing the steady state)", tBuild, 0);
+    std::printf("  steady / rest = %.3f cpu, %.3f wall (goal <= 1.2)\n", tSteady.cpu / tRest.cpu, tSteady.wall / tRest.wall);
+  }
   if (!stages) return;
 
   // The stages as evaluate runs them: plan + foot trajectories, then the whole-body IK.

@@ -152,10 +152,15 @@ bool ContactSplitter::solve(ModelData& data, const Eigen::VectorXd& udot, const 
     double lowest = 1e9;
     for (int k = 0; k < kCorners; ++k) lowest = std::min(lowest, cornersG_[s][k].y());
     const int base = s * kPerFoot;
+    auto touches = [&](int k) {
+      return stance[s] && cornersG_[s][k].y() <= std::max(lowest, 0.0) + settings_.contactHeight;
+    };
     bool heelDown = false;
+    for (int k = 0; k < FootContact::kHeelCorners; ++k) heelDown = heelDown || touches(k);
     for (int k = 0; k < kCorners; ++k) {
-      const bool active = stance[s] && cornersG_[s][k].y() <= std::max(lowest, 0.0) + settings_.contactHeight;
-      if (active && k < FootContact::kHeelCorners) heelDown = true;
+      // The forefoot pad lies inside the heel-ball support while the heel is down: it pushes
+      // only with the heel up (redundant corners made the active set cycle).
+      const bool active = touches(k) && !(heelDown && k >= FootContact::kPadCorner);
       lb_[base + k] = 0;
       ub_[base + k] = active ? SimTK::Infinity : 0;
     }

@@ -36,6 +36,7 @@ struct FootContact {
   // Heel medial/lateral (calcn), ball medial/lateral, toe tip medial/lateral (toes), forefoot
   // pad medial/lateral (calcn: behind the ball line, under the metatarsal heads).
   static constexpr int kHeelCorners = 2;  // the first two: the heel is down when one touches
+  static constexpr int kPadCorner = 6;    // the last two: the forefoot pad (used with the heel up)
   std::array<BodyPoint, kCorners> corners;
   BodyPoint center;      // horizontal forces act under it when the heel corners touch (calcn)
   BodyPoint toesCenter;  // ... and under this one when only the toes touch (toes)

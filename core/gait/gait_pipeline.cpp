@@ -41,6 +41,29 @@ GaitPipeline::GaitPipeline(const Model& model, const Planner& planner, PipelineS
   reserves_ = reserveActuators(model, driven_, settings_.reserveOptimalForce, 1e6);
   torso_ = model.bodyIndex("torso");
   settings_.ik.sample_rate = settings_.sampleRate;
+  if (settings_.steadyStart) storeSteadyStart();
+}
+
+// Two cycles from rest at the planner's initial p (the sagittal momentum constant adapted
+// every half cycle, as in run-in cycles): the state at their end seeds every evaluation.
+void GaitPipeline::storeSteadyStart() {
+  constexpr int kRunIn = 2;
+  Eigen::VectorXd p0(planner_.parameters().size());
+  for (size_t i = 0; i < planner_.parameters().size(); ++i) p0[i] = planner_.parameters()[i].value;
+  std::unique_ptr<GaitPlan> plan = planner_.plan(p0);
+  const double T = plan->cycleTime();
+  PlanTargets targets(model_, *plan, settings_.foot, 0.0, kRunIn * T);
+  WholeBodyIkSettings ik = settings_.ik;
+  ik.sample_rate = 1.0 / T;  // samples at 0, T, 2T
+  if (settings_.adaptSagittalMomentum) {
+    ik.sagittal_period = 0.5 * T;
+    ik.sagittal_freeze = kRunIn * T;
+  }
+  const WholeBodyMotion wm = solveWholeBodyMotion(model_, targets, 0.0, kRunIn * T, ik);
+  const int last = wm.nframe() - 1;
+  settings_.ik.seed_q = wm.q.row(last).transpose();
+  settings_.ik.seed_u = wm.u.row(last).transpose();
+  settings_.ik.sagittal_offset = wm.sagittal_offset[last];
 }
 
 GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& ws) const {

@@ -25,6 +25,10 @@ struct PipelineSettings {
   // Dynamics (split, ID, SO) from the speeds and accelerations of the motion as written: the
   // spline through the reported samples (docs/gait_pipeline.md); false: the whole-body IK's own.
   bool dynamicsAsWritten = true;
+  // Every evaluation starts from a stored steady state (docs/whole_body_ik.md, "Steady
+  // start"): the state two cycles after rest of the planner's initial p, computed once when
+  // the pipeline is built; false: from rest (the squat of wholeBodyInitialState).
+  bool steadyStart = true;
   FootMotionParams foot;                 // swing and heel/toe rocker shape
   WholeBodyIkSettings ik;
   ContactSplitSettings contact;
@@ -62,6 +66,7 @@ class GaitPipeline {
   GaitResult evaluate(const Eigen::VectorXd& p, PipelineWorkspace& ws) const;
 
  private:
+  void storeSteadyStart();  // settings_.ik.seed_q, seed_u, sagittal_offset
   friend struct PipelineWorkspace;
   const Model& model_;
   const Planner& planner_;

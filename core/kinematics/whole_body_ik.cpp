@@ -297,20 +297,23 @@ void wholeBodyInitialState(const Model& model, WholeBodyIkData& w, const WholeBo
   const int n = model.ncoord();
   TaskTargets tg;
   targets.eval(t0, tg);
-  // Start from a slight squat under the COG target (keeps the knees off the straight-leg singularity).
-  q = model.defaultCoordinates();
+  // Start from the seed, or from a slight squat under the COG target (keeps the knees off the
+  // straight-leg singularity).
+  const bool seeded = w.settings.seed_q.size() == n && w.settings.seed_u.size() == n;
+  q = seeded ? w.settings.seed_q : model.defaultCoordinates();
   u = Eigen::VectorXd::Zero(n);
-  setCoordinates(model, w.md, q);
-  const SimTK::Vec3 c0 = model.matter().calcSystemMassCenterLocationInGround(w.md.state);
   auto set = [&](const char* name, double v) {
     const int i = model.coordinateIndex(name);
     if (i >= 0) q[i] = v;
   };
-  for (const char* side : {"_r", "_l"}) {
-    set((std::string("hip_flexion") + side).c_str(), 0.2);
-    set((std::string("knee_angle") + side).c_str(), -0.4);
-    set((std::string("ankle_angle") + side).c_str(), 0.2);
-  }
+  if (!seeded)
+    for (const char* side : {"_r", "_l"}) {
+      set((std::string("hip_flexion") + side).c_str(), 0.2);
+      set((std::string("knee_angle") + side).c_str(), -0.4);
+      set((std::string("ankle_angle") + side).c_str(), 0.2);
+    }
+  setCoordinates(model, w.md, q);
+  const SimTK::Vec3 c0 = model.matter().calcSystemMassCenterLocationInGround(w.md.state);
   const int itx = model.coordinateIndex("pelvis_tx"), ity = model.coordinateIndex("pelvis_ty"),
             itz = model.coordinateIndex("pelvis_tz");
   q[itx] += tg.cog.x() - c0[0];
@@ -374,8 +377,10 @@ void wholeBodyInitialState(const Model& model, WholeBodyIkData& w, const WholeBo
        << " (is the target reachable? COG above the leg length or feet too far apart)";
     throw NumericalError(kStage, t0, names[worstRow / 3], os.str());
   }
-  // Initial speeds (eq. 22): minimum weighted norm u with J_all u = lambda_0.
+  // Initial speeds (eq. 22): minimum weighted norm u with J_all u = lambda_0; with a seed, the
+  // u nearest seed_u in that norm (min 1/2 |u - seed_u|_W^2 + soft rows: f += W seed_u).
   assemble(model, w, targets, t0, q, u, Level::kVelocity);
+  if (seeded) w.f += w.Hd.cwiseProduct(w.settings.seed_u);
   solveKkt(model, w, t0, u);
 }
 

@@ -82,7 +82,11 @@ struct WholeBodyIkSettings {
   double rtol = 1e-5, atol = 1e-5;
   double sample_rate = 100.0;  // Hz
   double max_step = 0.01;      // s
-  // Initial posture (position-level IK).
+  // Initial posture (position-level IK). With a seed (docs/whole_body_ik.md, "Steady start"),
+  // Gauss-Newton starts from seed_q (pelvis translated onto the COG target) instead of the
+  // squat at rest, and the initial speeds are the ones nearest seed_u that meet the tasks
+  // (instead of the minimum-norm ones): a run-in from a stored steady state. Empty: at rest.
+  Eigen::VectorXd seed_q, seed_u;  // ncoord each, or empty
   int newton_iterations = 50;
   double newton_tol = 1e-10;  // m (and rad)
 };
