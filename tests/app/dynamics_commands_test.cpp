@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "core/io/table.h"
+#include "core/model/model.h"
+#include "core/model/model_data.h"
 #include "max_error.h"
 #include "test_support.h"
 
@@ -96,8 +98,26 @@ TEST(IdCommand, SelfMadeTrialWritesOpenSimColumns) {
   EXPECT_EQ(id.nrow(), 21);
   EXPECT_GE(id.findColumn("knee_angle_r_moment"), 0);
   EXPECT_GE(id.findColumn("pelvis_ty_force"), 0);
-  // Static body held up by 300 N of the 737 N weight: the pelvis carries the rest.
-  EXPECT_NEAR(id.data(10, id.columnIndex("pelvis_ty_force")), 75.1646 * 9.80665 - 300, 30);
+  // Newton for the whole body: the pelvis' vertical generalized force (a ground-frame
+  // translation) is M (g + a_cog,y) - 300 N, the 300 N of the ground force (+y). The COG's
+  // acceleration from the swinging knee, by a central difference of the analytic motion.
+  auto model = loadModel(kBundled, test::builtinRegistry());
+  ModelData d(*model);
+  const int knee = model->coordinateIndex("knee_angle_r"), ty = model->coordinateIndex("pelvis_ty");
+  auto cogY = [&](double tt) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(model->ncoord());
+    q[ty] = 0.95;
+    q[knee] = -0.5 + 0.3 * std::sin(6 * tt);
+    setCoordinates(*model, d, q);
+    return model->matter().calcSystemMassCenterLocationInGround(d.state)[1];
+  };
+  const double t10 = 0.1, h = 1e-3, g = 9.80665;
+  const double ay = (cogY(t10 + h) - 2 * cogY(t10) + cogY(t10 - h)) / (h * h);
+  const double mass = model->matter().calcSystemMass(d.state);
+  ASSERT_NEAR(mass, 75.1646, 1e-4);
+  EXPECT_GT(std::abs(mass * ay), 1.0);  // the swing matters: more than the tolerance below
+  // Measured 1.5e-3 N (of 442 N; the swing adds 4.8 N): the spline against the analytic motion.
+  EXPECT_NEAR(id.data(10, id.columnIndex("pelvis_ty_force")), mass * (g + ay) - 300, 0.02);
   fs::remove_all(t.dir);
 }
 
@@ -177,11 +197,16 @@ TEST(DynamicsBadInput, UnknownCoordinateColumn) {
 
 TEST(DynamicsBadInput, DegreesInARadiansFile) {
   Trial t = makeTrial("bad_deg");
-  // Frame 5's right hip at 40 (degrees) in a file that says radians.
-  edit(t.motion, "\n0.05\t", "\n0.05\t40\t");
+  // Frame 5's right hip flexion (after pelvis tilt, list, rotation, tx, ty, tz) at 40, a
+  // degree value, in a file that says radians: 40 rad is outside the coordinate's range.
+  edit(t.motion, "\n0.05\t0\t0\t0\t0\t0.95\t0\t0\t", "\n0.05\t0\t0\t0\t0\t0.95\t0\t40\t");
   auto r = test::runGaitapp({"id", "--model", kBundled, "--coordinates", t.motion, "--out", t.dir + "/id.sto"});
-  EXPECT_NE(r.exitCode, 0);
+  EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  // The message names the file and line, the coordinate and the likely cause.
+  EXPECT_NE(r.err.find("motion.mot:13:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'hip_flexion_r' reaches 40"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("inDegrees=no (is the file in degrees?)"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(t.dir + "/id.sto"));
   fs::remove_all(t.dir);
 }

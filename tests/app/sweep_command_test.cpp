@@ -2,6 +2,7 @@
 // the same sweep.tsv rows with 1 and 2 threads and under mpirun; a sweep killed halfway
 // completes only the missing studies when rerun; a failing study is a row, not a stop.
 #include <cstdlib>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -50,6 +51,31 @@ TEST(SweepCommand, OneAndTwoThreadsGiveTheSameRows) {
   // Header + 6 rows, every study ok, the deactivated ones with less GMED force than normal.
   EXPECT_EQ(test::occurrences(ref, "\n"), 7) << ref;
   EXPECT_EQ(test::occurrences(ref, "\tok\t"), 6) << ref;
+  {
+    std::istringstream in(ref);
+    std::string line;
+    std::vector<std::vector<std::string>> rows;
+    while (std::getline(in, line)) {
+      std::vector<std::string> cells;
+      std::istringstream ls(line);
+      for (std::string c; std::getline(ls, c, '\t');) cells.push_back(c);
+      rows.push_back(cells);
+    }
+    auto col = [&](const std::string& name) {
+      const auto it = std::find(rows[0].begin(), rows[0].end(), name);
+      EXPECT_NE(it, rows[0].end()) << name;
+      return static_cast<size_t>(it - rows[0].begin());
+    };
+    const size_t k = col("k"), normal = col("normal_weak_force_integral_ns"),
+                 gait = col("gait_weak_force_integral_ns");
+    int deactivated = 0;
+    for (size_t r = 1; r < rows.size(); ++r) {
+      if (rows[r][k] != "0") continue;
+      ++deactivated;
+      EXPECT_LT(std::stod(rows[r][gait]), 0.95 * std::stod(rows[r][normal])) << ref;
+    }
+    EXPECT_EQ(deactivated, 2);
+  }
   const std::string dir = tinySweep("sweep_t2");
   auto r = test::runGaitapp({"sweep", dir + "/sweep.xml", "--out", dir + "/out", "--threads", "2"});
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;

@@ -60,6 +60,10 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadActuatorSet, ::testing::ValuesIn(test::readB
 
 // Each corpus lists every file it holds (data files referenced by the XML excepted).
 TEST(BadIoCorpus, EveryFileHasAnExpectation) {
+  // A corpus that lost its expectations would replay nothing and pass.
+  EXPECT_GE(test::readBadInputCases("tables").size(), 5u);
+  EXPECT_GE(test::readBadInputCases("external_loads").size(), 5u);
+  EXPECT_GE(test::readBadInputCases("actuators").size(), 5u);
   EXPECT_EQ(countFiles("tables", {".sto", ".mot", ".tsv"}), static_cast<int>(test::readBadInputCases("tables").size()));
   EXPECT_EQ(countFiles("external_loads", {".xml"}),
             static_cast<int>(test::readBadInputCases("external_loads").size()));

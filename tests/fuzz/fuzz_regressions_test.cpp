@@ -1,5 +1,6 @@
 // Replays the inputs the fuzzers found (tests/fuzz/regressions/<target>/) in the normal test
 // build: each must be read (or rejected with InputError / NumericalError) without crashing.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -18,11 +19,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The saved inputs of one fuzz target; a missing or empty folder fails the test that replays
+// it (a replay of nothing would pass without checking anything).
 std::vector<std::string> inputs(const std::string& target) {
   std::vector<std::string> out;
   fs::path dir = fs::path(test::sourceDir()) / "tests" / "fuzz" / "regressions" / target;
   if (fs::exists(dir))
     for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  if (out.empty()) ADD_FAILURE() << dir << " holds no inputs to replay";
   return out;
 }
 

@@ -62,6 +62,20 @@ TEST(AtomicFile, OutputDirRejectsAFile) {
   }
 }
 
+// Unwritable for every user, root included (the read-only-folder case below skips as root).
+TEST(AtomicFile, OutputDirRejectsFolderUnderAFile) {
+  std::string d = test::tempDir("atomic");
+  writeTextAtomically(d + "/plain", "x");
+  EXPECT_THROW(OutputDir out(d + "/plain/sub"), InputError);
+  EXPECT_EQ(test::slurp(d + "/plain"), "x");
+}
+
+TEST(AtomicFile, OutputDirRejectsFolderOnAFilesystemNoOneCanWrite) {
+  // procfs refuses new entries to root as well.
+  EXPECT_THROW(OutputDir out("/proc/gaitapp_test_output"), InputError);
+  EXPECT_FALSE(fs::exists("/proc/gaitapp_test_output"));
+}
+
 TEST(AtomicFile, OutputDirRejectsReadOnlyFolder) {
   std::string d = test::tempDir("atomic") + "/ro";
   fs::create_directories(d);

@@ -140,23 +140,37 @@ TEST(EipmMargins, MinSpeedVanishesWherePlanEipmStartsToThrow) {
 
 TEST(EipmMargins, AreContinuousAcrossTheAccelerationDrop) {
   // x_oic through toe + x_oto - heel, where a_OIC = a_TO: the floored margins stay finite and
-  // move by O(step).
+  // are continuous there: the largest change between neighbouring samples shrinks with the
+  // step like the step itself (a jump would keep it), and stays below a Lipschitz bound.
   EipmParams p;
   p.x_oto = 0.0;
   p.x_hr = 0.02;
   p.step_length = 0.6;
   const double wall = p.toe + p.x_oto - p.heel;
-  EipmMargins prev = eipmMargins(p, kFloor);
-  for (int k = 0; k <= 200; ++k) {
-    p.x_oic = wall - 0.02 + 0.04 * k / 200.0;
-    const EipmMargins m = eipmMargins(p, kFloor);
-    if (k > 0) {
-      EXPECT_LT(std::abs(m.ms_after_oic - prev.ms_after_oic), 0.05) << p.x_oic;
-      EXPECT_LT(std::abs(m.ms_before_to - prev.ms_before_to), 0.05) << p.x_oic;
-      EXPECT_LT(std::abs(m.min_speed_sq - prev.min_speed_sq), 0.05) << p.x_oic;
+  // Largest |change| of each margin between neighbouring x_oic, n steps over +-2 cm.
+  auto largestSteps = [&](int n) {
+    Eigen::Vector3d worst = Eigen::Vector3d::Zero();
+    p.x_oic = wall - 0.02;
+    EipmMargins prev = eipmMargins(p, kFloor);
+    for (int k = 1; k <= n; ++k) {
+      p.x_oic = wall - 0.02 + 0.04 * k / n;
+      const EipmMargins m = eipmMargins(p, kFloor);
+      const Eigen::Vector3d d(m.ms_after_oic - prev.ms_after_oic, m.ms_before_to - prev.ms_before_to,
+                              m.min_speed_sq - prev.min_speed_sq);
+      EXPECT_TRUE(d.allFinite()) << p.x_oic;
+      worst = worst.cwiseMax(d.cwiseAbs());
+      if (m.accel_drop <= 0) EXPECT_FALSE(plans(p)) << p.x_oic;
+      prev = m;
     }
-    if (m.accel_drop <= 0) EXPECT_FALSE(plans(p)) << p.x_oic;
-    prev = m;
+    return worst;
+  };
+  const Eigen::Vector3d coarse = largestSteps(200), fine = largestSteps(800);
+  const double h = 0.04 / 200;
+  std::printf("largest change per %.0e m step: %.3g %.3g %.3g; per step / 4: %.3g %.3g %.3g\n", h, coarse[0],
+              coarse[1], coarse[2], fine[0], fine[1], fine[2]);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LE(fine[i], 0.35 * coarse[i] + 1e-12) << "margin " << i << ": a jump, not O(step)";
+    EXPECT_LE(coarse[i], 200.0 * h) << "margin " << i;  // steep near the wall: measured |dm/dx_oic| <= 131
   }
 }
 
