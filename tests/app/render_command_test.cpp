@@ -1,6 +1,7 @@
 // `gaitapp render`: any motion file to an H.264 MP4 (the bundled model with a small
 // self-made motion; an OpenSim user's ik.mot on gait2392 when ../shared is present).
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -57,12 +58,28 @@ TEST(RenderCommand, SelfMadeMotionBecomesH264Video) {
                         dir + "/all.mot", "--out", dir + "/all.mp4", "--width", "320", "--height", "180", "--fps", "20"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.err.find("frame 11/11"), std::string::npos) << r.err;  // the progress line
-  Image first;
-  VideoInfo v = probeVideo(dir + "/all.mp4", &first);
+  VideoInfo v;
+  const std::vector<Image> f = decodeVideoFrames(dir + "/all.mp4", {0, 5}, &v);
   EXPECT_EQ(v.codec, "h264");
   EXPECT_EQ(v.width, 320);
   EXPECT_EQ(v.height, 180);
   EXPECT_EQ(v.frames, 11);
+  ASSERT_EQ(f.size(), 2u);
+  ASSERT_EQ(f[0].width, 320);
+  // The decoded frames show the model (pixels unlike the background, the top-left corner)
+  // and its leg moving (t = 0: hip and knee straight; t = 0.25 s: hip 0.50 rad, knee -0.55 rad).
+  auto luma = [](const uint8_t* p) { return (77 * p[0] + 150 * p[1] + 29 * p[2]) >> 8; };
+  const int background = luma(f[0].pixel(0, 0));
+  int model = 0, moved = 0;
+  for (int y = 0; y < f[0].height; ++y)
+    for (int x = 0; x < f[0].width; ++x) {
+      model += std::abs(luma(f[0].pixel(x, y)) - background) > 40;
+      moved += std::abs(luma(f[0].pixel(x, y)) - luma(f[1].pixel(x, y))) > 40;
+    }
+  std::printf("[render] model pixels %d of %d, changed by the swing %d\n", model, 320 * 180, moved);
+  EXPECT_GT(model, 320 * 180 / 200);
+  EXPECT_LT(model, 320 * 180 / 2);
+  EXPECT_GT(moved, 50);
   fs::remove_all(dir);
 }
 
