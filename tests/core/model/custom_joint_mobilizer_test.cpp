@@ -50,12 +50,13 @@ Eigen::Matrix<double, 6, 1> toEigen(const SimTK::SpatialVec& v) {
 
 // Largest |a - b| over a set of values, and the largest |a| (for relative errors).
 struct MaxDiff {
-  double diff = 0, scale = 0;
+  test::MaxError diff;  // NaN-aware: diff.value() is NaN after a non-finite difference
+  double scale = 0;
   void add(double a, double b) {
-    diff = std::max(diff, std::abs(a - b));
+    diff.add(a - b);
     scale = std::max(scale, std::abs(a));
   }
-  double relative() const { return diff / std::max(1.0, scale); }
+  double relative() const { return diff.value() / std::max(1.0, scale); }
 };
 
 struct Comparison {
@@ -110,13 +111,13 @@ Comparison compareWithFunctionBased(const std::string& path) {
   }
   std::printf("vs FunctionBased, 50 states of %s: X %.2e, V %.2e (rel), A %.2e (rel), tau %.2e (rel, max %.0f), "
               "M %.2e (rel)\n",
-              fast->name().c_str(), c.transform.diff, c.velocity.relative(), c.acceleration.relative(),
+              fast->name().c_str(), c.transform.diff.value(), c.velocity.relative(), c.acceleration.relative(),
               c.tau.relative(), c.tau.scale, c.mass.relative());
   return c;
 }
 
 void expectSame(const Comparison& c) {
-  EXPECT_LE(c.transform.diff, 1e-12);
+  EXPECT_TRUE(c.transform.diff.within(1e-12));
   EXPECT_LE(c.velocity.relative(), 1e-12);
   EXPECT_LE(c.acceleration.relative(), 1e-12);
   EXPECT_LE(c.tau.relative(), 1e-12);
@@ -200,7 +201,8 @@ double finiteDifferenceError(const Model& model, const RandomState& r, const std
     const auto a = toEigen(A[model.bodies()[b].mobod]), afd = toEigen((Vp[b] - Vm[b]) / (2 * h));
     for (int i = 0; i < 6; ++i) vel.add(vfd[i], v[i]), acc.add(afd[i], a[i]);
   }
-  return std::max(vel.relative(), acc.relative());
+  // NaN-aware: a NaN in either makes the result NaN.
+  return std::isfinite(vel.relative()) && std::isfinite(acc.relative()) ? std::max(vel.relative(), acc.relative()) : std::nan("");
 }
 
 TEST(CustomJointMobilizer, VelocitiesAndAccelerationsAreDerivativesOfPoses) {
@@ -225,7 +227,7 @@ TEST(CustomJointMobilizer, VelocitiesAndAccelerationsAreDerivativesOfPoses) {
   }
   std::printf("finite differences: bundled %.2e, unusual joints %.2e; FunctionBased on them %.2e "
               "(femur_r %.2e, tibia_r %.2e)\n",
-              errBundled, errUnusual, errUnusualSimbody, errHipSimbody, errKneeSimbody);
+              errBundled.value(), errUnusual.value(), errUnusualSimbody, errHipSimbody, errKneeSimbody);
   EXPECT_TRUE(errBundled.within(1e-7));
   EXPECT_TRUE(errUnusual.within(1e-7));
   // FunctionBased is exact only when rotation k is driven by coordinate k and constant
