@@ -1,130 +1,28 @@
+// The commands of `gaitapp` (libgaitapp_commands.so, loaded by app/main.cpp): dispatch by
+// name, errors caught once.
 #include "app/commands.h"
 
 #include <cstdio>
 #include <functional>
 #include <map>
 
+#include "app/help.h"
 #include "app/plugins_command.h"
 #include "core/common/error.h"
+#include "plugins/builtin/register_builtins.h"
 
 namespace gaitapp::app {
 
 namespace {
 
-const char* const kSweepHelp =
-    "usage: gaitapp sweep SWEEP.xml [--out DIR] [--threads N] [--study-threads N] [--retry-failed]\n"
-    "                    [--report] [--bench]\n"
-    "       mpirun -np N gaitapp sweep SWEEP.xml ...   (across machines; built with MPI)\n\n"
-    "Runs every study of a sweep (schema in docs/sweep.md: a base study and axes - weakened\n"
-    "muscle groups, strength k, models, study settings - whose product is the set of studies).\n"
-    "Each study runs in its own process into DIR/<id>/ (the study file, log.txt, its outputs);\n"
-    "DIR/sweep.tsv has one row per study (axes, headline numbers, status, error, wall time),\n"
-    "rewritten after every study; with a k axis, DIR/strength.png plots the gait against k.\n"
-    "A rerun skips studies with complete results and keeps failed ones unless --retry-failed.\n"
-    "  --out DIR           output folder (default: the sweep's <output>)\n"
-    "  --threads N         threads in all (default: the machine's cores): min(N, studies) run\n"
-    "                      at once, each with N / running optimizer threads (at least 1)\n"
-    "  --study-threads N   optimizer threads per study (MPI: per rank; default 1)\n"
-    "  --retry-failed      rerun the studies that failed before\n"
-    "  --report            each study also writes its report (video, figures)\n"
-    "  --bench             run the sweep from scratch with 1 thread and with N, print studies\n"
-    "                      per minute and the speed-up (into DIR/bench_1, DIR/bench_N)\n"
-    "Exit status 0 all studies ok, 3 some failed (see sweep.tsv), 130 after Ctrl-C.\n";
+using CommandFunction = int (*)(Registry&, const std::vector<std::string>&);
 
-struct Command {
-  std::string summary;
-  std::string help;
-  std::function<int(Registry&, const std::vector<std::string>&)> run;
-};
-
-const std::map<std::string, Command>& commands() {
-  static const std::map<std::string, Command> table = {
-      {"inspect",
-       {"show a model's bodies, joints, coordinates, muscles and totals",
-        "usage: gaitapp inspect MODEL.osim\n\n"
-        "Loads an OpenSim 4 model and prints its bodies (mass, joint, parent), joints, coordinates\n"
-        "(type, range, default, locked), muscles (type, F0, optimal fiber and tendon slack\n"
-        "lengths), constraints, forces kept but not simulated, builder warnings, the total mass\n"
-        "and the number of unlocked degrees of freedom.\n",
-        runInspect}},
-      {"paths",
-       {"muscle lengths and moment arms at poses",
-        "usage: gaitapp paths --model MODEL.osim --poses POSES.tsv --out DIR\n\n"
-        "  --model FILE   OpenSim 4 model\n"
-        "  --poses FILE   TSV: '#' comments, a header 'pose_id <coordinate>...', one row per pose\n"
-        "                 (rad or m). Unlocked independent coordinates must all be present.\n"
-        "  --out DIR      writes DIR/lengths.tsv (pose_id muscle length) and\n"
-        "                 DIR/moment_arms.tsv (pose_id muscle coordinate moment_arm, |r| > 1e-6),\n"
-        "                 with r = -dL/dq (OpenSim's definition), full double precision.\n",
-        runPaths}},
-      {"id",
-       {"inverse dynamics (generalized forces) from states or motion files",
-        "usage: gaitapp id --model M --states STATES.tsv --out TAU.tsv\n"
-        "       gaitapp id --model M --coordinates FILE [--speeds F --accelerations F]\n"
-        "                  [--external-loads XML] [--lowpass HZ] [--start T] [--end T] --out FILE.sto\n\n"
-        "  --states FILE         TSV with state_id, q_<coord>, u_<coord>, udot_<coord>; writes\n"
-        "                        state_id and tau_<coord> (N m or N)\n"
-        "  --coordinates FILE    .mot/.sto of coordinates (degrees if its header says inDegrees=yes)\n"
-        "  --speeds, --accelerations FILE   explicit u and udot (otherwise OpenSim's pipeline:\n"
-        "                        pad, optional low-pass, quintic spline derivatives)\n"
-        "  --external-loads XML  OpenSim ExternalLoads (ground reaction forces)\n"
-        "  --lowpass HZ          zero-phase 3rd-order Butterworth low-pass of the coordinates\n"
-        "  --out FILE            OpenSim InverseDynamics columns <coord>_moment / <coord>_force\n",
-        runId}},
-      {"so",
-       {"static optimization: muscle forces from a motion (OpenSim-compatible files)",
-        "usage: gaitapp so --model M --coordinates FILE [--speeds F --accelerations F] [--lowpass HZ]\n"
-        "                  [--external-loads XML] [--actuators XML] [--activation-exponent P]\n"
-        "                  [--include-passive] [--start T] [--end T] --out DIR\n\n"
-        "Per frame: minimize sum a^P over muscles and actuator controls subject to the\n"
-        "inverse-dynamics torques of every unlocked coordinate and the activation/control bounds.\n"
-        "Muscle force = a * (rigid-tendon force at full activation) as OpenSim does;\n"
-        "--include-passive adds the passive fiber force (the paper's F_min..F_max bounds).\n"
-        "  --actuators XML   OpenSim ForceSet of CoordinateActuator/PointActuator/TorqueActuator\n"
-        "  --out DIR         writes DIR/<model>_StaticOptimization_activation.sto and _force.sto\n"
-        "Frames that cannot be met are reported (time, coordinate, shortfall); exit status 3.\n",
-        runSo}},
-      {"centroidal",
-       {"whole-body COG and angular momentum about it along a motion",
-        "usage: gaitapp centroidal --model M --coordinates FILE [--speeds F --accelerations F]\n"
-        "                          [--lowpass HZ] [--start T] [--end T] --out FILE.sto\n\n"
-        "Writes cog_x/y/z (m), cog_vx/vy/vz (m/s) and the angular momentum about the COG L_x/y/z\n"
-        "(kg m^2/s, ground axes: x forward, y up, z right; L_x is the frontal-plane component)\n"
-        "for each frame, e.g. of a measured walk to compare with a planned gait.\n",
-        runCentroidal}},
-      {"sweep", {"run many studies: the product of a sweep file's axes (threads or MPI)", kSweepHelp, runSweep}},
-      {"plugins", {"list muscle models, objectives and planners", kPluginsHelp, runPluginsCommand}},
-      {"render",
-       {"offscreen MP4 of any motion on a model (frontal and sagittal views)",
-        "usage: gaitapp render --model M --motion FILE.mot [--forces FILE.sto] --out FILE.mp4\n"
-        "                      [--width 1280] [--height 720] [--fps 30] [--samples 1]\n\n"
-        "Renders the motion (an OpenSim .mot/.sto of coordinates, degrees or radians per its\n"
-        "header) offscreen (OSMesa), frontal and sagittal views, to an H.264 MP4 (in-process\n"
-        "libavcodec). --forces colours each muscle by force / F0 (e.g. muscle_forces.sto or an\n"
-        "OpenSim StaticOptimization force file). Edges are antialiased by FXAA; --samples 4\n"
-        "uses 4x MSAA instead (slower).\n",
-        runRender}},
+const std::map<std::string, CommandFunction>& commands() {
+  static const std::map<std::string, CommandFunction> table = {
+      {"inspect", runInspect}, {"paths", runPaths},   {"id", runId},         {"so", runSo},
+      {"centroidal", runCentroidal}, {"sweep", runSweep}, {"plugins", runPluginsCommand}, {"render", runRender},
   };
   return table;
-}
-
-const char* const kStudyHelp =
-    "usage: gaitapp STUDY.xml [--out DIR] [--threads N] [--no-report] [--plugin FILE]\n\n"
-    "Runs a study (schema in docs/study.md): plans a normal gait with the study's planner and\n"
-    "parameters, generates the whole-body motion, splits the ground reaction between the feet,\n"
-    "computes joint torques and muscle forces, and writes <out>/normal/ and <out>/summary.json.\n"
-    "With <weakness> and <optimizer>, also searches the pathological gait (<out>/pathological/).\n"
-    "  --out DIR     output folder (default: the study's <output>, relative to the study file)\n"
-    "  --threads N   threads for the optimization (default: the machine's cores)\n"
-    "  --no-report   skip the video, figures and index.html (<out>/report/)\n"
-    "Exit status 130 after Ctrl-C: the optimization stopped early, the files hold the best so far.\n";
-
-void printHelp() {
-  std::printf("gaitapp %s - musculoskeletal gait simulator (Komura et al. EIPM method)\n\n",
-              "0.1.0");
-  std::printf("usage: gaitapp STUDY.xml [--out DIR] [--threads N]   run a study (gaitapp STUDY.xml --help)\n");
-  std::printf("       gaitapp COMMAND [options]   (gaitapp COMMAND --help for details)\n\n");
-  for (const auto& [name, c] : commands()) std::printf("  %-10s %s\n", name.c_str(), c.summary.c_str());
 }
 
 }  // namespace
@@ -135,45 +33,35 @@ int runGuarded(const std::function<int()>& fn) {
   } catch (const UsageError& e) {
     std::fprintf(stderr, "gaitapp: %s\n", e.what());
     return 2;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "gaitapp: error: %s\n", e.what());
-    return 2;
-  } catch (const NumericalError& e) {
-    std::fprintf(stderr, "gaitapp: numerical failure: %s\n", e.what());
-    return 3;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "gaitapp: error: %s\n", e.what());
-    return 1;
+    std::fprintf(stderr, "gaitapp: %s\n", errorLine(e).c_str());
+    return exitStatusOf(e);
   }
 }
 
 int runCommand(Registry& registry, const std::vector<std::string>& args) {
-  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    printHelp();
-    return args.empty() ? 2 : 0;
-  }
+  if (std::optional<int> status = printHelpIfAsked(args)) return *status;
   // `gaitapp STUDY.xml ...` runs a study.
-  if (args[0].size() > 4 && args[0].compare(args[0].size() - 4, 4, ".xml") == 0) {
+  if (isStudyFile(args[0])) {
     std::vector<std::string> rest = args;
-    for (const auto& a : rest)
-      if (a == "--help" || a == "-h") {
-        std::printf("%s", kStudyHelp);
-        return 0;
-      }
     loadCommandLinePlugins(registry, rest);
     return runStudy(registry, rest);
   }
   auto it = commands().find(args[0]);
   if (it == commands().end()) throw UsageError("unknown command '" + args[0] + "' (see gaitapp --help)");
   std::vector<std::string> rest(args.begin() + 1, args.end());
-  for (const auto& a : rest)
-    if (a == "--help" || a == "-h") {
-      std::printf("%s", it->second.help.c_str());
-      return 0;
-    }
   // Every command accepts --plugin FILE and sees the GAITAPP_PLUGIN_PATH libraries.
   loadCommandLinePlugins(registry, rest);
-  return it->second.run(registry, rest);
+  return it->second(registry, rest);
 }
 
 }  // namespace gaitapp::app
+
+extern "C" int gaitapp_run_command(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  return gaitapp::app::runGuarded([&] {
+    gaitapp::Registry registry;
+    gaitapp::registerBuiltins(registry);
+    return gaitapp::app::runCommand(registry, args);
+  });
+}

@@ -9,13 +9,6 @@
 
 namespace gaitapp::app {
 
-const char* const kPluginsHelp =
-    "usage: gaitapp plugins [--plugin FILE]...\n\n"
-    "Lists every muscle model, objective and planner, builtin or loaded from a plugin\n"
-    "library, with its parameters (meaning, unit, default, bounds) and where it came from.\n"
-    "Libraries are loaded from --plugin FILE (any command accepts it) and from every\n"
-    "lib*.so exporting gaitapp_register_plugin in the colon-separated directories of\n"
-    "GAITAPP_PLUGIN_PATH. See docs/plugins.md.\n";
 
 namespace {
 

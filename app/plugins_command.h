@@ -21,7 +21,4 @@ void loadCommandLinePlugins(Registry& registry, std::vector<std::string>& args);
 /// The `plugins` command (takes no arguments besides --plugin).
 int runPluginsCommand(Registry& registry, const std::vector<std::string>& args);
 
-/// Help text of the `plugins` command.
-extern const char* const kPluginsHelp;
-
 }  // namespace gaitapp::app

@@ -11,15 +11,23 @@
 #include "app/commands.h"
 #include "app/options.h"
 #include "core/optimize/worker_pool.h"
-#include "core/study/study.h"
+#include "core/study/study_spec.h"
+#include "core/report/report_module.h"
 #include "core/sweep/sweep_mpi.h"
-#include "core/sweep/sweep_plot.h"
 
 namespace gaitapp::app {
 
 namespace {
 
 namespace fs = std::filesystem;
+
+// A strength axis (k) gives strength.png (core/report/sweep_plot.h); only then is the report
+// library loaded.
+bool hasStrengthAxis(const SweepSpec& spec) {
+  for (const auto& a : spec.axes)
+    if (a.name == "k") return true;
+  return false;
+}
 
 // sweep.tsv without its wall_s column: what must not depend on threads or ranks.
 std::string rowsWithoutTimes(const std::string& tsv) {
@@ -31,7 +39,7 @@ std::string rowsWithoutTimes(const std::string& tsv) {
 
 // --bench: the sweep from scratch with 1 thread and with N, studies per minute and the ratio.
 int benchmark(const SweepSpec& spec, const std::vector<SweepStudy>& studies, const std::string& outDir,
-              const StudyFunction& run, SweepRunOptions options) {
+              SweepRunOptions options) {
   const int n = resolveThreadCount(options.threads, 1 << 20);
   std::printf("sweep benchmark: %s, %zu studies, 1 and %d threads\n", spec.name.c_str(), studies.size(), n);
   double perMinute[2] = {0, 0};
@@ -41,7 +49,7 @@ int benchmark(const SweepSpec& spec, const std::vector<SweepStudy>& studies, con
     const std::string dir = outDir + "/bench_" + std::to_string(counts[i]);
     fs::remove_all(dir);
     options.threads = counts[i];
-    SweepRunSummary s = runSweepLocal(spec, studies, dir, run, options);
+    SweepRunSummary s = runSweepLocal(spec, studies, dir, options);
     if (s.failed > 0 || s.stopped) {
       std::fprintf(stderr, "gaitapp: sweep benchmark: %d studies failed (see %s/sweep.tsv)\n", s.failed, dir.c_str());
       return 3;
@@ -72,24 +80,18 @@ int runSweep(Registry& registry, const std::vector<std::string>& args) {
   options.retryFailed = o.has("retry-failed");
   options.progress = &std::cout;
   if (options.threads < 0 || options.studyThreads < 0) throw UsageError("sweep: --threads and --study-threads must be >= 0");
-  const bool report = o.has("report");
-  // One study: the same function as `gaitapp STUDY.xml`, in the study's own process.
-  const StudyFunction run = [&registry, report](const std::string& file, const std::string& dir, int threads) {
-    return runGuarded([&] {
-      std::vector<std::string> a = {file, "--out", dir, "--threads", std::to_string(threads)};
-      if (!report) a.push_back("--no-report");
-      return runStudy(registry, a);
-    });
-  };
-  if (o.has("bench")) return benchmark(spec, studies, outDir, run, options);
+  // Each study: core/study/study_main.h's runStudyFile (as `gaitapp STUDY.xml`), in its own process.
+  options.registry = &registry;
+  options.report = o.has("report");
+  if (o.has("bench")) return benchmark(spec, studies, outDir, options);
 
   SweepRunSummary s;
   const int mpiSize = mpiLaunchSize();
-  if (mpiSize > 1 && kHaveMpi) {
-#ifdef GAITAPP_HAVE_MPI
-    s = runSweepMpi(spec, studies, outDir, run, options);
+  // The MPI library is loaded only under mpirun.
+  const MpiSweepFunction mpi = mpiSize > 1 ? mpiSweepModule() : nullptr;
+  if (mpi) {
+    s = mpi(spec, studies, outDir, options);
     if (s.mpiWorker) return 0;
-#endif
   } else {
     if (mpiSize > 1) {
       // Started by mpirun but built without MPI: rank 0 runs the sweep alone.
@@ -98,14 +100,14 @@ int runSweep(Registry& registry, const std::vector<std::string>& args) {
       if (r && std::atoi(r) != 0) return 0;
       std::fprintf(stderr, "gaitapp: warning: built without MPI: rank 0 runs the whole sweep on this machine\n");
     }
-    s = runSweepLocal(spec, studies, outDir, run, options);
+    s = runSweepLocal(spec, studies, outDir, options);
   }
   const std::string tsv = (fs::path(outDir) / "sweep.tsv").string();
   std::printf("sweep %s: %d studies (%d reused, %d ran, %d failed) in %.1f s", spec.name.c_str(), s.total, s.reused, s.ran,
               s.failed, s.wallSeconds);
   if (s.ran > 0) std::printf(", %.2f studies/min", 60.0 * s.ran / s.wallSeconds);
   std::printf("\nwrote %s\n", tsv.c_str());
-  if (!s.stopped && writeStrengthPlot(tsv, (fs::path(outDir) / "strength.png").string()))
+  if (!s.stopped && hasStrengthAxis(spec) && reportModule().writeStrengthPlot(tsv, (fs::path(outDir) / "strength.png").string()))
     std::printf("wrote %s\n", (fs::path(outDir) / "strength.png").string().c_str());
   if (s.stopped) {
     std::fprintf(stderr, "gaitapp: interrupted: %d studies not finished; rerun the same command to complete them\n",

@@ -2,7 +2,7 @@ find_package(benchmark QUIET)
 file(GLOB GAITAPP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(GAITAPP_BENCH_SOURCES)
   add_executable(gaitapp_bench ${GAITAPP_BENCH_SOURCES})
-  target_link_libraries(gaitapp_bench PRIVATE gaitapp_builtins gaitapp_core)
+  target_link_libraries(gaitapp_bench PRIVATE gaitapp_builtins gaitapp_core gaitapp_report)
   target_include_directories(gaitapp_bench PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(gaitapp_bench PRIVATE GAITAPP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              GAITAPP_APP_PATH="$<TARGET_FILE:gaitapp>")

@@ -3,10 +3,12 @@
 // run and the speed-up ratio. Usage: gaitapp_bench [REFERENCE_DIR] | gaitapp_bench --video
 // [render|encode] (the report video benchmark alone, bench/video_bench.cpp; with a stage: that stage only)
 // | gaitapp_bench --pipeline [REPS [DUMP]] (the pipeline evaluation alone with its stages, and its
-// numbers written to DUMP; bench/pipeline_bench.cpp).
+// numbers written to DUMP; bench/pipeline_bench.cpp) | gaitapp_bench --processes [REFERENCE_DIR]
+// (whole gaitapp processes against OpenSim: startup, inspect, so end to end; bench/process_bench.cpp).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <string>
@@ -19,6 +21,7 @@
 #include "core/muscle/muscle_paths.h"
 #include "core/so/static_optimization.h"
 #include "bench/pipeline_bench.h"
+#include "bench/process_bench.h"
 #include "bench/study_bench.h"
 #include "plugins/builtin/register_builtins.h"
 #include "bench/video_bench.h"
@@ -65,6 +68,12 @@ void report(const char* what, double seconds, double goal, const std::map<std::s
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "--processes") {
+    // The whole-process benchmarks alone (bench/process_bench.cpp), with the OpenSim baseline.
+    const std::string ref = argc > 2 ? argv[2] : std::string(GAITAPP_SOURCE_DIR) + "/../shared/reference/opensim46";
+    benchProcesses(ref, std::filesystem::exists(ref + "/models") ? openSimBaseline(ref) : std::map<std::string, double>{});
+    return 0;
+  }
   if (argc > 1 && std::string(argv[1]) == "--video") {
     bench::benchVideo(argc > 2 ? argv[2] : "");
     return 0;
@@ -128,11 +137,13 @@ int main(int argc, char** argv) {
     std::snprintf(label, sizeof label, "static optimization per frame (%d frames)", frames);
     report(label, tSo, 0.5e-3, base, "so_per_frame");
   }
-  // 4. One pipeline evaluation p -> 86 muscle forces over one cycle at 100 Hz (default study).
+  // 4. Whole gaitapp processes: startup, inspect, so end to end (bench/process_bench.cpp).
+  benchProcesses(ref, base);
+  // 5. One pipeline evaluation p -> 86 muscle forces over one cycle at 100 Hz (default study).
   benchPipeline(registry, 3, false);
-  // 5. The whole GMED study as a user runs it (bench/study_bench.cpp).
+  // 6. The whole GMED study as a user runs it (bench/study_bench.cpp).
   benchGmedStudy();
-  // 6. The report video at 1280x720: render, encode, both.
+  // 7. The report video at 1280x720: render, encode, both.
   bench::benchVideo();
   return 0;
 }

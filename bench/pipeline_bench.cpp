@@ -10,7 +10,7 @@
 
 #include "core/gait/gait_pipeline.h"
 #include "core/gait/plan_targets.h"
-#include "core/study/study_setup.h"
+#include "core/study/study_compile.h"
 
 namespace gaitapp {
 

@@ -22,7 +22,7 @@
 #include "core/gait/gait_pipeline.h"
 #include "core/render/mp4_writer.h"
 #include "core/report/gait_video.h"
-#include "core/study/study_setup.h"
+#include "core/study/study_compile.h"
 #include "plugins/builtin/register_builtins.h"
 
 namespace gaitapp::bench {

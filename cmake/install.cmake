@@ -16,6 +16,13 @@ install(TARGETS gaitapp_core gaitapp_simbody EXPORT gaitappTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS gaitapp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The libraries gaitapp loads at run time beside libgaitapp_core (app/main.cpp,
+# core/plugin/module_loader.h).
+set_target_properties(gaitapp_commands PROPERTIES INSTALL_RPATH "$ORIGIN")
+install(TARGETS gaitapp_commands gaitapp_report LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+if(TARGET gaitapp_mpi)
+  install(TARGETS gaitapp_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()
 # Headers keep their source layout under include/gaitapp (core/common/registry.h, ...).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitapp/core
   FILES_MATCHING PATTERN "*.h")

@@ -1,14 +1,22 @@
-# The core library: model spec, reader, builder, algorithms. Sources are globbed
-# so that adding a file pair in a stage folder needs no CMake edit.
+# Three libraries along the layers (docs/architecture.md). Sources are globbed per folder so
+# that adding a file pair in a stage folder needs no CMake edit.
+#  * gaitapp_core: model, muscle, dynamics, SO, plan, kinematics, gait, objective, optimize,
+#    study, sweep, io, signal, plugin (Simbody, SUNDIALS, Ipopt, tinyxml2). No GL, libav,
+#    PLplot, FreeType or MPI: tests/CMakeLists.txt's layers.core_links_no_heavy_library fails
+#    if it does.
+#  * gaitapp_report: render + report (OSMesa, FreeType, libav, libpng, PLplot), dlopen'ed by
+#    core/plugin/module_loader.cpp when a command writes a video, a figure or a report.
+#  * gaitapp_mpi: the MPI sweep (core/sweep/sweep_mpi.cpp), dlopen'ed under mpirun.
 file(GLOB_RECURSE GAITAPP_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER GAITAPP_CORE_SOURCES EXCLUDE REGEX "/core/(render|report)/")
+list(FILTER GAITAPP_CORE_SOURCES EXCLUDE REGEX "/sweep/sweep_mpi\\.cpp$")
+file(GLOB GAITAPP_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
 # Sweeps across machines (core/sweep/sweep_mpi.cpp) only when MPI is found (Debian:
 # libopenmpi-dev); without it `gaitapp sweep` runs on one machine.
 option(GAITAPP_MPI "Build MPI support for gaitapp sweep (when MPI is found)" ON)
 if(GAITAPP_MPI)
   find_package(MPI COMPONENTS C)
-endif()
-if(NOT (GAITAPP_MPI AND MPI_C_FOUND))
-  list(FILTER GAITAPP_CORE_SOURCES EXCLUDE REGEX "/sweep/sweep_mpi\\.cpp$")
 endif()
 add_library(gaitapp_core SHARED ${GAITAPP_CORE_SOURCES})
 add_library(gaitapp::core ALIAS gaitapp_core)
@@ -22,10 +30,9 @@ target_link_libraries(gaitapp_core PUBLIC gaitapp_simbody Eigen3::Eigen
 target_compile_definitions(gaitapp_core PRIVATE GAITAPP_SOURCE_DIR_FOR_MODELS="${PROJECT_SOURCE_DIR}")
 
 if(GAITAPP_MPI AND MPI_C_FOUND)
-  target_link_libraries(gaitapp_core PRIVATE MPI::MPI_C)
-  # Only the two files that use it see the definition (no rebuild of the rest when MPI comes or goes).
-  set_property(SOURCE sweep/sweep_mpi.cpp APPEND PROPERTY COMPILE_DEFINITIONS GAITAPP_HAVE_MPI)
-  set(GAITAPP_HAVE_MPI ON PARENT_SCOPE)  # app/CMakeLists.txt: app/sweep_command.cpp
+  add_library(gaitapp_mpi SHARED ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_mpi.cpp)
+  target_link_libraries(gaitapp_mpi PRIVATE gaitapp_core MPI::MPI_C)
+  set(GAITAPP_HAVE_MPI ON PARENT_SCOPE)
   message(STATUS "gaitapp: MPI sweeps enabled (${MPI_C_LIBRARIES})")
 else()
   message(STATUS "gaitapp: MPI not found or GAITAPP_MPI=OFF: sweeps run on one machine")
@@ -38,8 +45,9 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
-target_link_libraries(gaitapp_core PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::LIBAV
-  PkgConfig::LIBPNG)
+add_library(gaitapp_report SHARED ${GAITAPP_REPORT_SOURCES})
+target_link_libraries(gaitapp_report PUBLIC gaitapp_core PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::LIBAV
+  PkgConfig::LIBPNG Threads::Threads)
 # Whole-body motion integration (core/kinematics): SUNDIALS CVODE, linked statically with its
 # symbols kept local. libSimTKmath exports its own SUNDIALS-2-era N_V* functions (for CPodes);
 # with the shared libsundials_cvode, whichever of the two the loader meets first serves both,
@@ -53,4 +61,4 @@ target_link_options(gaitapp_core PRIVATE "LINKER:--exclude-libs,libsundials_cvod
 target_link_libraries(gaitapp_core PRIVATE PkgConfig::IPOPT)
 # Report plots (core/report): PLplot with its cairo driver (memcairo, svgcairo).
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
-target_link_libraries(gaitapp_core PRIVATE PkgConfig::PLPLOT)
+target_link_libraries(gaitapp_report PRIVATE PkgConfig::PLPLOT)

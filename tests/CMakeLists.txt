@@ -2,10 +2,16 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(plugin_fixtures)
 file(GLOB_RECURSE GAITAPP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# A developer's subset (e.g. -DGAITAPP_TEST_SOURCES_REGEX="core/study/|app/study"): only the test
+# files whose path matches are built. Empty (the default, CI): all of them.
+set(GAITAPP_TEST_SOURCES_REGEX "" CACHE STRING "build only the test files whose path matches (empty: all)")
+if(GAITAPP_TEST_SOURCES_REGEX)
+  list(FILTER GAITAPP_TEST_SOURCES INCLUDE REGEX "${GAITAPP_TEST_SOURCES_REGEX}")
+endif()
 add_executable(gaitapp_tests ${GAITAPP_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/example_study.cpp
   ${PROJECT_SOURCE_DIR}/app/plugins_command.cpp)
-target_link_libraries(gaitapp_tests PRIVATE gaitapp_builtins gaitapp_core GTest::gtest GTest::gtest_main
+target_link_libraries(gaitapp_tests PRIVATE gaitapp_builtins gaitapp_core gaitapp_report GTest::gtest GTest::gtest_main
   tinyxml2::tinyxml2)
 target_include_directories(gaitapp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gaitapp_tests PRIVATE
@@ -41,3 +47,10 @@ add_test(NAME sdk.example_plugin_out_of_tree
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/example_plugin_out_of_tree.sh
           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:gaitapp_tests>)
 set_tests_properties(sdk.example_plugin_out_of_tree PROPERTIES TIMEOUT 120)
+
+# Libraries along the layers (docs/architecture.md): fails when libgaitapp_core.so or the
+# gaitapp commands library (all that `gaitapp` loads before a command asks for more) loads GL,
+# libav, PLplot, FreeType or MPI.
+add_test(NAME layers.core_links_no_heavy_library
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_links.sh $<TARGET_FILE:gaitapp_core> $<TARGET_FILE:gaitapp_commands>
+          $<TARGET_FILE:gaitapp_report> $<TARGET_FILE:gaitapp>)

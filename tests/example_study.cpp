@@ -3,7 +3,7 @@
 #include <map>
 
 #include "core/common/registry.h"
-#include "core/study/study_setup.h"
+#include "core/study/study_compile.h"
 #include "test_support.h"
 
 namespace gaitapp::test {

@@ -8,7 +8,7 @@
 
 #include "core/model/model.h"
 #include "core/plan/planner.h"
-#include "core/study/study.h"
+#include "core/study/study_spec.h"
 
 namespace gaitapp::test {
 

@@ -35,6 +35,21 @@ NumericalError::NumericalError(const std::string& stage, double time, const std:
                                const std::string& detail)
     : std::runtime_error(numericalMessage(stage, time, quantity, detail)), stage_(stage), time_(time), quantity_(quantity) {}
 
+InternalError::InternalError(const std::string& function, const std::string& quantity, const std::string& detail)
+    : std::runtime_error(function + ": " + quantity + ": " + detail) {}
+
+int exitStatusOf(const std::exception& e) {
+  if (dynamic_cast<const InputError*>(&e)) return 2;
+  if (dynamic_cast<const NumericalError*>(&e)) return 3;
+  return 1;
+}
+
+std::string errorLine(const std::exception& e) {
+  if (dynamic_cast<const NumericalError*>(&e)) return std::string("numerical failure: ") + e.what();
+  if (dynamic_cast<const InternalError*>(&e)) return std::string("internal error: ") + e.what();
+  return std::string("error: ") + e.what();
+}
+
 void demandFailed(const char* expr, const char* file, int line, const std::string& msg) {
   std::fprintf(stderr, "gaitapp internal error: %s:%d: %s failed: %s\n", file, line, expr, msg.c_str());
   std::abort();

@@ -1,8 +1,10 @@
 #pragma once
 // Two tiers of errors (docs/errors.md):
 //  * InputError: bad user input. Carries file, line and element; caught once in app/
-//    and printed as one line "file:line: <element>: message".
-//  * GAITAPP_DEMAND: an internal invariant. Failing it is a bug and aborts loudly.
+//    and printed as one line "file:line: <element>: message"; exit status 2.
+//    (NumericalError: a stage that fails on valid input, exit status 3.)
+//  * InternalError: a broken internal invariant (a bug), naming the function and the
+//    quantity; exit status 1. GAITAPP_DEMAND: the same where unwinding is not safe; aborts.
 #include <stdexcept>
 #include <string>
 
@@ -46,6 +48,20 @@ class NumericalError : public std::runtime_error {
   double time_;
   std::string quantity_;
 };
+
+/// A broken internal invariant: a bug, not bad input. Names the function and the quantity.
+class InternalError : public std::runtime_error {
+ public:
+  InternalError(const std::string& function, const std::string& quantity, const std::string& detail);
+};
+
+/// The exit status of an error that reached the top of a process: 2 InputError, 3
+/// NumericalError, 1 InternalError and anything else (app/commands.cpp, a sweep's study process).
+int exitStatusOf(const std::exception& e);
+
+/// The one line printed for such an error (without the "gaitapp: " prefix), e.g.
+/// "error: study.xml:12: <strength>: ..." or "internal error: ...".
+std::string errorLine(const std::exception& e);
 
 [[noreturn]] void demandFailed(const char* expr, const char* file, int line, const std::string& msg);
 

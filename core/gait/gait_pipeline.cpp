@@ -23,7 +23,7 @@ SoOptions soOptions(const GaitPipeline& p) {
   SoOptions o;
   o.drivenCoordinates = p.drivenCoordinates();
   o.includePassive = p.settings().includePassive;
-  o.muscleStrength = p.settings().muscleStrength;
+  o.muscleForceScale = p.settings().muscleForceScale;
   return o;
 }
 
@@ -38,7 +38,12 @@ GaitPipeline::GaitPipeline(const Model& model, const Planner& planner, PipelineS
   driven_ = resolveDriven(model, settings_.drivenCoordinates);
   // A reserve on each driven coordinate: the torque the muscles cannot supply (paper's alpha).
   reserves_ = reserveActuators(model, driven_, settings_.reserveOptimalForce, 1e6);
+  pelvis_ = model.bodyIndex("pelvis");
+  if (pelvis_ < 0)
+    throw InputError(SourceLoc{model.spec().file, 0, "BodySet"}, "model '" + model.name() +
+                                                                   "' has no body 'pelvis' (the gait pipeline reports its residuals)");
   torso_ = model.bodyIndex("torso");
+  if (!settings_.footMeasures) settings_.footMeasures = measureFoot(model);
   settings_.ik.sample_rate = settings_.sampleRate;
 }
 
@@ -59,7 +64,7 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
   r.stepLength = plan->stepLength();
   r.stepWidth = plan->stepWidth();
   r.stanceFraction = plan->stanceFraction();
-  PlanTargets targets(model_, *plan, settings_.foot, 0.0, t1);
+  PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, t1);
   WholeBodyIkSettings ik = settings_.ik;
   // The run-in cycles estimate the sagittal momentum constant; the reported one keeps it fixed.
   if (settings_.adaptSagittalMomentum) {
@@ -99,7 +104,7 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
   r.maxIsometricForce.resize(nm);
   for (int m = 0; m < nm; ++m)
     r.maxIsometricForce[m] = model_.muscles()[m].model->params().maxIsometricForce *
-                             (settings_.muscleStrength.empty() ? 1.0 : settings_.muscleStrength[m]);
+                             (settings_.muscleForceScale.empty() ? 1.0 : settings_.muscleForceScale[m]);
   for (int c : driven_) r.drivenCoordinates.push_back(model_.coordinates()[c].name);
 
   ModelData& data = ws.so.data();
@@ -153,7 +158,7 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
       r.feet[s].freeMoment[i] = loads[s].freeMoment;
     }
     for (int c = 0; c < nc; ++c) {
-      if (model_.coordinates()[c].body != 1) continue;
+      if (model_.coordinates()[c].body != pelvis_) continue;
       double v = std::abs(tau[c]);
       if (model_.coordinates()[c].motionType == MotionType::Rotational)
         r.maxPelvisResidualMoment = std::max(r.maxPelvisResidualMoment, v);

@@ -4,11 +4,13 @@
 // dynamics -> static optimization of the driven coordinates (muscles + reserves), producing
 // a GaitResult. The pipeline is immutable; each thread evaluates with its own workspace.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/dynamics/contact_split.h"
 #include "core/gait/gait_result.h"
+#include "core/gait/plan_targets.h"
 #include "core/kinematics/foot_trajectory.h"
 #include "core/kinematics/whole_body_ik.h"
 #include "core/plan/planner.h"
@@ -25,14 +27,16 @@ struct PipelineSettings {
   FootMotionParams foot;                 // swing and heel/toe rocker shape
   WholeBodyIkSettings ik;
   ContactSplitSettings contact;
-  double footHalfWidth = 0.04;           // contact corners at +-halfWidth, m
+  double footHalfWidth = 0.04;           // contact corners at +-halfWidth, m (the one default:
+                                         // compileStudy gives it to the planner too)
+  std::optional<FootMeasures> footMeasures;  // the model's foot; measured by the pipeline if unset
   std::vector<std::string> drivenCoordinates = {"hip_flexion_r", "hip_adduction_r", "hip_rotation_r",
                                                 "knee_angle_r",  "ankle_angle_r",   "hip_flexion_l",
                                                 "hip_adduction_l", "hip_rotation_l", "knee_angle_l",
                                                 "ankle_angle_l"};  // paper: n_dof = 10
   double reserveOptimalForce = 1;        // N m per unit control (a reserve costs control^2)
   bool includePassive = true;            // the paper's F_min..F_max force bounds
-  std::vector<double> muscleStrength;    // nmuscle factors on the activation upper bound (empty: 1)
+  std::vector<double> muscleForceScale;  // nmuscle factors on F0 (weakness; empty: 1), -
 };
 
 class GaitPipeline;
@@ -46,6 +50,7 @@ struct PipelineWorkspace {
 
 class GaitPipeline {
  public:
+  /// Throws InputError when the model lacks a body the pipeline needs (pelvis, calcn/toes/talus).
   GaitPipeline(const Model& model, const Planner& planner, PipelineSettings settings);
 
   const Model& model() const { return model_; }
@@ -65,7 +70,9 @@ class GaitPipeline {
   PipelineSettings settings_;
   std::vector<int> driven_;
   std::vector<BoundActuator> reserves_;
-  int torso_ = -1;  // body index of the torso, -1 if none
+  // Model roles, looked up by body name once here.
+  int pelvis_ = -1;  // body index of the pelvis (its coordinates' residuals are reported)
+  int torso_ = -1;   // body index of the torso, -1 if none (trunk tilt 0)
 };
 
 }  // namespace gaitapp

@@ -23,9 +23,9 @@ FootMeasures measureFoot(const Model& model) {
   return m;
 }
 
-PlanTargets::PlanTargets(const Model& model, const GaitPlan& plan, const FootMotionParams& foot, double t0, double t1)
+PlanTargets::PlanTargets(const Model& model, const GaitPlan& plan, const FootMotionParams& foot,
+                         const FootMeasures& fm, double t0, double t1)
     : plan_(plan) {
-  const FootMeasures fm = measureFoot(model);
   const char* side[2] = {"r", "l"};
   for (int s = 0; s < 2; ++s) {
     FootGeometry g = footGeometryFromModel(model, side[s]);

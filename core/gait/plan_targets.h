@@ -27,8 +27,13 @@ FootMeasures measureFoot(const Model& model);
 
 class PlanTargets : public WholeBodyTargets {
  public:
-  /// Foot trajectories covering [t0, t1].
-  PlanTargets(const Model& model, const GaitPlan& plan, const FootMotionParams& foot, double t0, double t1);
+  /// Foot trajectories covering [t0, t1]; `measures` is measureFoot(model) (measured once by
+  /// the caller, e.g. the pipeline).
+  PlanTargets(const Model& model, const GaitPlan& plan, const FootMotionParams& foot, const FootMeasures& measures,
+              double t0, double t1);
+  /// The same, measuring the foot.
+  PlanTargets(const Model& model, const GaitPlan& plan, const FootMotionParams& foot, double t0, double t1)
+      : PlanTargets(model, plan, foot, measureFoot(model), t0, t1) {}
   void eval(double t, TaskTargets& out) const override;
   const FootTrajectory& foot(int side) const { return *feet_[side]; }
 

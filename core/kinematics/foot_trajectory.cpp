@@ -95,22 +95,31 @@ FootGeometry footGeometryFromModel(const Model& model, const std::string& side, 
   return g;
 }
 
+void checkFootMotionParams(const FootMotionParams& par) {
+  // Each error names its setting (<pipeline><foot><name>) as the element: compileStudy points
+  // it at the study's line.
+  auto check = [](bool ok, const char* name, const std::string& msg) {
+    if (!ok) throw InputError(SourceLoc{"", 0, std::string("foot.") + name}, msg);
+  };
+  check(par.pitch_ic > 0, "pitch_ic", "pitch_ic must be > 0 (toes up), got " + std::to_string(par.pitch_ic));
+  check(par.pitch_to < 0, "pitch_to", "pitch_to must be < 0 (heel up), got " + std::to_string(par.pitch_to));
+  check(par.mtp_to >= 0 && par.mtp_to <= -par.pitch_to, "mtp_to",
+        "mtp_to must lie in [0, |pitch_to|], got " + std::to_string(par.mtp_to));
+  check(par.tip_roll > 0 && par.tip_roll < 1, "tip_roll", "tip_roll must lie in (0, 1), got " + std::to_string(par.tip_roll));
+  check(par.apex_time > 0 && par.apex_time < 1, "apex_time",
+        "apex_time must lie in (0, 1), got " + std::to_string(par.apex_time));
+  check(par.mtp_return > 0 && par.mtp_return <= 1, "mtp_return",
+        "mtp_return must lie in (0, 1], got " + std::to_string(par.mtp_return));
+  check(par.l_s > 0, "l_s", "l_s must be > 0 m, got " + std::to_string(par.l_s));
+}
+
 FootTrajectory::FootTrajectory(FootGeometry geometry, FootMotionParams params, std::vector<StancePhase> phases)
     : geom_(std::move(geometry)), par_(params), phases_(std::move(phases)) {
   const SourceLoc loc{"", 0, "foot trajectory"};
   GAITAPP_THROW_UNLESS(!phases_.empty(), loc, "no stance phases");
-  GAITAPP_THROW_UNLESS(par_.pitch_ic > 0, loc, "pitch_ic must be > 0 (toes up), got " + std::to_string(par_.pitch_ic));
-  GAITAPP_THROW_UNLESS(par_.pitch_to < 0, loc, "pitch_to must be < 0 (heel up), got " + std::to_string(par_.pitch_to));
-  GAITAPP_THROW_UNLESS(par_.mtp_to >= 0 && par_.mtp_to <= -par_.pitch_to, loc,
-                       "mtp_to must lie in [0, |pitch_to|], got " + std::to_string(par_.mtp_to));
-  GAITAPP_THROW_UNLESS(par_.tip_roll > 0 && par_.tip_roll < 1, loc,
-                       "tip_roll must lie in (0, 1), got " + std::to_string(par_.tip_roll));
-  GAITAPP_THROW_UNLESS(par_.apex_time > 0 && par_.apex_time < 1, loc,
-                       "apex_time must lie in (0, 1), got " + std::to_string(par_.apex_time));
-  GAITAPP_THROW_UNLESS(par_.mtp_return > 0 && par_.mtp_return <= 1, loc,
-                       "mtp_return must lie in (0, 1], got " + std::to_string(par_.mtp_return));
+  checkFootMotionParams(par_);
   const double qmtp = geom_.mtpSign * par_.mtp_to;
-  GAITAPP_THROW_UNLESS(qmtp >= geom_.mtpMin && qmtp <= geom_.mtpMax, loc,
+  GAITAPP_THROW_UNLESS(qmtp >= geom_.mtpMin && qmtp <= geom_.mtpMax, (SourceLoc{"", 0, "foot.mtp_to"}),
                        "mtp_to = " + std::to_string(par_.mtp_to) + " rad puts the mtp coordinate outside its range [" +
                            std::to_string(geom_.mtpMin) + ", " + std::to_string(geom_.mtpMax) + "]");
   heelToBall_ = geom_.R_flat * (geom_.ball - geom_.heel);
@@ -137,7 +146,7 @@ FootTrajectory::FootTrajectory(FootGeometry geometry, FootMotionParams params, s
     pushOff(Eigen::Vector3d::Zero(), par_.mtp_to, roll ? 0.0 : 1.0, 0, psi_to_, roll ? 1.0 : 0.0, 0, unit);
     const double rate = v0 / unit.v.x();
     const double angle = roll ? psi_to_ : par_.mtp_to, span = (roll ? par_.tip_roll : 1.0) * (p.t_to - p.t_hr);
-    GAITAPP_THROW_UNLESS(rate > 0 && rate * span < 3 * angle, loc,
+    GAITAPP_THROW_UNLESS(rate > 0 && rate * span < 3 * angle, (SourceLoc{"", 0, "foot.l_s"}),
                          phaseName(k) + ": lift-off speed l_s/T_swing = " + std::to_string(v0) +
                              " m/s is too fast for the " + (roll ? "toe-tip roll" : "heel rise") +
                              " (lower l_s, or raise |pitch_to| - mtp_to or tip_roll)");

@@ -86,6 +86,10 @@ struct FootState {
   Eigen::Vector3d tw, talpha;    // toes angular velocity rad/s, acceleration rad/s^2 (push-off)
 };
 
+/// Throws InputError (element "foot.<setting>") for a setting out of its range (pitch signs,
+/// mtp_to, tip_roll, apex_time, mtp_return, l_s > 0).
+void checkFootMotionParams(const FootMotionParams& params);
+
 /// A foot's trajectory over a sequence of stance phases (time order, alternating with swings).
 class FootTrajectory {
  public:

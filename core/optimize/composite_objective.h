@@ -9,7 +9,7 @@
 
 #include "core/common/registry.h"
 #include "core/objective/objective.h"
-#include "core/study/study.h"
+#include "core/study/study_spec.h"
 
 namespace gaitapp {
 

@@ -17,7 +17,7 @@
 #include "core/optimize/cached_objective.h"
 #include "core/optimize/composite_objective.h"
 #include "core/plan/planner.h"
-#include "core/study/study.h"
+#include "core/study/study_spec.h"
 
 namespace gaitapp {
 

@@ -48,23 +48,23 @@ void setColor(int index, const Rgba& c) { plscol0a(index, byte(c.r), byte(c.g), 
 
 // Checks sizes and finiteness of everything a panel draws.
 void validate(const Figure& figure) {
-  if (figure.panels.empty()) throw InputError("plot: figure has no panels");
-  if (figure.columns < 1) throw InputError("plot: columns must be >= 1");
+  if (figure.panels.empty()) throw InternalError("validate(Figure)", "figure", "figure has no panels");
+  if (figure.columns < 1) throw InternalError("validate(Figure)", "figure", "columns must be >= 1");
   for (const PlotPanel& p : figure.panels) {
     auto finite = [&](const std::vector<double>& v, const std::string& what) {
       for (double x : v)
-        if (!std::isfinite(x)) throw InputError("plot '" + p.title + "': non-finite value in " + what);
+        if (!std::isfinite(x)) throw InternalError("validate(Figure)", "panel '" + p.title + "'", "non-finite value in " + what);
     };
     for (const PlotSeries& s : p.series) {
       if (s.x.size() != s.y.size() || s.x.empty())
-        throw InputError("plot '" + p.title + "': series '" + s.label + "' has " + std::to_string(s.x.size()) +
+        throw InternalError("validate(Figure)", "panel '" + p.title + "'", "series '" + s.label + "' has " + std::to_string(s.x.size()) +
                          " x and " + std::to_string(s.y.size()) + " y values");
       finite(s.x, "series '" + s.label + "'");
       finite(s.y, "series '" + s.label + "'");
     }
     for (const PlotPolygon& g : p.polygons) {
       if (g.x.size() != g.y.size() || g.x.size() < 3)
-        throw InputError("plot '" + p.title + "': polygon needs >= 3 vertices with x and y");
+        throw InternalError("validate(Figure)", "panel '" + p.title + "'", "polygon needs >= 3 vertices with x and y");
       finite(g.x, "polygon");
       finite(g.y, "polygon");
     }
@@ -177,11 +177,14 @@ PanelFrame drawPanel(const PlotPanel& p, int width, int height) {
 }
 
 // Opens a PLplot stream on `device` (already configured by `setup`), draws the figure,
-// closes the stream. Serialized; PLplot errors become InputError.
+// closes the stream. Serialized; PLplot's own errors are internal errors (the figure was
+// validated: a failure is a bug here or in PLplot).
 void drawWithPlplot(const char* device, const std::function<void()>& setup, const Figure& figure, int width,
                     int height, double textScale, std::vector<PanelFrame>* frames) {
   validate(figure);
-  if (width < 16 || height < 16) throw InputError("plot: image size must be >= 16 x 16 pixels");
+  if (width < 16 || height < 16)
+    throw InternalError("drawWithPlplot", "image size", "must be >= 16 x 16 pixels, got " + std::to_string(width) + " x " +
+                                                            std::to_string(height));
   std::lock_guard<std::mutex> lock(plplotMutex());
   static std::once_flag handlers;
   std::call_once(handlers, [] {
@@ -191,7 +194,7 @@ void drawWithPlplot(const char* device, const std::function<void()>& setup, cons
   plplotErrors.clear();
   PLINT stream;
   plmkstrm(&stream);
-  if (stream < 0) throw InputError("plot: PLplot has no free stream");
+  if (stream < 0) throw InternalError("drawWithPlplot", "PLplot stream", "none free");
   struct EndStream {
     ~EndStream() { plend1(); }
   };
@@ -212,15 +215,16 @@ void drawWithPlplot(const char* device, const std::function<void()>& setup, cons
     for (size_t k = 0; k < figure.panels.size(); ++k) {
       pladv(static_cast<PLINT>(k + 1));
       const PlotPanel& p = figure.panels[k];
-      if (p.series.size() + p.polygons.size() > 64) throw InputError("plot '" + p.title + "': more than 64 curves");
+      if (p.series.size() + p.polygons.size() > 64)
+        throw InternalError("drawWithPlplot", "panel '" + p.title + "'", "more than 64 curves");
       PanelFrame f = drawPanel(p, width, height);
       out.push_back(f);
     }
   } catch (const std::runtime_error& e) {
-    if (dynamic_cast<const InputError*>(&e)) throw;
-    throw InputError(std::string("plot: ") + e.what());
+    if (dynamic_cast<const InternalError*>(&e)) throw;
+    throw InternalError("drawWithPlplot", "PLplot", e.what());
   }
-  if (!plplotErrors.empty()) throw InputError("plot: PLplot reported: " + plplotErrors);
+  if (!plplotErrors.empty()) throw InternalError("drawWithPlplot", "PLplot", plplotErrors);
   if (frames) *frames = std::move(out);
 }
 
@@ -245,6 +249,9 @@ void writeFigureSvg(const std::string& path, const Figure& figure, int width, in
   name << "." << target.filename().string() << ".tmp" << std::hex << rng();
   const std::string tmp = (target.parent_path() / name.str()).string();
   std::error_code ec;
+  // An unusable folder is the caller's input, named before PLplot is asked to open a file there.
+  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  if (!fs::is_directory(folder, ec)) throw InputError(SourceLoc{path, 0, ""}, "cannot write SVG: no folder " + folder.string());
   try {
     drawWithPlplot(
         "svgcairo",

@@ -30,9 +30,10 @@ StaticOptimizer::StaticOptimizer(const Model& model, std::vector<BoundActuator> 
       id_(model),
       actData_(model),
       qp_(model.nmuscle() + static_cast<int>(actuators_.size()), static_cast<int>(rows_.size())) {
-  if (!options_.muscleStrength.empty() && static_cast<int>(options_.muscleStrength.size()) != model.nmuscle())
-    throw InputError("muscle strength: expected " + std::to_string(model.nmuscle()) + " values, got " +
-                     std::to_string(options_.muscleStrength.size()));
+  if (!options_.muscleForceScale.empty() && static_cast<int>(options_.muscleForceScale.size()) != model.nmuscle())
+    throw InternalError("StaticOptimizer", "muscleForceScale",
+                        "expected " + std::to_string(model.nmuscle()) + " values, got " +
+                            std::to_string(options_.muscleForceScale.size()));
   if (!(options_.activationExponent >= 1))
     throw InputError("activation exponent must be >= 1, got " + std::to_string(options_.activationExponent));
   const int nm = model.nmuscle(), na = static_cast<int>(actuators_.size()), n = nm + na;
@@ -74,7 +75,7 @@ const SoFrame& StaticOptimizer::solveFrame(double time, const Eigen::VectorXd& u
       continue;
     }
     RigidTendonForce f = mi.model->rigidTendonForce(paths_.length[m], paths_.speed[m]);
-    const double k = options_.muscleStrength.empty() ? 1.0 : options_.muscleStrength[m];
+    const double k = options_.muscleForceScale.empty() ? 1.0 : options_.muscleForceScale[m];
     fopt_[m] = k * f.activeMax;
     passive_[m] = options_.includePassive ? k * f.passive : 0.0;
   }

@@ -23,7 +23,7 @@ struct SoOptions {
   bool includePassive = false;    // true: F = passive + a*activeMax (paper's F_min..F_max)
   std::vector<int> drivenCoordinates;  // rows; empty = every unlocked independent coordinate
   int maxReweightIterations = 50;      // p != 2 only
-  std::vector<double> muscleStrength;  // nmuscle force scale (weakness: F0 x k); empty = 1
+  std::vector<double> muscleForceScale;  // nmuscle force scale (weakness: F0 x k); empty = 1
 };
 
 /// One frame's solution.

@@ -48,7 +48,8 @@ pid_t startStudyProcess(const SweepStudy& study, const std::string& dir, int thr
   try {
     code = run(file, dir, threads);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "gaitapp: error: %s\n", e.what());
+    std::fprintf(stderr, "gaitapp: %s\n", errorLine(e).c_str());
+    code = exitStatusOf(e);
   }
   std::fflush(nullptr);
   std::cout.flush();

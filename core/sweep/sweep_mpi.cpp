@@ -143,7 +143,8 @@ SweepRunSummary masterLoop(const SweepSpec& spec, const std::vector<SweepStudy>&
 }  // namespace
 
 SweepRunSummary runSweepMpi(const SweepSpec& spec, const std::vector<SweepStudy>& studies, const std::string& outDir,
-                            const StudyFunction& run, const SweepRunOptions& options) {
+                            const SweepRunOptions& options) {
+  const StudyFunction run = studyRunner(options);
   MPI_Init(nullptr, nullptr);
   int rank = 0, nrank = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -151,7 +152,7 @@ SweepRunSummary runSweepMpi(const SweepSpec& spec, const std::vector<SweepStudy>
   SweepRunSummary sum;
   try {
     if (nrank == 1) {
-      sum = runSweepLocal(spec, studies, outDir, run, options);
+      sum = runSweepLocal(spec, studies, outDir, options);
     } else if (rank == 0) {
       sum = masterLoop(spec, studies, outDir, options, nrank);
     } else {
@@ -169,3 +170,5 @@ SweepRunSummary runSweepMpi(const SweepSpec& spec, const std::vector<SweepStudy>
 }
 
 }  // namespace gaitapp
+
+extern "C" gaitapp::MpiSweepFunction gaitapp_mpi_sweep() { return &gaitapp::runSweepMpi; }

@@ -10,7 +10,11 @@
 #include <map>
 #include <ostream>
 
+#include "core/common/error.h"
 #include "core/optimize/worker_pool.h"
+#include "core/plugin/module_loader.h"
+#include "core/sweep/sweep_mpi.h"
+#include "core/study/study_main.h"
 #include "core/sweep/study_process.h"
 
 namespace gaitapp {
@@ -51,15 +55,38 @@ double nowSeconds() {
 
 }  // namespace
 
+MpiSweepFunction mpiSweepModule() {
+  try {
+    using Entry = MpiSweepFunction (*)();
+    return reinterpret_cast<Entry>(loadModuleSymbol("libgaitapp_mpi.so", "gaitapp_mpi_sweep"))();
+  } catch (const InternalError&) {
+    return nullptr;  // built without MPI
+  }
+}
+
 int mpiLaunchSize() {
   for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMIX_SIZE", "PMI_SIZE", "MPI_LOCALNRANKS"})
     if (const char* v = std::getenv(var)) return std::max(1, std::atoi(v));
   return 0;
 }
 
+StudyFunction studyRunner(const SweepRunOptions& options) {
+  if (!options.registry) throw InternalError("studyRunner", "SweepRunOptions::registry", "not set");
+  Registry* registry = options.registry;
+  const bool report = options.report;
+  return [registry, report](const std::string& file, const std::string& dir, int threads) {
+    StudyFileOptions o;
+    o.outputDir = dir;
+    o.threads = threads;
+    o.report = report;
+    return runStudyFile(*registry, file, o);
+  };
+}
+
 SweepRunSummary runSweepLocal(const SweepSpec& spec, const std::vector<SweepStudy>& studies, const std::string& outDir,
-                              const StudyFunction& run, const SweepRunOptions& options) {
+                              const SweepRunOptions& options) {
   const double t0 = nowSeconds();
+  const StudyFunction run = studyRunner(options);
   SweepBook book(spec, studies, outDir, options.retryFailed, options.progress);
   SweepRunSummary sum;
   const int npending = static_cast<int>(book.pending().size());

@@ -11,8 +11,8 @@
 #include "core/model/model.h"
 #include "core/optimize/composite_objective.h"
 #include "core/optimize/outer_optimizer.h"
-#include "core/optimize/weakness.h"
-#include "core/study/study_setup.h"
+#include "core/study/weakness.h"
+#include "core/study/study_compile.h"
 
 namespace gaitapp {
 namespace {
@@ -66,17 +66,13 @@ TEST(BadStudyCorpus, BaseStudyPassesEveryCheck) {
   StudySpec study = readStudy(kCorpus + "/base/study.xml");
   EXPECT_EQ(study.outputDir, kCorpus + "/base/out");
   EXPECT_EQ(study.outputLoc.line, 3);
-  auto model = loadModel(study.modelFile, registry);
-  auto planner = makeStudyPlanner(study, *model, registry);
-  EXPECT_EQ(planner->parameters().size(), 6u);
-  std::vector<std::string> names;
-  for (const auto& m : model->muscles()) names.push_back(m.name);
-  WeaknessApplication weak = resolveWeakness(study.weakness, names);
-  EXPECT_EQ(weak.muscles.size(), 6u);  // glut_med1..3 on both sides
   ASSERT_TRUE(study.optimize);
-  CompositeObjective objective(registry, study.objectives, objectiveContext(*model, weak), study.optimizer.loc);
-  EXPECT_EQ(objective.nterm(), 2);
-  EXPECT_EQ(OuterOptions::fromSpec(study.optimizer).maxIterations, 25);
+  const std::unique_ptr<const Study> compiled = compileStudy(study, registry);
+  EXPECT_EQ(compiled->planner->parameters().size(), 6u);
+  EXPECT_EQ(compiled->weakness.muscles.size(), 6u);  // glut_med1..3 on both sides
+  ASSERT_TRUE(compiled->optimizes());
+  EXPECT_EQ(compiled->objective->nterm(), 2);
+  EXPECT_EQ(compiled->outer.maxIterations, 25);
 }
 
 }  // namespace

@@ -14,8 +14,8 @@
 #include "core/model/model.h"
 #include "core/optimize/composite_objective.h"
 #include "core/optimize/outer_optimizer.h"
-#include "core/optimize/weakness.h"
-#include "core/study/study_setup.h"
+#include "core/study/weakness.h"
+#include "core/study/study_compile.h"
 #include "plugins/builtin/register_builtins.h"
 #include "tests/fuzz/fuzz_support.h"
 
@@ -45,12 +45,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   fuzz::runGuarded([&] {
     StudySpec study = parseStudy(fuzz::text(data, size), f.studyPath);
     auto planner = makeStudyPlanner(study, *f.model, f.registry);
-    WeaknessApplication weak = study.hasWeakness ? resolveWeakness(study.weakness, f.muscleNames)
-                                                 : noWeakness(f.model->nmuscle());
+    Weakness weak = study.hasWeakness ? resolveWeakness(study.weakness, f.muscleNames)
+                                      : noWeakness(f.model->nmuscle());
     if (!study.objectives.empty())
       CompositeObjective(f.registry, study.objectives, objectiveContext(*f.model, weak), study.optimizer.loc);
     if (study.optimize) OuterOptions::fromSpec(study.optimizer);
-    makePipelineSettings(study, weak.activationUpperBound);
+    makePipelineSettings(study, weak.soForceScale());
   });
   return 0;
 }

@@ -6,6 +6,8 @@ Prints one line per measurement: `name seconds` (best of a few runs), for
   load_build        Model(gait2392) + initSystem()
   paths_one_pose    getLength + computeMomentArm (all muscles x all coordinates) at one pose
   so_per_frame      AnalyzeTool StaticOptimization on subject01 0.6-1.8 s, per frame
+  so_analyze_tool   the same AnalyzeTool run(), whole (73 frames)
+  so_analyze_tool_with_load   AnalyzeTool(setup) (which loads the model) + run()
 Exits 3 if opensim is not importable.
 """
 import os
@@ -68,10 +70,14 @@ for f in ["subject01_walk1_so_setup.xml", "subject01_walk1_grf.xml", "subject01_
 shutil.copy(os.path.join(models, "subject01_simbody_adjusted.osim"), work)
 cwd = os.getcwd()
 os.chdir(work)
+t_load = time.perf_counter()
 tool = osim.AnalyzeTool("subject01_walk1_so_setup.xml")
 t0 = time.perf_counter()
 tool.run()
 elapsed = time.perf_counter() - t0
+with_load = time.perf_counter() - t_load
 os.chdir(cwd)
 shutil.rmtree(work, ignore_errors=True)
 print("so_per_frame %.9g" % (elapsed / 73.0))
+print("so_analyze_tool %.9g" % elapsed)
+print("so_analyze_tool_with_load %.9g" % with_load)

@@ -7,7 +7,7 @@
 #include "core/dynamics/contact_split.h"
 #include "core/gait/gait_pipeline.h"
 #include "core/model/model_data.h"
-#include "core/study/study_setup.h"
+#include "core/study/study_compile.h"
 #include "example_study.h"
 #include "test_support.h"
 

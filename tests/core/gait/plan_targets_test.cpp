@@ -5,8 +5,8 @@
 #include <cstdio>
 
 #include "core/common/error.h"
-#include "core/study/study.h"
-#include "core/study/study_setup.h"
+#include "core/study/study_spec.h"
+#include "core/study/study_compile.h"
 #include "test_support.h"
 
 namespace gaitapp {

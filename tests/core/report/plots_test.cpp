@@ -106,13 +106,14 @@ TEST(Plots, SvgIsWellFormedXmlAndWrittenAtomically) {
 TEST(Plots, RejectsBadSeriesAndUnwritableTargets) {
   Figure f = diagonal();
   f.panels[0].series[0].y = {0, std::numeric_limits<double>::quiet_NaN()};
-  EXPECT_THROW(renderFigure(f, 200, 200), InputError);
+  // A bad figure is built by code, not read from a user: an internal error (exit status 1).
+  EXPECT_THROW(renderFigure(f, 200, 200), InternalError);
   f = diagonal();
   f.panels[0].series[0].y = {0};
-  EXPECT_THROW(renderFigure(f, 200, 200), InputError);
-  EXPECT_THROW(renderFigure(Figure{}, 200, 200), InputError);
+  EXPECT_THROW(renderFigure(f, 200, 200), InternalError);
+  EXPECT_THROW(renderFigure(Figure{}, 200, 200), InternalError);
   EXPECT_THROW(writeFigurePng("/nonexistent_folder_xyz/a.png", diagonal(), 200, 200), InputError);
-  // PLplot itself would fail here; its fatal error becomes an exception, not an exit().
+  // An unwritable target is the user's input, found before PLplot opens it.
   EXPECT_THROW(writeFigureSvg("/nonexistent_folder_xyz/a.svg", diagonal(), 200, 200), InputError);
   // PLplot still works afterwards.
   EXPECT_NO_THROW(renderFigure(diagonal(), 200, 200));

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/study/study.h"
+#include "core/study/study_spec.h"
 #include "core/sweep/sweep_expand.h"
 #include "test_support.h"
 
@@ -50,7 +50,7 @@ TEST(SweepContinuation, EveryKIsOptimizedWithTheCapacityCap) {
   for (int i = 0; i < 3; ++i) {
     StudySpec s = readText(studies[i].studyXml, "sweep_cont_map" + std::to_string(i));
     ASSERT_TRUE(s.hasWeakness) << i;
-    EXPECT_EQ(s.weakness.mode, "weaken") << i;
+    EXPECT_EQ(s.weakness.mode, WeaknessMode::kWeaken) << i;
     EXPECT_DOUBLE_EQ(s.weakness.strength, expected[i]) << i;
     EXPECT_TRUE(s.optimize) << i;
   }

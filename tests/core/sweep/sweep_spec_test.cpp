@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/study/study.h"
+#include "core/study/study_spec.h"
 #include "core/sweep/sweep_expand.h"
 #include "test_support.h"
 
@@ -121,7 +121,7 @@ TEST(SweepExpand, ProductOrderIdsAndStrengthMapping) {
   // 0 < k < 1: weaken with strength k; the optimizer stays.
   StudySpec k05 = readExpanded(studies[9], "sweep_k05");
   ASSERT_TRUE(k05.hasWeakness);
-  EXPECT_EQ(k05.weakness.mode, "weaken");
+  EXPECT_EQ(k05.weakness.mode, WeaknessMode::kWeaken);
   EXPECT_EQ(k05.weakness.strength, 0.5);
   EXPECT_EQ(k05.weakness.patterns, (std::vector<std::string>{"glut_max*_r"}));
   EXPECT_TRUE(k05.optimize);
@@ -129,7 +129,7 @@ TEST(SweepExpand, ProductOrderIdsAndStrengthMapping) {
   // k = 0: deactivate (the paper's experiment).
   StudySpec k0 = readExpanded(studies[4], "sweep_k0");
   ASSERT_TRUE(k0.hasWeakness);
-  EXPECT_EQ(k0.weakness.mode, "deactivate");
+  EXPECT_EQ(k0.weakness.mode, WeaknessMode::kDeactivate);
   EXPECT_TRUE(k0.optimize);
   // The base study's model path stays valid wherever the expanded study is written.
   EXPECT_TRUE(std::filesystem::exists(k0.modelFile)) << k0.modelFile;

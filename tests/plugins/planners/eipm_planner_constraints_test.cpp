@@ -9,8 +9,8 @@
 #include "core/gait/gait_pipeline.h"
 #include "core/gait/plan_targets.h"
 #include "core/plan/eipm.h"
-#include "core/study/study.h"
-#include "core/study/study_setup.h"
+#include "core/study/study_spec.h"
+#include "core/study/study_compile.h"
 #include "example_study.h"
 #include "test_support.h"
 

@@ -1,8 +1,11 @@
 #pragma once
-// A study file (`gaitapp study.xml`, schema in docs/study.md): which model, which planner
-// with which parameters, how the pipeline samples and solves, what is weakened, which
-// objectives, how the outer optimization runs, and where the results go. Parsed into this
-// plain spec; paths are resolved relative to the study file.
+// The parse stage of a study (docs/architecture.md): a study file (`gaitapp study.xml`,
+// schema in docs/study.md) read into this plain spec - which model, which planner with which
+// parameters, how the pipeline samples and solves, what is weakened, which objectives, how
+// the outer optimization runs, and where the results go. Every value keeps the file and line
+// it came from (SourceLoc, or PropertyValue::line in the PropertyMaps) so that compileStudy
+// (core/study/study_compile.h) can name them in its errors. Paths are resolved relative to
+// the study file.
 #include <string>
 #include <vector>
 
@@ -18,11 +21,18 @@ struct ObjectiveSpec {
   SourceLoc loc;
 };
 
+/// How a <weakness> acts (docs/optimization.md, "Weakness").
+enum class WeaknessMode {
+  kDeactivate,  // paper eq. 9: full strength in SO; the force integral is minimized
+  kWeaken,      // F0 (active and passive force) of the muscles x strength k
+};
+
 struct WeaknessSpec {
   std::vector<std::string> patterns;  // muscle names or glob patterns (glut_med*_r)
-  std::string mode = "deactivate";    // "deactivate" (paper eq. 9) or "weaken"
-  double strength = 1;                // weaken: max isometric force x strength, in (0, 1]
-  SourceLoc loc;
+  WeaknessMode mode = WeaknessMode::kDeactivate;
+  double strength = 1;                // weaken: F0 x strength, in (0, 1]
+  SourceLoc loc;                      // the <weakness> element
+  SourceLoc strengthLoc;              // <strength> (the <weakness> element when absent)
 };
 
 struct OptimizerSpec {
@@ -38,6 +48,7 @@ struct StudySpec {
   std::string name;
   std::string file;                 // the study file
   std::string modelFile;            // resolved; default the bundled model
+  SourceLoc modelLoc;               // <model> (the root element when absent)
   std::string outputDir;            // resolved
   SourceLoc outputLoc;              // the <output> element (file only when the study has none)
   std::vector<std::string> pluginLibraries;  // resolved
@@ -45,10 +56,13 @@ struct StudySpec {
   PropertyMap planner;              // the planner's settings and parameters
   SourceLoc plannerLoc;
   double sampleRate = 100;          // Hz, output samples of the generated motion
+  SourceLoc sampleRateLoc;
   int cycles = 1;                   // gait cycles generated
+  SourceLoc cyclesLoc;
   // Static optimization
   double reserveOptimalForce = 1;   // N m per unit control of each reserve
   double reserveLimitFraction = 0.05;  // reserves above this x peak |tau| are reported
+  SourceLoc staticOptimizationLoc;
   PropertyMap pipeline;             // pipeline settings (IK gains, foot motion, ...)
   bool hasWeakness = false;
   WeaknessSpec weakness;
@@ -58,7 +72,8 @@ struct StudySpec {
 };
 
 /// Reads a study file. Throws InputError naming the file, line and element for malformed
-/// XML, unknown elements, bad numbers and missing files.
+/// XML, unknown or repeated elements (a second <model>, <planner>, <mode>, bounds, ...), bad
+/// numbers and missing files.
 StudySpec readStudy(const std::string& path);
 
 /// The same from XML text already in memory; `path` names it in errors and anchors the

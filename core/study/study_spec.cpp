@@ -1,7 +1,8 @@
-#include "core/study/study.h"
+#include "core/study/study_spec.h"
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "core/io/table.h"
@@ -14,12 +15,42 @@ using tinyxml2::XMLElement;
 
 namespace {
 
-void flatten(const XMLElement* e, const std::string& prefix, PropertyMap& out) {
+// A second element where one is allowed: "duplicate <name> (first at line N)".
+[[noreturn]] void duplicate(const std::string& file, const XMLElement* again, const std::string& name, int firstLine) {
+  throw InputError(xml::locOf(file, again),
+                   "duplicate <" + name + "> (the first is at line " + std::to_string(firstLine) + ")");
+}
+
+// Refuses a repeated child element of e, except those named in `repeatable`.
+void rejectRepeatedChildren(const std::string& file, const XMLElement* e, std::initializer_list<const char*> repeatable = {}) {
+  std::map<std::string, int> seen;
+  for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    const std::string name = c->Name();
+    bool many = false;
+    for (const char* r : repeatable) many = many || name == r;
+    if (many) continue;
+    auto [it, fresh] = seen.emplace(name, c->GetLineNum());
+    if (!fresh) duplicate(file, c, name, it->second);
+  }
+}
+
+// Settings as dotted keys (foot.apex_time), each with its line; a key given twice is refused.
+void flatten(const std::string& file, const XMLElement* e, const std::string& prefix, PropertyMap& out) {
   for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
     std::string key = prefix + c->Name();
-    if (c->FirstChildElement()) flatten(c, key + ".", out);
-    else out.values[key] = PropertyValue{xml::text(c), c->GetLineNum()};
+    if (c->FirstChildElement()) {
+      flatten(file, c, key + ".", out);
+      continue;
+    }
+    auto [it, fresh] = out.values.emplace(key, PropertyValue{xml::text(c), c->GetLineNum()});
+    if (!fresh) duplicate(file, c, key, it->second.line);
   }
+}
+
+// The element's location, or the parent's when it is absent.
+SourceLoc locOrParent(const std::string& file, const XMLElement* parent, const char* name) {
+  const XMLElement* c = xml::child(parent, name);
+  return xml::locOf(file, c ? c : parent);
 }
 
 // A whole-number setting in [lo, hi] (fallback if absent); checked as a double first, since
@@ -53,12 +84,14 @@ StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
     throw InputError(xml::locOf(path, root), "not a gaitapp study (root element must be GaitStudy)");
   xml::requireKnown(path, root, {"model", "output", "plugins", "planner", "sample_rate", "cycles", "static_optimization",
                                  "pipeline", "weakness", "objectives", "optimizer", "description"});
+  rejectRepeatedChildren(path, root);
   StudySpec s;
   s.file = path;
   s.name = xml::nameAttr(root);
   if (s.name.empty()) s.name = fs::path(path).stem().string();
   s.modelFile = xml::resolvePath(path, xml::childText(root, "model"));
   if (s.modelFile.empty()) s.modelFile = bundledModelPath();
+  s.modelLoc = locOrParent(path, root, "model");
   if (!fs::exists(s.modelFile)) {
     const XMLElement* m = xml::child(root, "model");
     throw InputError(m ? xml::locOf(path, m) : xml::locOf(path, root), "model file '" + s.modelFile + "' does not exist");
@@ -67,6 +100,7 @@ StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
   s.outputLoc = xml::child(root, "output") ? xml::locOf(path, xml::child(root, "output")) : SourceLoc{path, 0, ""};
   if (const XMLElement* pl = xml::child(root, "plugins")) {
     xml::requireKnown(path, pl, {"library"});
+    rejectRepeatedChildren(path, pl, {"library"});
     for (const XMLElement* l = pl->FirstChildElement("library"); l; l = l->NextSiblingElement("library"))
       s.pluginLibraries.push_back(xml::resolvePath(path, xml::text(l)));
   }
@@ -74,39 +108,46 @@ StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
   s.plannerLoc = xml::locOf(path, planner);
   if (planner->Attribute("type")) s.plannerType = planner->Attribute("type");
   s.planner.loc = s.plannerLoc;
-  flatten(planner, "", s.planner);
+  flatten(path, planner, "", s.planner);
   s.sampleRate = xml::childDouble(path, root, "sample_rate", s.sampleRate);
+  s.sampleRateLoc = locOrParent(path, root, "sample_rate");
   if (!(s.sampleRate >= 10 && s.sampleRate <= 2000))
     throw InputError(xml::locOf(path, xml::child(root, "sample_rate")), "sample_rate must be in [10, 2000] Hz");
   s.cycles = childInt(path, root, "cycles", 1, 1, 20);
+  s.cyclesLoc = locOrParent(path, root, "cycles");
+  s.staticOptimizationLoc = locOrParent(path, root, "static_optimization");
   if (const XMLElement* so = xml::child(root, "static_optimization")) {
     xml::requireKnown(path, so, {"reserve_optimal_force", "reserve_limit_fraction"});
+    rejectRepeatedChildren(path, so);
     s.reserveOptimalForce = xml::childDouble(path, so, "reserve_optimal_force", s.reserveOptimalForce);
     s.reserveLimitFraction = xml::childDouble(path, so, "reserve_limit_fraction", s.reserveLimitFraction);
     if (!(s.reserveOptimalForce > 0)) throw InputError(xml::locOf(path, so), "reserve_optimal_force must be > 0");
   }
   if (const XMLElement* p = xml::child(root, "pipeline")) {
     s.pipeline.loc = xml::locOf(path, p);
-    flatten(p, "", s.pipeline);
+    flatten(path, p, "", s.pipeline);
   }
   if (const XMLElement* w = xml::child(root, "weakness")) {
     xml::requireKnown(path, w, {"muscles", "mode", "strength"});
+    rejectRepeatedChildren(path, w);
     s.hasWeakness = true;
     s.weakness.loc = xml::locOf(path, w);
     std::istringstream is(xml::text(xml::requireChild(path, w, "muscles")));
     std::string pat;
     while (is >> pat) s.weakness.patterns.push_back(pat);
     if (s.weakness.patterns.empty()) throw InputError(s.weakness.loc, "<muscles> names no muscle");
-    s.weakness.mode = xml::childText(w, "mode", "deactivate");
-    if (s.weakness.mode != "deactivate" && s.weakness.mode != "weaken")
-      throw InputError(xml::locOf(path, xml::child(w, "mode")), "mode must be 'deactivate' or 'weaken', got '" + s.weakness.mode + "'");
-    s.weakness.strength = xml::childDouble(path, w, "strength", s.weakness.mode == "weaken" ? 0.5 : 1.0);
+    const std::string mode = xml::childText(w, "mode", "deactivate");
+    if (mode != "deactivate" && mode != "weaken")
+      throw InputError(xml::locOf(path, xml::child(w, "mode")), "mode must be 'deactivate' or 'weaken', got '" + mode + "'");
+    s.weakness.mode = mode == "weaken" ? WeaknessMode::kWeaken : WeaknessMode::kDeactivate;
+    s.weakness.strength = xml::childDouble(path, w, "strength", s.weakness.mode == WeaknessMode::kWeaken ? 0.5 : 1.0);
+    s.weakness.strengthLoc = locOrParent(path, w, "strength");
     if (!(s.weakness.strength > 0 && s.weakness.strength <= 1))
-      throw InputError(xml::locOf(path, xml::child(w, "strength") ? xml::child(w, "strength") : w),
-                       "strength must be in (0, 1], got " + std::to_string(s.weakness.strength));
+      throw InputError(s.weakness.strengthLoc, "strength must be in (0, 1], got " + std::to_string(s.weakness.strength));
   }
   if (const XMLElement* os = xml::child(root, "objectives")) {
     xml::requireKnown(path, os, {"objective"});
+    rejectRepeatedChildren(path, os, {"objective"});
     for (const XMLElement* o = os->FirstChildElement("objective"); o; o = o->NextSiblingElement("objective")) {
       ObjectiveSpec spec;
       spec.loc = xml::locOf(path, o);
@@ -117,12 +158,13 @@ StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
       if (!(spec.weight >= 0))
         throw InputError(spec.loc, "objective '" + spec.type + "': weight must be >= 0, got " + o->Attribute("weight"));
       spec.properties.loc = spec.loc;
-      flatten(o, "", spec.properties);
+      flatten(path, o, "", spec.properties);
       s.objectives.push_back(spec);
     }
   }
   if (const XMLElement* op = xml::child(root, "optimizer")) {
     xml::requireKnown(path, op, {"max_iterations", "tolerance", "objective_threshold", "finite_difference_step", "threads"});
+    rejectRepeatedChildren(path, op);
     s.optimize = true;
     s.optimizer.loc = xml::locOf(path, op);
     s.optimizer.maxIterations = childInt(path, op, "max_iterations", s.optimizer.maxIterations, 0, 100000);

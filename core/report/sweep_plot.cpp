@@ -1,4 +1,4 @@
-#include "core/sweep/sweep_plot.h"
+#include "core/report/sweep_plot.h"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "core/optimize/weakness.h"
+#include "core/study/weakness.h"
 
 #include <cmath>
 #include <sstream>
@@ -9,37 +9,43 @@
 
 namespace gaitapp {
 
-std::string WeaknessApplication::describe() const {
-  if (mode.empty() || muscles.empty()) return "no weakness";
+const char* weaknessModeName(WeaknessMode mode) { return mode == WeaknessMode::kWeaken ? "weaken" : "deactivate"; }
+
+std::string Weakness::describe() const {
+  if (!present || muscles.empty()) return "no weakness";
   std::ostringstream os;
-  os << mode;
+  os << weaknessModeName(mode);
   for (const auto& n : names) os << " " << n;
-  if (mode == "weaken") {
-    const double k = activationUpperBound[muscles.front()];
-    os << " to " << 100 * k << " % (SO activation <= " << k << ", shortfall to reserves)";
-  } else {
+  if (mode == WeaknessMode::kWeaken)
+    os << " to " << 100 * strength << " % (F0 x " << strength << ", shortfall to reserves)";
+  else
     os << " (full strength in SO; their force integral is minimized)";
-  }
   return os.str();
 }
 
-WeaknessApplication noWeakness(int nmuscle) {
-  WeaknessApplication w;
-  w.activationUpperBound.assign(nmuscle, 1.0);
+std::vector<double> Weakness::soForceScale() const {
+  return mode == WeaknessMode::kWeaken ? forceScale : std::vector<double>{};
+}
+
+Weakness noWeakness(int nmuscle) {
+  Weakness w;
+  w.forceScale.assign(nmuscle, 1.0);
   return w;
 }
 
-WeaknessApplication resolveWeakness(const WeaknessSpec& spec, const std::vector<std::string>& muscleNames) {
-  WeaknessApplication w = noWeakness(static_cast<int>(muscleNames.size()));
-  if (spec.mode != "deactivate" && spec.mode != "weaken")
-    throw InputError(spec.loc, "weakness mode must be 'deactivate' or 'weaken', got '" + spec.mode + "'");
+Weakness resolveWeakness(const WeaknessSpec& spec, const std::vector<std::string>& muscleNames) {
+  Weakness w = noWeakness(static_cast<int>(muscleNames.size()));
+  // The range of k is checked once, by parseStudy (core/study/study_spec.cpp), at <strength>;
+  // a spec built in code must keep it.
   if (!(spec.strength > 0 && spec.strength <= 1))
-    throw InputError(spec.loc, "weakness strength must be in (0, 1], got " + std::to_string(spec.strength));
+    throw InternalError("resolveWeakness", "strength k", "outside (0, 1]: " + std::to_string(spec.strength));
+  w.present = true;
   w.mode = spec.mode;
+  w.strength = spec.strength;
   w.muscles = matchNames(muscleNames, spec.patterns, spec.loc, "muscle");
   for (int m : w.muscles) {
     w.names.push_back(muscleNames[m]);
-    if (spec.mode == "weaken") w.activationUpperBound[m] = spec.strength;
+    if (spec.mode == WeaknessMode::kWeaken) w.forceScale[m] = spec.strength;
   }
   return w;
 }
@@ -75,7 +81,7 @@ std::vector<std::string> weaknessCoordinates(const Model& model, const std::vect
   return out;
 }
 
-ObjectiveContext objectiveContext(const Model& model, const WeaknessApplication& weakness) {
+ObjectiveContext objectiveContext(const Model& model, const Weakness& weakness) {
   ObjectiveContext c;
   for (const auto& m : model.muscles()) c.muscleNames.push_back(m.name);
   c.weakenedMuscles = weakness.muscles;

@@ -1,0 +1,118 @@
+// Whole-process timing (issue 16): each command is started as a user starts it (posix_spawn,
+// output to /dev/null) and timed on the wall clock from spawn to exit, the median of several
+// runs. Goals: `gaitapp --help` <= 20 ms; `gaitapp inspect gait2392` <= 1/3 of OpenSim 4.6's
+// in-process Model(gait2392) + initSystem(); `gaitapp so` on subject01 (model load, file
+// reading, filtering, 73 frames, file writing) >= 300x faster than OpenSim 4.6's AnalyzeTool
+// on the same trial. The OpenSim numbers are measured in the same run.
+#include "bench/process_bench.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+extern char** environ;
+
+namespace gaitapp {
+
+namespace {
+
+// Wall time of one run of argv (stdout and stderr to /dev/null), s; < 0 if it failed.
+double runOnce(const std::vector<std::string>& argv) {
+  std::vector<char*> a;
+  for (const auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
+  a.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, a[0], &fa, nullptr, a.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) return -1;
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? t : -1;
+}
+
+// Median wall time of n runs (after one warm-up run), s; < 0 if any failed.
+double median(const std::vector<std::string>& argv, int n) {
+  if (runOnce(argv) < 0) return -1;
+  std::vector<double> t;
+  for (int i = 0; i < n; ++i) {
+    const double s = runOnce(argv);
+    if (s < 0) return -1;
+    t.push_back(s);
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+void line(const char* what, double seconds, const char* goal, bool met) {
+  std::printf("%-44s %10.2f ms   goal %-16s %s\n", what, seconds * 1e3, goal, met ? "met" : "MISSED");
+}
+
+}  // namespace
+
+void benchProcesses(const std::string& ref, const std::map<std::string, double>& base) {
+  const std::string app = GAITAPP_APP_PATH;
+  std::printf("whole gaitapp processes (median wall time; %s)\n", app.c_str());
+  const double help = median({app, "--help"}, 21);
+  if (help < 0) {
+    std::printf("gaitapp --help: FAILED to run\n");
+    return;
+  }
+  line("gaitapp --help (startup)", help, "<= 20 ms", help <= 20e-3);
+
+  const std::string gait = ref + "/models/gait2392_thelen2003muscle.osim";
+  if (!std::filesystem::exists(gait)) {
+    std::printf("reference data absent: no inspect / so process benchmark\n");
+    return;
+  }
+  const double inspect = median({app, "inspect", gait}, 11);
+  auto lb = base.find("load_build");
+  if (inspect < 0) {
+    std::printf("gaitapp inspect: FAILED to run\n");
+  } else if (lb != base.end()) {
+    const double ratio = lb->second / inspect;
+    std::printf("%-44s %10.2f ms   OpenSim load+initSystem %8.2f ms (in-process)   ratio %5.2fx   goal >= 3x %s\n",
+                "gaitapp inspect gait2392 (whole process)", inspect * 1e3, lb->second * 1e3, ratio,
+                ratio >= 3 ? "met" : "MISSED");
+  } else {
+    std::printf("%-44s %10.2f ms   (OpenSim not available)\n", "gaitapp inspect gait2392 (whole process)", inspect * 1e3);
+  }
+
+  // The reference StaticOptimization setup: 0.6-1.8 s, 6 Hz low-pass, GRF, residual actuators.
+  const std::string walk = ref + "/subject01_walk1";
+  const std::string out = (std::filesystem::temp_directory_path() / ("gaitapp_bench_so_" + std::to_string(getpid()))).string();
+  const double so = median({app, "so", "--model", ref + "/models/subject01_simbody_adjusted.osim", "--coordinates",
+                            walk + "/subject01_walk1_ik.mot", "--lowpass", "6", "--external-loads",
+                            walk + "/subject01_walk1_grf.xml", "--actuators", walk + "/gait2392_SO_Residual_Actuators.xml",
+                            "--start", "0.6", "--end", "1.8", "--out", out},
+                           7);
+  std::filesystem::remove_all(out);
+  auto at = base.find("so_analyze_tool");
+  if (so < 0) {
+    std::printf("gaitapp so subject01: FAILED to run\n");
+  } else if (at != base.end()) {
+    const double ratio = at->second / so;
+    std::printf("%-44s %10.2f ms   OpenSim AnalyzeTool %10.1f ms   ratio %6.1fx   goal >= 300x %s\n",
+                "gaitapp so subject01 (whole process)", so * 1e3, at->second * 1e3, ratio, ratio >= 300 ? "met" : "MISSED");
+    auto all = base.find("so_analyze_tool_with_load");
+    if (all != base.end())
+      std::printf("%-44s %10s      OpenSim AnalyzeTool incl. its model load %8.1f ms   ratio %6.1fx\n", "", "",
+                  all->second * 1e3, all->second / so);
+  } else {
+    std::printf("%-44s %10.2f ms   (OpenSim not available)\n", "gaitapp so subject01 (whole process)", so * 1e3);
+  }
+}
+
+}  // namespace gaitapp

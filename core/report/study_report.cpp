@@ -1,0 +1,50 @@
+#include "core/report/study_report.h"
+
+#include <cstdio>
+
+#include "core/gait/gait_summary.h"
+
+namespace gaitapp {
+
+namespace {
+
+std::string fmt(double v, const char* f) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+}  // namespace
+
+ReportStats writeStudyReport(const Study& study, const StudyResult& res, const std::string& outDir) {
+  const GaitResult* patho = res.pathological();
+  ReportInput in(*study.model, res.normal, patho);
+  in.studyName = study.spec.name;
+  in.weakenedMuscles = study.weakness.names;
+  // The headline numbers as summary.json states them (core/gait/gait_summary.h).
+  const nlohmann::ordered_json normal = summarizeGait(*study.model, res.normal);
+  const nlohmann::ordered_json pathological = patho ? summarizeGait(*study.model, *patho) : nlohmann::ordered_json();
+  auto row = [&](const std::string& label, const char* key, const char* f) {
+    std::array<std::string, 3> r{label, fmt(normal[key].get<double>(), f), ""};
+    if (patho) r[2] = fmt(pathological[key].get<double>(), f);
+    in.headline.push_back(r);
+  };
+  row("speed (m/s)", "speed_m_s", "%.2f");
+  row("trunk lateral tilt range (deg)", "thorax_frontal_range_deg", "%.1f");
+  row("frontal angular momentum p-p (kg m^2/s)", "frontal_angular_momentum_p2p", "%.2f");
+  row("peak hip abduction moment (N m/kg)", "peak_hip_abduction_moment_nm_per_kg", "%.2f");
+  if (!study.weakness.muscles.empty()) {
+    std::array<std::string, 3> r{"weakened muscles' force integral (N s)", fmt(res.weakForceIntegralNormal, "%.1f"), ""};
+    if (patho) r[2] = fmt(res.weakForceIntegralPathological, "%.1f");
+    in.headline.push_back(r);
+  }
+  in.dataFiles = {"summary.json", "normal/motion.mot", "normal/muscle_forces.sto", "normal/joint_torques.sto",
+                  "normal/com.sto", "normal/angular_momentum.sto"};
+  if (patho)
+    for (const char* f : {"pathological/motion.mot", "pathological/muscle_forces.sto", "pathological/joint_torques.sto",
+                          "pathological/com.sto", "pathological/angular_momentum.sto", "optimization.sto"})
+      in.dataFiles.push_back(f);
+  return writeReport(in, outDir);
+}
+
+}  // namespace gaitapp

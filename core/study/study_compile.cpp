@@ -1,0 +1,139 @@
+#include "core/study/study_compile.h"
+
+#include <algorithm>
+
+#include "core/gait/plan_targets.h"
+#include "core/io/table.h"
+#include "core/plugin/plugin_loader.h"
+
+namespace gaitapp {
+
+namespace {
+
+// The model's foot, when it has one (a planner of a model without feet gets no foot defaults).
+std::optional<FootMeasures> modelFoot(const Model& model) {
+  if (model.bodyIndex("calcn_r") < 0 || model.bodyIndex("talus_r") < 0) return std::nullopt;
+  return measureFoot(model);
+}
+
+// Rethrows an error of a pipeline setting (element "foot.<name>") at its line in the study.
+[[noreturn]] void rethrowAtSetting(const InputError& e, const PropertyMap& pipeline) {
+  const std::string& key = e.loc().element;
+  if (e.loc().file.empty() && pipeline.has(key)) throw InputError(pipeline.locOf(key), e.message());
+  if (e.loc().file.empty() && key.rfind("foot.", 0) == 0)
+    throw InputError(pipeline.loc.file.empty() ? SourceLoc{pipeline.loc.file, 0, "pipeline"} : pipeline.loc,
+                     key + " (default): " + e.message());
+  throw e;
+}
+
+}  // namespace
+
+std::unique_ptr<Planner> makeStudyPlanner(const StudySpec& study, const Model& model, const Registry& registry) {
+  return makeStudyPlanner(study, model, registry, modelFoot(model));
+}
+
+std::unique_ptr<Planner> makeStudyPlanner(const StudySpec& study, const Model& model, const Registry& registry,
+                                          const std::optional<FootMeasures>& foot) {
+  PropertyMap props = study.planner;
+  auto setDefault = [&](const char* key, double v) {
+    if (!props.has(key)) props.values[key] = PropertyValue{formatDouble(v), study.plannerLoc.line};
+  };
+  setDefault("mass", model.totalMass());
+  setDefault("gravity", model.spec().gravity.norm());
+  // The feet's contact half width (the pipeline's, one default: PipelineSettings) bounds the
+  // planned ZMP in double support, for a planner that declares the setting.
+  const std::vector<ParamDoc>& declared = registry.planners.info(study.plannerType, study.plannerLoc).params;
+  if (std::any_of(declared.begin(), declared.end(), [](const ParamDoc& d) { return d.name == "foot_half_width"; }))
+    setDefault("foot_half_width", study.pipeline.getDouble("foot.half_width", PipelineSettings{}.footHalfWidth));
+  if (foot) {
+    const FootMeasures& fm = *foot;
+    // The planned ZMP stays inside the part of the foot on the ground: 1 cm ahead of the heel
+    // point at OTO; at HR (heel rise starts) 5 mm ahead of the ball line, which both the flat
+    // foot and the toes' footprint contain; at OIC, heel up, a quarter of the toe length ahead
+    // of the ball (docs/whole_body_ik.md, push-off).
+    setDefault("heel", fm.heel + 0.01);
+    setDefault("toe", fm.ball + 0.25 * (fm.tip - fm.ball));
+    setDefault("metatarsal", fm.ball + 0.005);
+  }
+  std::unique_ptr<Planner> planner = registry.planners.create(study.plannerType, study.plannerLoc, props);
+  // The study's own settings must be ones the planner declares (gaitapp plugins lists them),
+  // or bounds of its parameters p.
+  std::vector<std::string> known;
+  for (const ParamDoc& d : declared) known.push_back(d.name);
+  for (const PlanParameter& p : planner->parameters()) known.push_back("bounds." + p.name);
+  rejectUnknownKeys(study.planner, known, "<planner type=\"" + study.plannerType + "\">");
+  return planner;
+}
+
+PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<double>& forceScale) {
+  PipelineSettings s;
+  s.sampleRate = study.sampleRate;
+  s.cycles = study.cycles;
+  s.reserveOptimalForce = study.reserveOptimalForce;
+  s.muscleForceScale = forceScale;
+  const PropertyMap& p = study.pipeline;
+  // Every <pipeline> setting, once: its key and the field it sets (defaults: PipelineSettings).
+  const std::pair<const char*, double*> numbers[] = {
+      {"foot.clearance", &s.foot.clearance}, {"foot.pitch_ic", &s.foot.pitch_ic},     {"foot.pitch_to", &s.foot.pitch_to},
+      {"foot.mtp_to", &s.foot.mtp_to},       {"foot.tip_roll", &s.foot.tip_roll},     {"foot.mtp_return", &s.foot.mtp_return},
+      {"foot.l_s", &s.foot.l_s},             {"foot.apex_time", &s.foot.apex_time},   {"foot.half_width", &s.footHalfWidth},
+      {"ik.kp", &s.ik.kp},                   {"ik.kd", &s.ik.kd},                     {"ik.posture_k", &s.ik.posture_k},
+      {"ik.posture_d", &s.ik.posture_d},     {"ik.reg_weight", &s.ik.reg_weight},
+      {"ik.vertical_momentum_weight", &s.ik.vertical_momentum_weight}};
+  const std::pair<const char*, bool*> flags[] = {{"foot.toe_clearance", &s.foot.toe_clearance},
+                                                 {"include_passive", &s.includePassive},
+                                                 {"ik.vertical_momentum_hard", &s.ik.vertical_momentum_hard},
+                                                 {"ik.adapt_sagittal_momentum", &s.adaptSagittalMomentum}};
+  std::vector<std::string> known;
+  for (const auto& [key, field] : numbers) known.push_back(key);
+  for (const auto& [key, field] : flags) known.push_back(key);
+  rejectUnknownKeys(p, known, "<pipeline>");
+  for (const auto& [key, field] : numbers) *field = p.getDouble(key, *field);
+  for (const auto& [key, field] : flags) *field = p.getBool(key, *field);
+  if (!(s.footHalfWidth > 0)) throw InputError(p.locOf("foot.half_width"), "foot.half_width must be > 0 m");
+  try {
+    checkFootMotionParams(s.foot);
+  } catch (const InputError& e) {
+    rethrowAtSetting(e, p);
+  }
+  return s;
+}
+
+void loadStudyPlugins(const StudySpec& spec, Registry& registry) {
+  for (const auto& lib : spec.pluginLibraries) loadPlugin(registry, lib, SourceLoc{spec.file, 0, "plugins"});
+}
+
+Eigen::VectorXd Study::initialParameters() const {
+  const auto& params = planner->parameters();
+  Eigen::VectorXd p0(params.size());
+  for (size_t i = 0; i < params.size(); ++i) p0[i] = params[i].value;
+  return p0;
+}
+
+std::unique_ptr<const Study> compileStudy(const StudySpec& spec, const Registry& registry) {
+  auto study = std::make_unique<Study>();
+  study->spec = spec;
+  std::unique_ptr<Model> model = loadModel(spec.modelFile, registry);
+  // The foot, measured once: the planner's defaults and both pipelines use it.
+  const std::optional<FootMeasures> foot = modelFoot(*model);
+  study->planner = makeStudyPlanner(spec, *model, registry, foot);
+  std::vector<std::string> muscleNames;
+  for (const auto& m : model->muscles()) muscleNames.push_back(m.name);
+  study->weakness = spec.hasWeakness ? resolveWeakness(spec.weakness, muscleNames) : noWeakness(model->nmuscle());
+  if (spec.optimize) {
+    if (spec.objectives.empty()) throw InputError(spec.optimizer.loc, "<optimizer> needs at least one <objective>");
+    study->objective = std::make_unique<CompositeObjective>(registry, spec.objectives,
+                                                            objectiveContext(*model, study->weakness), spec.optimizer.loc);
+    study->outer = OuterOptions::fromSpec(spec.optimizer);
+  }
+  PipelineSettings healthy = makePipelineSettings(spec, {});
+  healthy.footMeasures = foot;
+  PipelineSettings weakened = makePipelineSettings(spec, study->weakness.soForceScale());
+  weakened.footMeasures = foot;
+  study->model = std::move(model);
+  study->healthy = std::make_unique<GaitPipeline>(*study->model, *study->planner, std::move(healthy));
+  study->weakened = std::make_unique<GaitPipeline>(*study->model, *study->planner, std::move(weakened));
+  return study;
+}
+
+}  // namespace gaitapp

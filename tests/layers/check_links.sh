@@ -1,0 +1,34 @@
+#!/bin/bash
+# The layer rule of docs/architecture.md: the lower library (libgaitapp_core.so) and the
+# gaitapp executable load no GL, libav, PLplot, FreeType or MPI library, directly or through
+# their dependencies (ldd lists the whole load closure); the report library does link the
+# render stack (a check that the pattern finds what it should). Fails naming the offender.
+# The gaitapp launcher itself loads no gaitapp library (app/main.cpp).
+# usage: check_links.sh CORE_LIB COMMANDS_LIB REPORT_LIB GAITAPP_EXE
+set -u
+heavy='lib(OSMesa|GL|GLX|EGL|LLVM|avcodec|avformat|avutil|swscale|plplot|freetype|png16|mpi|open-pal|open-rte|pmix)[.-]'
+status=0
+for f in "$1" "$2"; do
+  bad=$(ldd "$f" | grep -E "$heavy")
+  if [ -n "$bad" ]; then
+    echo "FAIL: $f loads heavy libraries:"
+    echo "$bad"
+    status=1
+  else
+    echo "ok: $f loads $(ldd "$f" | wc -l) libraries, none of GL/libav/PLplot/FreeType/MPI"
+  fi
+done
+for lib in OSMesa avcodec plplot freetype; do
+  if ! ldd "$3" | grep -qE "lib$lib[.-]"; then
+    echo "FAIL: $3 does not load lib$lib (the check's pattern is stale)"
+    status=1
+  fi
+done
+if ldd "$4" | grep -q "libgaitapp"; then
+  echo "FAIL: $4 links a gaitapp library (it must load them when a command runs):"
+  ldd "$4" | grep "libgaitapp"
+  status=1
+else
+  echo "ok: $4 loads $(ldd "$4" | wc -l) libraries, no gaitapp library"
+fi
+exit $status
