@@ -5,6 +5,10 @@
 #define OMPI_SKIP_MPICXX 1
 #define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
+// Every MPI call goes through Open MPI's profiling entry points (PMPI_*: the same functions).
+// libdmumps_seq, Ipopt's sequential MUMPS that libgaitapp_core loads, exports a fake MPI_Init,
+// MPI_Comm_rank and MPI_Finalize; this library is dlopen'ed after it, so the loader would bind
+// those names to the fakes ("MPI_Comm_size() called before MPI_INIT").
 
 #include <chrono>
 #include <cstdio>
@@ -53,18 +57,18 @@ void workerLoop(const std::vector<SweepStudy>& studies, const std::string& outDi
   for (;;) {
     // Poll rather than block: an idle rank (waiting for a continuation chain) costs no core.
     int index = -1, flag = 0;
-    while (MPI_Iprobe(0, kTagWork, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE), !flag)
+    while (PMPI_Iprobe(0, kTagWork, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE), !flag)
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    MPI_Recv(&index, 1, MPI_INT, 0, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    PMPI_Recv(&index, 1, MPI_INT, 0, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (index < 0) return;
     // The study file as rank 0 has it (a continuation study's is seeded there).
     MPI_Status st;
-    MPI_Probe(0, kTagXml, MPI_COMM_WORLD, &st);
+    PMPI_Probe(0, kTagXml, MPI_COMM_WORLD, &st);
     int count = 0;
-    MPI_Get_count(&st, MPI_CHAR, &count);
+    PMPI_Get_count(&st, MPI_CHAR, &count);
     SweepStudy study = studies[index];
     study.studyXml.assign(static_cast<size_t>(count), '\0');
-    MPI_Recv(study.studyXml.data(), count, MPI_CHAR, 0, kTagXml, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    PMPI_Recv(study.studyXml.data(), count, MPI_CHAR, 0, kTagXml, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     const std::string dir = (std::filesystem::path(outDir) / study.id).string();
     StudyOutcome o;
     try {
@@ -75,7 +79,7 @@ void workerLoop(const std::vector<SweepStudy>& studies, const std::string& outDi
       o.error = std::string("cannot run the study: ") + e.what();
     }
     const std::string msg = encode(index, o);
-    MPI_Send(msg.data(), static_cast<int>(msg.size()), MPI_CHAR, 0, kTagResult, MPI_COMM_WORLD);
+    PMPI_Send(msg.data(), static_cast<int>(msg.size()), MPI_CHAR, 0, kTagResult, MPI_COMM_WORLD);
   }
 }
 
@@ -103,8 +107,8 @@ SweepRunSummary masterLoop(const SweepSpec& spec, const std::vector<SweepStudy>&
       const int r = idle.back();
       idle.pop_back();
       const std::string& xml = book.study(index).studyXml;
-      MPI_Send(&index, 1, MPI_INT, r, kTagWork, MPI_COMM_WORLD);
-      MPI_Send(xml.data(), static_cast<int>(xml.size()), MPI_CHAR, r, kTagXml, MPI_COMM_WORLD);
+      PMPI_Send(&index, 1, MPI_INT, r, kTagWork, MPI_COMM_WORLD);
+      PMPI_Send(xml.data(), static_cast<int>(xml.size()), MPI_CHAR, r, kTagXml, MPI_COMM_WORLD);
       ++busy;
     }
   };
@@ -112,15 +116,15 @@ SweepRunSummary masterLoop(const SweepSpec& spec, const std::vector<SweepStudy>&
   while (busy > 0) {
     int flag = 0;
     MPI_Status st;
-    MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &flag, &st);
+    PMPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &flag, &st);
     if (!flag) {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
       continue;
     }
     int count = 0;
-    MPI_Get_count(&st, MPI_CHAR, &count);
+    PMPI_Get_count(&st, MPI_CHAR, &count);
     std::string msg(static_cast<size_t>(count), '\0');
-    MPI_Recv(msg.data(), count, MPI_CHAR, st.MPI_SOURCE, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    PMPI_Recv(msg.data(), count, MPI_CHAR, st.MPI_SOURCE, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     int index = -1;
     StudyOutcome o = decode(msg, index);
     book.record(index, o);
@@ -131,7 +135,7 @@ SweepRunSummary masterLoop(const SweepSpec& spec, const std::vector<SweepStudy>&
   }
   // Nothing left that can start: every rank stops.
   const int stop = -1;
-  for (int r = 1; r < nrank; ++r) MPI_Send(&stop, 1, MPI_INT, r, kTagWork, MPI_COMM_WORLD);
+  for (int r = 1; r < nrank; ++r) PMPI_Send(&stop, 1, MPI_INT, r, kTagWork, MPI_COMM_WORLD);
   sum.total = book.total();
   sum.reused = book.reused();
   sum.failed = book.failed();
@@ -145,10 +149,10 @@ SweepRunSummary masterLoop(const SweepSpec& spec, const std::vector<SweepStudy>&
 SweepRunSummary runSweepMpi(const SweepSpec& spec, const std::vector<SweepStudy>& studies, const std::string& outDir,
                             const SweepRunOptions& options) {
   const StudyFunction run = studyRunner(options);
-  MPI_Init(nullptr, nullptr);
+  PMPI_Init(nullptr, nullptr);
   int rank = 0, nrank = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &nrank);
+  PMPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  PMPI_Comm_size(MPI_COMM_WORLD, &nrank);
   SweepRunSummary sum;
   try {
     if (nrank == 1) {
@@ -163,9 +167,9 @@ SweepRunSummary runSweepMpi(const SweepSpec& spec, const std::vector<SweepStudy>
     // A rank cannot go on (e.g. rank 0 cannot write sweep.tsv): stop every rank.
     std::fprintf(stderr, "gaitapp: error: rank %d: %s\n", rank, e.what());
     std::fflush(stderr);
-    MPI_Abort(MPI_COMM_WORLD, 2);
+    PMPI_Abort(MPI_COMM_WORLD, 2);
   }
-  MPI_Finalize();
+  PMPI_Finalize();
   return sum;
 }
 
