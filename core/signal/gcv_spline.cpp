@@ -116,16 +116,16 @@ struct GcvSplineFitter {
   }
 };
 
-GcvSpline GcvSpline::fitWithSmoothing(const Eigen::VectorXd& x, const Eigen::VectorXd& y, double p,
-                                      const Eigen::VectorXd& weights) {
+void GcvSpline::checkFitInputs(const Eigen::VectorXd& x, const Eigen::VectorXd& y, double p) {
   const int n = static_cast<int>(x.size());
   GAITAPP_DEMAND(y.size() == n, "spline x and y sizes differ");
   GAITAPP_DEMAND(n >= 6, "a quintic spline needs at least 6 points");
   GAITAPP_DEMAND(p >= 0.0, "smoothing parameter must be non-negative");
   for (int i = 1; i < n; ++i) GAITAPP_DEMAND(x[i] > x[i - 1], "spline knots must increase strictly");
-  Eigen::VectorXd w = weights.size() == n ? weights : Eigen::VectorXd::Ones(n);
-  GcvSplineFitter f(x, w, p);
-  Eigen::VectorXd z = f.solve(y);
+}
+
+GcvSpline GcvSpline::fromSolution(const Eigen::VectorXd& x, const Eigen::VectorXd& z, double p) {
+  const int n = static_cast<int>(x.size());
   GcvSpline s;
   s.x_ = x;
   s.s_.resize(n);
@@ -138,6 +138,15 @@ GcvSpline GcvSpline::fitWithSmoothing(const Eigen::VectorXd& x, const Eigen::Vec
   }
   s.p_ = p;
   return s;
+}
+
+GcvSpline GcvSpline::fitWithSmoothing(const Eigen::VectorXd& x, const Eigen::VectorXd& y, double p,
+                                      const Eigen::VectorXd& weights) {
+  checkFitInputs(x, y, p);
+  const int n = static_cast<int>(x.size());
+  Eigen::VectorXd w = weights.size() == n ? weights : Eigen::VectorXd::Ones(n);
+  GcvSplineFitter f(x, w, p);
+  return fromSolution(x, f.solve(y), p);
 }
 
 GcvSpline GcvSpline::fit(const Eigen::VectorXd& x, const Eigen::VectorXd& y, double errorVariance) {
@@ -217,7 +226,16 @@ GcvSplineSet::GcvSplineSet(const Table& table, double errorVariance) : layout_(t
     throw InputError(SourceLoc{table.source, 0, ""},
                      "a quintic spline needs at least 6 rows, got " + std::to_string(table.nrow()));
   }
-  for (int c = 0; c < table.ncol(); ++c) splines_.push_back(GcvSpline::fit(table.time, table.data.col(c), errorVariance));
+  if (errorVariance == 0.0 && table.ncol() > 0) {
+    // Interpolating splines on one time column share one system: factorized once, solved per
+    // column (the same numbers as fitting each column alone).
+    for (int c = 0; c < table.ncol(); ++c) GcvSpline::checkFitInputs(table.time, table.data.col(c), 0.0);
+    GcvSplineFitter f(table.time, Eigen::VectorXd::Ones(table.nrow()), 0.0);
+    for (int c = 0; c < table.ncol(); ++c)
+      splines_.push_back(GcvSpline::fromSolution(table.time, f.solve(table.data.col(c)), 0.0));
+  } else {
+    for (int c = 0; c < table.ncol(); ++c) splines_.push_back(GcvSpline::fit(table.time, table.data.col(c), errorVariance));
+  }
   minX_ = table.time[0];
   maxX_ = table.time[table.nrow() - 1];
 }

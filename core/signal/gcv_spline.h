@@ -41,6 +41,12 @@ class GcvSpline {
   const Eigen::VectorXd& knots() const { return x_; }  // n knots
 
  private:
+  friend class GcvSplineSet;
+  // The spline of knots x from the solution z (3n: s, d, e per knot) of its system.
+  static GcvSpline fromSolution(const Eigen::VectorXd& x, const Eigen::VectorXd& z, double p);
+  // Sizes, knot order and p >= 0 (internal invariants).
+  static void checkFitInputs(const Eigen::VectorXd& x, const Eigen::VectorXd& y, double p);
+
   Eigen::VectorXd x_;  // n knots
   Eigen::VectorXd s_;  // n spline values at the knots
   Eigen::VectorXd d_;  // n first derivatives at the knots
