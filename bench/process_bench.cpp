@@ -8,6 +8,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,8 +24,12 @@ namespace gaitapp {
 
 namespace {
 
-// Wall time of one run of argv (stdout and stderr to /dev/null), s; < 0 if it failed.
-double runOnce(const std::vector<std::string>& argv) {
+struct ProcessTime {
+  double wall = -1, cpu = -1;  // s; wall < 0: the run failed
+};
+
+// Wall and CPU (user + system) time of one run of argv (stdout and stderr to /dev/null).
+ProcessTime runOnce(const std::vector<std::string>& argv) {
   std::vector<char*> a;
   for (const auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
   a.push_back(nullptr);
@@ -36,28 +41,35 @@ double runOnce(const std::vector<std::string>& argv) {
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, a[0], &fa, nullptr, a.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) return -1;
+  if (rc != 0) return {};
   int status = 0;
-  waitpid(pid, &status, 0);
-  const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? t : -1;
+  struct rusage ru {};
+  wait4(pid, &status, 0, &ru);
+  ProcessTime t;
+  t.cpu = ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + 1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  t.wall = WIFEXITED(status) && WEXITSTATUS(status) == 0 ? wall : -1;
+  return t;
 }
 
-// Median wall time of n runs (after one warm-up run), s; < 0 if any failed.
-double median(const std::vector<std::string>& argv, int n) {
-  if (runOnce(argv) < 0) return -1;
-  std::vector<double> t;
+// Medians of the wall and CPU times of n runs (after one warm-up run); wall < 0 if any failed.
+ProcessTime median(const std::vector<std::string>& argv, int n) {
+  if (runOnce(argv).wall < 0) return {};
+  std::vector<double> wall, cpu;
   for (int i = 0; i < n; ++i) {
-    const double s = runOnce(argv);
-    if (s < 0) return -1;
-    t.push_back(s);
+    const ProcessTime s = runOnce(argv);
+    if (s.wall < 0) return {};
+    wall.push_back(s.wall);
+    cpu.push_back(s.cpu);
   }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
 }
 
-void line(const char* what, double seconds, const char* goal, bool met) {
-  std::printf("%-44s %10.2f ms   goal %-16s %s\n", what, seconds * 1e3, goal, met ? "met" : "MISSED");
+void line(const char* what, const ProcessTime& t, const char* goal, bool met) {
+  std::printf("%-44s %10.2f ms (cpu %6.2f ms)   goal %-16s %s\n", what, t.wall * 1e3, t.cpu * 1e3, goal,
+              met ? "met" : "MISSED");
 }
 
 }  // namespace
@@ -65,53 +77,55 @@ void line(const char* what, double seconds, const char* goal, bool met) {
 void benchProcesses(const std::string& ref, const std::map<std::string, double>& base) {
   const std::string app = GAITAPP_APP_PATH;
   std::printf("whole gaitapp processes (median wall time; %s)\n", app.c_str());
-  const double help = median({app, "--help"}, 21);
-  if (help < 0) {
+  const ProcessTime help = median({app, "--help"}, 21);
+  if (help.wall < 0) {
     std::printf("gaitapp --help: FAILED to run\n");
     return;
   }
-  line("gaitapp --help (startup)", help, "<= 20 ms", help <= 20e-3);
+  line("gaitapp --help (startup)", help, "<= 20 ms", help.wall <= 20e-3);
 
   const std::string gait = ref + "/models/gait2392_thelen2003muscle.osim";
   if (!std::filesystem::exists(gait)) {
     std::printf("reference data absent: no inspect / so process benchmark\n");
     return;
   }
-  const double inspect = median({app, "inspect", gait}, 11);
+  const ProcessTime inspect = median({app, "inspect", gait}, 11);
   auto lb = base.find("load_build");
-  if (inspect < 0) {
+  if (inspect.wall < 0) {
     std::printf("gaitapp inspect: FAILED to run\n");
   } else if (lb != base.end()) {
-    const double ratio = lb->second / inspect;
-    std::printf("%-44s %10.2f ms   OpenSim load+initSystem %8.2f ms (in-process)   ratio %5.2fx   goal >= 3x %s\n",
-                "gaitapp inspect gait2392 (whole process)", inspect * 1e3, lb->second * 1e3, ratio,
-                ratio >= 3 ? "met" : "MISSED");
+    const double ratio = lb->second / inspect.wall;
+    std::printf("%-44s %10.2f ms (cpu %6.2f ms)   OpenSim load+initSystem %8.2f ms (in-process)   ratio %5.2fx   "
+                "goal >= 3x %s\n",
+                "gaitapp inspect gait2392 (whole process)", inspect.wall * 1e3, inspect.cpu * 1e3, lb->second * 1e3,
+                ratio, ratio >= 3 ? "met" : "MISSED");
   } else {
-    std::printf("%-44s %10.2f ms   (OpenSim not available)\n", "gaitapp inspect gait2392 (whole process)", inspect * 1e3);
+    line("gaitapp inspect gait2392 (whole process)", inspect, "(no OpenSim)", true);
   }
 
   // The reference StaticOptimization setup: 0.6-1.8 s, 6 Hz low-pass, GRF, residual actuators.
   const std::string walk = ref + "/subject01_walk1";
   const std::string out = (std::filesystem::temp_directory_path() / ("gaitapp_bench_so_" + std::to_string(getpid()))).string();
-  const double so = median({app, "so", "--model", ref + "/models/subject01_simbody_adjusted.osim", "--coordinates",
+  const ProcessTime so = median({app, "so", "--model", ref + "/models/subject01_simbody_adjusted.osim", "--coordinates",
                             walk + "/subject01_walk1_ik.mot", "--lowpass", "6", "--external-loads",
                             walk + "/subject01_walk1_grf.xml", "--actuators", walk + "/gait2392_SO_Residual_Actuators.xml",
                             "--start", "0.6", "--end", "1.8", "--out", out},
                            7);
   std::filesystem::remove_all(out);
   auto at = base.find("so_analyze_tool");
-  if (so < 0) {
+  if (so.wall < 0) {
     std::printf("gaitapp so subject01: FAILED to run\n");
   } else if (at != base.end()) {
-    const double ratio = at->second / so;
-    std::printf("%-44s %10.2f ms   OpenSim AnalyzeTool %10.1f ms   ratio %6.1fx   goal >= 300x %s\n",
-                "gaitapp so subject01 (whole process)", so * 1e3, at->second * 1e3, ratio, ratio >= 300 ? "met" : "MISSED");
+    const double ratio = at->second / so.wall;
+    std::printf("%-44s %10.2f ms (cpu %6.2f ms)   OpenSim AnalyzeTool %10.1f ms   ratio %6.1fx   goal >= 300x %s\n",
+                "gaitapp so subject01 (whole process)", so.wall * 1e3, so.cpu * 1e3, at->second * 1e3, ratio,
+                ratio >= 300 ? "met" : "MISSED");
     auto all = base.find("so_analyze_tool_with_load");
     if (all != base.end())
       std::printf("%-44s %10s      OpenSim AnalyzeTool incl. its model load %8.1f ms   ratio %6.1fx\n", "", "",
-                  all->second * 1e3, all->second / so);
+                  all->second * 1e3, all->second / so.wall);
   } else {
-    std::printf("%-44s %10.2f ms   (OpenSim not available)\n", "gaitapp so subject01 (whole process)", so * 1e3);
+    line("gaitapp so subject01 (whole process)", so, "(no OpenSim)", true);
   }
 }
 
