@@ -17,7 +17,7 @@
 #include "core/io/external_loads.h"
 #include "core/io/table.h"
 #include "core/so/static_optimization.h"
-#include "core/study/study_setup.h"
+#include "core/study/study_compile.h"
 #include "example_study.h"
 #include "test_support.h"
 
@@ -129,7 +129,7 @@ void replay(const std::string& example, const std::string& tag) {
   SoOptions so;
   so.drivenCoordinates = pipeline.drivenCoordinates();
   so.includePassive = settings.includePassive;
-  so.muscleStrength = settings.muscleStrength;
+  so.muscleForceScale = settings.muscleForceScale;
   const SoResult s = runStaticOptimization(*e.model, m, &loads, pipeline.reserves(), so);
   const Table mf = readStorage(dir + "/muscle_forces.sto");
   ASSERT_EQ(s.force.rows(), mf.nrow());

@@ -7,7 +7,7 @@
 
 #include "core/gait/gait_pipeline.h"
 #include "core/gait/plan_targets.h"
-#include "core/study/study_setup.h"
+#include "core/study/study_compile.h"
 #include "example_study.h"
 #include "test_support.h"
 
