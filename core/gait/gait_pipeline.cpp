@@ -46,7 +46,15 @@ GaitPipeline::GaitPipeline(const Model& model, const Planner& planner, PipelineS
   torso_ = model.bodyIndex("torso");
   if (!settings_.footMeasures) settings_.footMeasures = measureFoot(model);
   settings_.ik.sample_rate = settings_.sampleRate;
-  if (settings_.steadyStart) storeSteadyStart();
+  // A p0 whose run-in cannot be followed (e.g. a knee stretched in the second cycle) leaves
+  // the evaluations starting from rest, with a warning in every result.
+  if (settings_.steadyStart) {
+    try {
+      storeSteadyStart();
+    } catch (const NumericalError& e) {
+      steadyStartWarning_ = std::string("no steady start (evaluations start from rest): ") + e.what();
+    }
+  }
 }
 
 // Two cycles from rest at the planner's initial p (the sagittal momentum constant adapted
@@ -77,6 +85,7 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
   ws.so.resetWarmStart();
   ws.splitter.resetWarmStart();
   GaitResult r;
+  if (!steadyStartWarning_.empty()) r.warnings.push_back(steadyStartWarning_);
   for (const auto& pp : planner_.parameters()) r.parameterNames.push_back(pp.name);
   r.p = p;
 

@@ -72,6 +72,7 @@ class GaitPipeline {
 
  private:
   void storeSteadyStart();  // settings_.ik.seed_q, seed_u, sagittal_offset
+  std::string steadyStartWarning_;  // why there is no steady start ("" if there is)
   friend struct PipelineWorkspace;
   const Model& model_;
   const Planner& planner_;
