@@ -1,5 +1,5 @@
 // PlanTargets: the planner's centroidal plan and the footstep keyframes as whole-body IK
-// targets, on the eipm planner built as a study builds it (core/study/study_setup).
+// targets, on the eipm planner built as a study builds it (core/study/study_compile).
 #include "core/gait/plan_targets.h"
 
 #include <cstdio>

@@ -92,7 +92,7 @@ TEST_F(EipmConstraintsTest, ZmpSupportMarginIsTheEipmZmpsDistanceFromTheFootLine
   e.height = s.planner.getDouble("height", e.height);
   e.step_length = s.planner.getDouble("step_length", e.step_length);
   e.pivot_height = s.planner.getDouble("pivot_height", e.pivot_height);
-  // Foot points, mass and gravity as the study sets them (core/study/study_setup.cpp).
+  // Foot points, mass and gravity as the study sets them (core/study/study_compile.cpp).
   const FootMeasures fm = measureFoot(*model);
   e.heel = fm.heel + 0.01;
   e.toe = fm.ball + 0.25 * (fm.tip - fm.ball);
