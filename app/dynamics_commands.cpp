@@ -129,8 +129,13 @@ int runSo(Registry& registry, const std::vector<std::string>& args) {
     requireTimeRange(loadsSpec.data, m.time[0], m.time[m.nframe() - 1], "motion " + k.coordinatesFile);
     loads = bindExternalLoads(*model, loadsSpec);
   }
-  std::vector<BoundActuator> actuators;
-  if (o.has("actuators")) actuators = bindActuators(*model, readActuatorSet(o.require("actuators")));
+  // The model's own coordinate actuators, then the file's (OpenSim's StaticOptimization uses both).
+  std::vector<ActuatorSpec> actuatorSpecs = modelCoordinateActuators(*model);
+  if (o.has("actuators")) {
+    std::vector<ActuatorSpec> fromFile = readActuatorSet(o.require("actuators"));
+    actuatorSpecs.insert(actuatorSpecs.end(), fromFile.begin(), fromFile.end());
+  }
+  std::vector<BoundActuator> actuators = bindActuators(*model, actuatorSpecs);
   OutputDir out(o.require("out"));
   SoResult r = runStaticOptimization(*model, m, haveLoads ? &loads : nullptr, actuators, so);
   for (const auto& issue : r.issues) std::fprintf(stderr, "gaitapp: warning: %s\n", issue.describe().c_str());

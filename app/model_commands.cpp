@@ -2,6 +2,8 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/commands.h"
 #include "app/options.h"
@@ -46,18 +48,46 @@ int runInspect(Registry& registry, const std::vector<std::string>& args) {
                 c.independent >= 0 ? ("  coupled to " + model->coordinates()[c.independent].name).c_str() : "");
   std::printf("\nmuscles (%d):\n", model->nmuscle());
   for (const auto& m : model->muscles())
-    std::printf("  %-14s %-28s F0 %7.1f N  l0 %.4f m  lTs %.4f m  points %zu%s\n", m.name.c_str(), m.type.c_str(),
+    std::printf("  %-14s %-28s F0 %7.1f N  l0 %.4f m  lTs %.4f m  points %zu%s%s\n", m.name.c_str(), m.type.c_str(),
                 m.model->params().maxIsometricForce, m.model->params().optimalFiberLength,
-                m.model->params().tendonSlackLength, m.path.size(), m.appliesForce ? "" : "  (disabled)");
+                m.model->params().tendonSlackLength, m.path.size(),
+                (m.wraps.empty() ? std::string() : "  wraps " + std::to_string(m.wraps.size())).c_str(),
+                m.appliesForce ? "" : "  (disabled)");
+  if (!s.wrapObjects.empty()) {
+    std::printf("\nwrap objects (%zu):\n", s.wrapObjects.size());
+    for (const auto& w : s.wrapObjects) {
+      int users = 0;
+      for (const auto& m : model->muscles())
+        for (const auto& pw : m.wraps) users += model->wrapObjects()[pw.object].name == w.name;
+      std::string dims = w.kind == WrapKind::Cylinder ? "radius " + std::to_string(w.radius) + " length " + std::to_string(w.length)
+                       : w.kind == WrapKind::Sphere   ? "radius " + std::to_string(w.radius)
+                       : w.kind == WrapKind::Torus    ? "inner " + std::to_string(w.innerRadius) + " outer " + std::to_string(w.outerRadius)
+                                                      : "dimensions " + std::to_string(w.dimensions.x()) + " " +
+                                                            std::to_string(w.dimensions.y()) + " " + std::to_string(w.dimensions.z());
+      std::printf("  %-24s %-13s on %-12s %s  quadrant %s  used by %d path(s)%s%s\n", w.name.c_str(), w.type.c_str(),
+                  w.body.c_str(), dims.c_str(), w.quadrant.c_str(), users, w.active ? "" : "  (inactive)",
+                  w.kind == WrapKind::Ellipsoid || w.kind == WrapKind::Torus ? "  (wrapping over it not supported yet)" : "");
+    }
+  }
   if (!s.constraints.empty()) {
     std::printf("\nconstraints (%zu):\n", s.constraints.size());
     for (const auto& c : s.constraints)
       std::printf("  %-14s %s: %s = f(%s)%s\n", c.name.c_str(), c.type.c_str(), c.dependentCoordinate.c_str(),
                   c.independentCoordinates[0].c_str(), c.enforced ? "" : " (not enforced)");
   }
-  if (!model->otherForces().empty()) {
-    std::printf("\nother forces, kept but not simulated (%zu):\n", model->otherForces().size());
-    for (const auto& f : model->otherForces()) std::printf("  %s\n", f.c_str());
+  // Coordinate actuators are used by `gaitapp so` (as OpenSim's StaticOptimization does);
+  // every other non-muscle force is read and listed, not simulated.
+  std::vector<std::string> actuators, others;
+  for (const auto& f : model->otherForces())
+    (f.rfind("CoordinateActuator ", 0) == 0 || f.rfind("ActivationCoordinateActuator ", 0) == 0 ? actuators : others)
+        .push_back(f);
+  if (!actuators.empty()) {
+    std::printf("\ncoordinate actuators, used by static optimization (%zu):\n", actuators.size());
+    for (const auto& f : actuators) std::printf("  %s\n", f.c_str());
+  }
+  if (!others.empty()) {
+    std::printf("\nother forces, kept but not simulated (%zu):\n", others.size());
+    for (const auto& f : others) std::printf("  %s\n", f.c_str());
   }
   if (!s.ignored.empty()) std::printf("\nother components, not simulated: %zu (markers, probes, ...)\n", s.ignored.size());
   for (const auto& w : model->warnings()) std::printf("\nwarning: %s\n", w.c_str());

@@ -61,8 +61,8 @@ case("not_opensim_document.osim",
      sub(PIN, ('<OpenSimDocument Version="40000">', '<OpenSimModel Version="40000">'),
          ("</OpenSimDocument>", "</OpenSimModel>")),
      "<OpenSimModel", "not an OpenSim document")
-case("old_version.osim", sub(PIN, ('Version="40000"', 'Version="30000"')), "<OpenSimDocument",
-     "version 30000 is not supported")
+case("old_version.osim", sub(PIN, ('Version="40000"', 'Version="20000"')), "<OpenSimDocument",
+     "version 20000 is not supported")
 case("missing_model.osim",
      '<?xml version="1.0" encoding="UTF-8" ?>\n<OpenSimDocument Version="40000">\n</OpenSimDocument>\n',
      "<OpenSimDocument", "missing <Model> in OpenSimDocument")
@@ -151,12 +151,12 @@ case("path_point_missing_frame.osim",
      sub(PIN, ("<socket_parent_frame>/bodyset/bob</socket_parent_frame>",
                "<socket_parent_frame>/bodyset/rod</socket_parent_frame>")),
      "/bodyset/rod", "frame '/bodyset/rod' names a missing body 'rod'")
-case("wrap_object.osim",
+case("wrap_object_missing.osim",
      sub(PIN, ("<PathWrapSet>\n\t\t\t\t\t\t\t<objects />",
                "<PathWrapSet>\n\t\t\t\t\t\t\t<objects>\n\t\t\t\t\t\t\t\t<PathWrap name=\"flexor_wrap\">"
                "\n\t\t\t\t\t\t\t\t\t<wrap_object>drum</wrap_object>\n\t\t\t\t\t\t\t\t</PathWrap>"
                "\n\t\t\t\t\t\t\t</objects>")),
-     "<GeometryPath", "muscle 'flexor' wraps over 'drum': path wrapping is not supported yet")
+     '<PathWrap name="flexor_wrap">', "PathWrap of muscle 'flexor' names a missing wrap object 'drum'")
 case("zero_max_isometric_force.osim",
      sub(PIN, ("<max_isometric_force>500</max_isometric_force>", "<max_isometric_force>0</max_isometric_force>")),
      "<max_isometric_force>", "max_isometric_force must be in (0, inf], got 0")

@@ -61,6 +61,26 @@ struct CompiledPathPoint {
   std::array<int, 3> functionCoordinates{{-1, -1, -1}};        // Moving: coordinate of each
 };
 
+/// A wrap surface compiled to a body of the tree (docs/wrapping.md).
+struct CompiledWrapObject {
+  std::string name;
+  WrapKind kind = WrapKind::Cylinder;
+  int body = 0;                                          // index into Model::bodies()
+  Eigen::Matrix3d R_BW = Eigen::Matrix3d::Identity();    // wrap frame -> body
+  Eigen::Vector3d p_BW = Eigen::Vector3d::Zero();        // wrap frame origin in body, m
+  bool active = true;
+  int wrapAxis = -1;                                     // quadrant axis 0..2, -1 for all
+  int wrapSign = 0;                                      // quadrant side +1/-1, 0 for all
+  double radius = 0, length = 0;                         // cylinder, sphere, m
+};
+
+/// One PathWrap of a muscle, compiled.
+struct CompiledPathWrap {
+  int object = -1;            // index into Model::wrapObjects()
+  int rangeStart = 0;         // first PathPointSet index (0-based) considered
+  int rangeEnd = 0;           // last PathPointSet index (0-based) considered
+};
+
 /// A muscle: its constitutive model (a plugin) and its compiled path.
 struct MuscleInfo {
   std::string name;
@@ -68,6 +88,7 @@ struct MuscleInfo {
   bool appliesForce = true;
   std::unique_ptr<MuscleModel> model;
   std::vector<CompiledPathPoint> path;
+  std::vector<CompiledPathWrap> wraps;     // PathWrapSet order (empty: straight segments)
   std::vector<int> spannedCoordinates;     // coordinates whose moment arm can be non-zero
 };
 
@@ -95,6 +116,7 @@ class Model {
   const std::vector<CoordinateInfo>& coordinates() const { return coordinates_; }
   const std::vector<BodyInfo>& bodies() const { return bodies_; }
   const std::vector<MuscleInfo>& muscles() const { return muscles_; }
+  const std::vector<CompiledWrapObject>& wrapObjects() const { return wrapObjects_; }
   /// Index of a coordinate / body / muscle by name, or -1.
   int coordinateIndex(const std::string& name) const;
   int bodyIndex(const std::string& name) const;
@@ -127,6 +149,7 @@ class Model {
   std::vector<CoordinateInfo> coordinates_;
   std::vector<BodyInfo> bodies_;
   std::vector<MuscleInfo> muscles_;
+  std::vector<CompiledWrapObject> wrapObjects_;
   std::vector<std::string> otherForces_;
   std::vector<std::string> warnings_;
   int nq_ = 0, nu_ = 0;

@@ -180,6 +180,7 @@ class ModelBuilder {
     buildTree();
     buildCoordinates();
     buildConstraints();
+    buildWrapObjects();
     buildMuscles();
     at_ = SourceLoc{s.file, 0, "Model"};
     model_->system_->realizeTopology();
@@ -251,6 +252,10 @@ class ModelBuilder {
       case JointType::Pin: mi = SimTK::MobilizedBody::Pin(parent, X_PF, body, X_BM).getMobilizedBodyIndex(); break;
       case JointType::Slider: mi = SimTK::MobilizedBody::Slider(parent, X_PF, body, X_BM).getMobilizedBodyIndex(); break;
       case JointType::Ball: mi = SimTK::MobilizedBody::Ball(parent, X_PF, body, X_BM).getMobilizedBodyIndex(); break;
+      // OpenSim's UniversalJoint is Simbody's Universal: about x of the parent frame, then the new y.
+      case JointType::Universal:
+        mi = SimTK::MobilizedBody::Universal(parent, X_PF, body, X_BM).getMobilizedBodyIndex();
+        break;
       case JointType::Free: mi = SimTK::MobilizedBody::Free(parent, X_PF, body, X_BM).getMobilizedBodyIndex(); break;
       case JointType::Custom: mi = addCustom(parent, X_PF, body, X_BM, j); break;
       default: throw InputError(j.loc, "joint type not supported");
@@ -387,6 +392,52 @@ class ModelBuilder {
     return b;
   }
 
+  // Wrap surfaces in their bodies; quadrants as OpenSim's WrapObject reads them.
+  void buildWrapObjects() {
+    for (const auto& w : model_->spec_.wrapObjects) {
+      CompiledWrapObject c;
+      c.name = w.name;
+      c.kind = w.kind;
+      c.body = bodyOrThrow(w.body, w.loc, w.type + " '" + w.name + "'");
+      SimTK::Transform X_BW = transformOf(FrameRef{w.body, w.translation, w.rotation});
+      c.R_BW = toEigen(X_BW.R());
+      c.p_BW = w.translation;
+      c.active = w.active;
+      if (w.quadrant != "all") {
+        c.wrapSign = w.quadrant[0] == '-' ? -1 : 1;
+        c.wrapAxis = w.quadrant[1] - 'x';
+      }
+      c.radius = w.radius;
+      c.length = w.length;
+      model_->wrapObjects_.push_back(std::move(c));
+    }
+  }
+
+  // The PathWrapSet of muscle f, compiled against the wrap objects and its path points.
+  std::vector<CompiledPathWrap> compilePathWraps(const ForceSpec& f) const {
+    std::vector<CompiledPathWrap> out;
+    const int npoints = static_cast<int>(f.path.points.size());
+    for (const auto& pw : f.path.wraps) {
+      CompiledPathWrap c;
+      const auto& objs = model_->wrapObjects_;
+      for (size_t i = 0; i < objs.size(); ++i)
+        if (objs[i].name == pw.wrapObject) c.object = static_cast<int>(i);
+      if (c.object < 0)
+        throw InputError(pw.loc, "PathWrap of muscle '" + f.name + "' names a missing wrap object '" + pw.wrapObject + "'");
+      const WrapObjectSpec& ws = model_->spec_.wrapObjects[c.object];
+      if (ws.kind == WrapKind::Ellipsoid || ws.kind == WrapKind::Torus)
+        throw InputError(pw.loc, "muscle '" + f.name + "' wraps over " + ws.type + " '" + ws.name +
+                                     "': wrapping over " + ws.type + " is not supported yet (supported: WrapCylinder, WrapSphere)");
+      c.rangeStart = pw.rangeStart < 1 ? 0 : pw.rangeStart - 1;
+      c.rangeEnd = pw.rangeEnd < 1 ? npoints - 1 : pw.rangeEnd - 1;
+      if (c.rangeStart >= npoints || c.rangeEnd >= npoints || c.rangeStart > c.rangeEnd)
+        throw InputError(pw.loc, "PathWrap of muscle '" + f.name + "' has range " + std::to_string(pw.rangeStart) + " " +
+                                     std::to_string(pw.rangeEnd) + " outside its " + std::to_string(npoints) + " path points");
+      out.push_back(c);
+    }
+    return out;
+  }
+
   void buildMuscles() {
     for (const auto& f : model_->spec_.forces) {
       at_ = f.loc;
@@ -428,9 +479,12 @@ class ModelBuilder {
           }
         mi.path.push_back(std::move(cp));
       }
-      // Coordinates between the path's bodies (any coordinate on the tree path between them).
+      mi.wraps = compilePathWraps(f);
+      // Coordinates between the path's bodies (any coordinate on the tree path between them),
+      // the wrap surfaces' bodies included.
       std::vector<int> bodies;
       for (const auto& cp : mi.path) bodies.push_back(cp.body);
+      for (const auto& w : mi.wraps) bodies.push_back(model_->wrapObjects_[w.object].body);
       for (size_t a = 0; a < bodies.size(); ++a)
         for (size_t b = a + 1; b < bodies.size(); ++b) markBetween(bodies[a], bodies[b], spans);
       for (size_t c = 0; c < spans.size(); ++c) {

@@ -94,9 +94,37 @@ struct PathPointSpec {
   SourceLoc loc;
 };
 
+/// A PathWrap: one wrap object a path may wrap over (docs/wrapping.md).
+struct PathWrapSpec {
+  std::string wrapObject;        // name of a WrapObject on some body
+  std::string method = "hybrid"; // hybrid, midpoint or axial (ellipsoids only)
+  int rangeStart = -1, rangeEnd = -1;  // 1-based PathPointSet indices; < 1: first / last point
+  SourceLoc loc;
+};
+
 struct GeometryPathSpec {
   std::vector<PathPointSpec> points;
-  std::vector<std::string> wraps;  // names of wrap objects used (not supported yet)
+  std::vector<PathWrapSpec> wraps;  // in PathWrapSet order
+  SourceLoc loc;
+};
+
+enum class WrapKind { Cylinder, Sphere, Ellipsoid, Torus };
+
+/// A wrap surface fixed in a body (WrapObjectSet member). Its frame W: X_BW =
+/// (R(xyz_body_rotation), translation); a cylinder's axis is W's z, centred on the origin.
+struct WrapObjectSpec {
+  std::string type;                                      // WrapCylinder, WrapSphere, ...
+  std::string name;
+  WrapKind kind = WrapKind::Cylinder;
+  std::string body;                                      // body name ("ground" for ground)
+  bool active = true;
+  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();    // body-fixed X-Y-Z angles, rad
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero(); // origin of W in the body, m
+  std::string quadrant = "all";                          // all, +x, -x, +y, -y, +z, -z
+  double radius = 0;                                     // cylinder, sphere, m
+  double length = 0;                                     // cylinder, m
+  Eigen::Vector3d dimensions = Eigen::Vector3d::Zero();  // ellipsoid semi-axes, m
+  double innerRadius = 0, outerRadius = 0;               // torus, m
   SourceLoc loc;
 };
 
@@ -140,6 +168,7 @@ struct ModelSpec {
   std::vector<CoordinateSpec> coordinates;  // CoordinateSet order (file order)
   std::vector<ConstraintSpec> constraints;
   std::vector<ForceSpec> forces;            // ForceSet order
+  std::vector<WrapObjectSpec> wrapObjects;  // every body's WrapObjectSet, body order
   std::vector<OtherComponentSpec> ignored;  // read and reported by inspect, not simulated
 };
 

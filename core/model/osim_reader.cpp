@@ -9,6 +9,8 @@
 #include <Eigen/Geometry>
 
 #include "core/io/xml_util.h"
+#include "core/model/osim_upgrade.h"
+#include "core/model/osim_wrap_reader.h"
 
 namespace gaitapp {
 
@@ -39,8 +41,8 @@ std::string num(double v) {
   os << v;
   return os.str();
 }
-const std::set<std::string> kJointTypes = {"CustomJoint", "PinJoint", "WeldJoint",
-                                           "FreeJoint",   "BallJoint", "SliderJoint"};
+const std::set<std::string> kJointTypes = {"CustomJoint", "PinJoint",   "WeldJoint",      "FreeJoint",
+                                           "BallJoint",   "SliderJoint", "UniversalJoint"};
 const std::set<std::string> kPathPointTypes = {"PathPoint", "ConditionalPathPoint", "MovingPathPoint"};
 
 // A PhysicalOffsetFrame before resolution: parent path + offset.
@@ -200,6 +202,7 @@ void Reader::readBodies(const XMLElement* set) {
         gs.frame = FrameRef{b.name};
         b.geometry.push_back(gs);
       }
+    if (const XMLElement* ws = xml::child(e, "WrapObjectSet")) readWrapObjectSet(file_, ws, b.name, spec_.wrapObjects);
     bodyNames_.insert(b.name);
     spec_.bodies.push_back(std::move(b));
   }
@@ -212,11 +215,12 @@ void Reader::readJoint(const XMLElement* j) {
   js.loc = loc(j);
   if (!kJointTypes.count(js.type))
     throw InputError(js.loc, "unknown joint type '" + js.type + "'; supported: CustomJoint, PinJoint, "
-                             "WeldJoint, FreeJoint, BallJoint, SliderJoint");
+                             "WeldJoint, FreeJoint, BallJoint, SliderJoint, UniversalJoint");
   if (js.name.empty()) throw InputError(js.loc, "joint has no name");
   static const std::map<std::string, JointType> kinds = {
       {"CustomJoint", JointType::Custom}, {"PinJoint", JointType::Pin},   {"WeldJoint", JointType::Weld},
-      {"FreeJoint", JointType::Free},     {"BallJoint", JointType::Ball}, {"SliderJoint", JointType::Slider}};
+      {"FreeJoint", JointType::Free},     {"BallJoint", JointType::Ball}, {"SliderJoint", JointType::Slider},
+      {"UniversalJoint", JointType::Universal}};
   js.kind = kinds.at(js.type);
 
   // Frames owned by the joint.
@@ -277,6 +281,7 @@ void Reader::readJoint(const XMLElement* j) {
   switch (js.kind) {
     case JointType::Weld: expected = 0; break;
     case JointType::Pin: case JointType::Slider: expected = 1; break;
+    case JointType::Universal: expected = 2; break;
     case JointType::Ball: expected = 3; break;
     case JointType::Free: expected = 6; break;
     default: expected = js.coordinates.size();
@@ -286,6 +291,8 @@ void Reader::readJoint(const XMLElement* j) {
                                  " coordinates, got " + std::to_string(js.coordinates.size()));
   if (js.kind == JointType::Pin) setMotion(js.coordinates[0], MotionType::Rotational);
   if (js.kind == JointType::Slider) setMotion(js.coordinates[0], MotionType::Translational);
+  if (js.kind == JointType::Universal)
+    for (const auto& c : js.coordinates) setMotion(c, MotionType::Rotational);
   if (js.kind == JointType::Ball || js.kind == JointType::Free)
     for (size_t i = 0; i < js.coordinates.size(); ++i)
       setMotion(js.coordinates[i], i < 3 ? MotionType::Rotational : MotionType::Translational);
@@ -431,7 +438,7 @@ void Reader::readGeometryPath(const XMLElement* gp, GeometryPathSpec& path, cons
     path.points.push_back(std::move(pt));
   }
   if (const XMLElement* pws = xml::child(gp, "PathWrapSet"))
-    for (const XMLElement* w : xml::setObjects(pws)) path.wraps.push_back(xml::childText(w, "wrap_object", xml::nameAttr(w)));
+    path.wraps = readPathWrapSet(file_, pws, muscle);
   if (path.points.size() < 2)
     throw InputError(path.loc, "muscle '" + muscle + "' has a path with " + std::to_string(path.points.size()) +
                                    " point(s); at least 2 are needed");
@@ -464,10 +471,12 @@ ModelSpec Reader::read(const std::string& text) {
   if (std::string(root->Name()) != "OpenSimDocument")
     throw InputError(loc(root), "not an OpenSim document (root element must be OpenSimDocument)");
   int version = root->IntAttribute("Version", 0);
-  if (version < 40000)
+  if (version < 30000)
     throw InputError(loc(root), "OpenSim document version " + std::to_string(version) +
-                                    " is not supported (need 40000 or later; convert it with OpenSim 4)");
+                                    " is not supported (need 30000 or later; convert it with OpenSim 4)");
   const XMLElement* m = xml::requireChild(file_, root, "Model");
+  // OpenSim 3.x layout (joints inside bodies, isDisabled, ...) -> 4.0, as OpenSim 4 does on load.
+  if (version < 40000) upgradeOsim30(doc, const_cast<XMLElement*>(m), file_);
   spec_.name = xml::nameAttr(m);
   spec_.file = file_;
   spec_.credits = xml::childText(m, "credits");
@@ -481,6 +490,8 @@ ModelSpec Reader::read(const std::string& text) {
   for (const XMLElement* c = m->FirstChildElement(); c; c = c->NextSiblingElement())
     if (!known.count(c->Name())) throw InputError(loc(c), "unknown element in <Model>");
 
+  if (const XMLElement* g = xml::child(m, "Ground"))
+    if (const XMLElement* ws = xml::child(g, "WrapObjectSet")) readWrapObjectSet(file_, ws, "ground", spec_.wrapObjects);
   if (const XMLElement* bs = xml::child(m, "BodySet")) readBodies(bs);
   if (const XMLElement* js = xml::child(m, "JointSet")) readJoints(js);
   if (const XMLElement* cs = xml::child(m, "ConstraintSet")) readConstraints(cs);
@@ -489,11 +500,6 @@ ModelSpec Reader::read(const std::string& text) {
     if (const XMLElement* s = xml::child(m, setName))
       for (const XMLElement* o : xml::setObjects(s)) spec_.ignored.push_back({o->Name(), xml::nameAttr(o), loc(o)});
 
-  // Wrap objects are not supported yet (gait2392 uses none).
-  for (const auto& f : spec_.forces)
-    if (!f.path.wraps.empty())
-      throw InputError(f.path.loc, "muscle '" + f.name + "' wraps over '" + f.path.wraps[0] +
-                                       "': path wrapping is not supported yet");
   return std::move(spec_);
 }
 

@@ -13,36 +13,6 @@ namespace gaitapp {
 
 namespace {
 constexpr int kMaxPathBodies = 16;
-
-
-// Active points of one muscle in ground; records each point's index in the path if asked.
-int collectActivePoints(const Model& model, const SimTK::State& s, const MuscleInfo& mi,
-                        Eigen::Matrix<double, 3, Eigen::Dynamic>& points, Eigen::VectorXi* pointIndex) {
-  const auto& coords = model.coordinates();
-  const SimTK::Vector& Q = s.getQ();
-  int n = 0;
-  for (int k = 0; k < static_cast<int>(mi.path.size()); ++k) {
-    const CompiledPathPoint& p = mi.path[k];
-    if (p.kind == PathPointKind::Conditional) {
-      double qc = Q[coords[p.coordinate].qIndex];
-      if (qc < p.rangeMin || qc > p.rangeMax) continue;
-    }
-    const SimTK::Transform& X_GB = model.matter().getMobilizedBody(model.bodies()[p.body].mobod).getBodyTransform(s);
-    Eigen::Vector3d loc = p.location;
-    if (p.kind == PathPointKind::Moving) {
-      Eigen::Vector3d sF;
-      for (int i = 0; i < 3; ++i) {
-        int c = p.functionCoordinates[i];
-        sF[i] = p.functions[i]->value(c >= 0 ? Q[coords[c].qIndex] : 0.0);
-      }
-      loc = p.p_BF + p.R_BF * sF;
-    }
-    points.col(n) = toEigen(X_GB.p()) + toEigen(X_GB.R()) * loc;
-    if (pointIndex) (*pointIndex)[n] = k;
-    ++n;
-  }
-  return n;
-}
 }  // namespace
 
 PathData::PathData(const Model& model)
@@ -51,10 +21,14 @@ PathData::PathData(const Model& model)
       dLdu(Eigen::MatrixXd::Zero(model.nmuscle(), model.nu())),
       momentArm(Eigen::MatrixXd::Zero(model.nmuscle(), model.ncoord())),
       X_GB(model.nbody()) {
-  size_t maxPoints = 2;
-  for (const auto& m : model.muscles()) maxPoints = std::max(maxPoints, m.path.size());
-  points.resize(3, static_cast<Eigen::Index>(maxPoints));
-  pointIndex.resize(static_cast<Eigen::Index>(maxPoints));
+  int capacity = 2;
+  size_t maxWraps = 0;
+  for (const auto& m : model.muscles()) {
+    capacity = std::max(capacity, pathNodeCapacity(m));
+    maxWraps = std::max(maxWraps, m.wraps.size());
+  }
+  nodes.resize(capacity);
+  nodes.surface.resize(maxWraps);
 }
 
 void computeMusclePaths(const Model& model, ModelData& data, PathData& out) {
@@ -68,8 +42,10 @@ void computeMusclePaths(const Model& model, ModelData& data, PathData& out) {
 
   for (int m = 0; m < model.nmuscle(); ++m) {
     const MuscleInfo& mi = model.muscles()[m];
-    // 1. Active points in ground.
-    const int n = collectActivePoints(model, s, mi, out.points, &out.pointIndex);
+    // 1. Active points in ground, with the tangent points of the wraps inserted.
+    PathNodes& nodes = out.nodes;
+    buildPathNodes(model, mi, s, out.X_GB, nodes);
+    const int n = nodes.n;
 
     // 2. Length and per-point coefficient f_k = e_{k-1} - e_k (dL = sum f_k . dp_k).
     double L = 0;
@@ -79,25 +55,29 @@ void computeMusclePaths(const Model& model, ModelData& data, PathData& out) {
     int nb = 0;
     auto rowRef = out.dLdu.row(m);
     rowRef.setZero();
+    // An arc over a wrap surface adds its length and, its tangent points being fixed to the
+    // surface at a stationary length (docs/wrapping.md), no direction term (e = 0).
     for (int k = 0; k < n; ++k) {
       Eigen::Vector3d e = Eigen::Vector3d::Zero();
-      if (k + 1 < n) {
-        Eigen::Vector3d d = out.points.col(k + 1) - out.points.col(k);
+      if (k + 1 < n && nodes.onSurface(mi, k + 1)) {
+        L += nodes.arc[k + 1];
+      } else if (k + 1 < n) {
+        Eigen::Vector3d d = nodes.p.col(k + 1) - nodes.p.col(k);
         double len = d.norm();
         L += len;
         if (len > 1e-12) e = d / len;
       }
       Eigen::Vector3d f = ePrev - e;
       ePrev = e;
-      const CompiledPathPoint& p = mi.path[out.pointIndex[k]];
-      if (p.body == 0) continue;  // ground does not move
-      const SimTK::Transform& X_GB = out.X_GB[p.body];
-      Eigen::Vector3d r = out.points.col(k) - toEigen(X_GB.p());
+      const int body = nodes.body[k];
+      if (body == 0) continue;  // ground does not move
+      const SimTK::Transform& X_GB = out.X_GB[body];
+      Eigen::Vector3d r = nodes.p.col(k) - toEigen(X_GB.p());
       int slot = 0;
-      while (slot < nb && bodyIds[slot] != p.body) ++slot;
+      while (slot < nb && bodyIds[slot] != body) ++slot;
       if (slot == nb) {
         GAITAPP_DEMAND(nb < kMaxPathBodies, "path crosses too many bodies");
-        bodyIds[nb] = p.body;
+        bodyIds[nb] = body;
         F[nb].setZero();
         M[nb].setZero();
         ++nb;
@@ -105,7 +85,8 @@ void computeMusclePaths(const Model& model, ModelData& data, PathData& out) {
       F[slot] += f;
       M[slot] += r.cross(f);
       // Moving point: its location also moves with its coordinate(s) in the body frame.
-      if (p.kind == PathPointKind::Moving) {
+      if (nodes.point[k] >= 0 && mi.path[nodes.point[k]].kind == PathPointKind::Moving) {
+        const CompiledPathPoint& p = mi.path[nodes.point[k]];
         Eigen::Matrix3d R_GF = toEigen(X_GB.R()) * p.R_BF;
         for (int i = 0; i < 3; ++i) {
           int c = p.functionCoordinates[i];
@@ -159,9 +140,12 @@ int activePathPoints(const Model& model, const ModelData& data, int muscle,
     throw InputError("activePathPoints: muscle index " + std::to_string(muscle) + " out of range, expected 0.." +
                      std::to_string(model.nmuscle() - 1));
   const MuscleInfo& mi = model.muscles()[muscle];
-  if (points.cols() < static_cast<Eigen::Index>(mi.path.size()))
-    points.resize(3, static_cast<Eigen::Index>(mi.path.size()));
-  return collectActivePoints(model, data.state, mi, points, nullptr);
+  std::vector<SimTK::Transform> X_GB(model.nbody());
+  for (int b = 0; b < model.nbody(); ++b)
+    X_GB[b] = model.matter().getMobilizedBody(model.bodies()[b].mobod).getBodyTransform(data.state);
+  PathNodes nodes(pathNodeCapacity(mi));
+  buildPathNodes(model, mi, data.state, X_GB, nodes);
+  return samplePathNodes(model, mi, X_GB, nodes, 0.005, points);
 }
 
 }  // namespace gaitapp

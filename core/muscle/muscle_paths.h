@@ -8,6 +8,7 @@
 
 #include "core/model/model.h"
 #include "core/model/model_data.h"
+#include "core/muscle/path_wrapping.h"
 
 namespace gaitapp {
 
@@ -21,19 +22,18 @@ struct PathData {
   Eigen::MatrixXd momentArm;  // nmuscle x ncoord, r = -dL/dq along couplings, m (or -)
   // scratch (sized once)
   std::vector<SimTK::Transform> X_GB;                // nbody, body poses in ground
-  Eigen::Matrix<double, 3, Eigen::Dynamic> points;  // 3 x maxPoints, active point positions in ground
-  Eigen::VectorXi pointIndex;                        // maxPoints, index into the muscle's path
+  PathNodes nodes;                                   // the current muscle's path (wrap tangent points included)
 };
 
 /// Computes every muscle's length, speed and moment arms at data.state, which must be
 /// realized to Velocity (use setCoordinatesAndSpeeds). Allocates nothing.
 void computeMusclePaths(const Model& model, ModelData& data, PathData& out);
 
-/// Positions in ground of the active path points of muscle `muscle` (conditional points
-/// outside their range are skipped, moving points are evaluated) at data.state, which must
-/// be realized to Position. Writes the first n columns of `points` (resized only if it has
-/// fewer than the muscle's path points) and returns n. Used by the renderer
-/// (core/render/scene.h) and by computeMusclePaths.
+/// Positions in ground along the path of muscle `muscle` (conditional points outside their
+/// range are skipped, moving points are evaluated, arcs over wrap surfaces are sampled every
+/// 5 mm) at data.state, which must be realized to Position. Writes the first n columns of
+/// `points` (resized if it has too few) and returns n. Used by the renderer
+/// (core/render/scene.h).
 int activePathPoints(const Model& model, const ModelData& data, int muscle,
                      Eigen::Matrix<double, 3, Eigen::Dynamic>& points);
 

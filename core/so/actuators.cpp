@@ -1,5 +1,7 @@
 #include "core/so/actuators.h"
 
+#include <limits>
+
 namespace gaitapp {
 
 namespace {
@@ -34,6 +36,34 @@ std::vector<BoundActuator> bindActuators(const Model& model, const std::vector<A
     if (!(s.minControl <= s.maxControl))
       throw InputError(s.loc, "actuator '" + s.name + "' has min_control > max_control");
     out.push_back(b);
+  }
+  return out;
+}
+
+std::vector<ActuatorSpec> modelCoordinateActuators(const Model& model) {
+  std::vector<ActuatorSpec> out;
+  for (const ForceSpec& f : model.spec().forces) {
+    if (f.type != "CoordinateActuator" && f.type != "ActivationCoordinateActuator") continue;
+    if (!f.appliesForce) continue;
+    ActuatorSpec a;
+    a.kind = ActuatorKind::Coordinate;
+    a.name = f.name;
+    a.loc = f.loc;
+    a.coordinate = f.properties.getString("coordinate", "");
+    a.optimalForce = f.properties.getDouble("optimal_force", 1.0);
+    // min/max_control may be written -Inf / Inf (unbounded).
+    auto bound = [&](const char* key, double fallback) {
+      const std::string t = f.properties.getString(key, "");
+      if (t.empty()) return fallback;
+      if (t == "Inf" || t == "inf" || t == "+Inf") return std::numeric_limits<double>::infinity();
+      if (t == "-Inf" || t == "-inf") return -std::numeric_limits<double>::infinity();
+      return f.properties.getDouble(key, fallback);
+    };
+    a.minControl = bound("min_control", a.minControl);
+    a.maxControl = bound("max_control", a.maxControl);
+    if (a.minControl > a.maxControl)
+      throw InputError(f.properties.locOf("min_control"), "actuator '" + f.name + "' has min_control > max_control");
+    out.push_back(a);
   }
   return out;
 }

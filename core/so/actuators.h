@@ -23,6 +23,11 @@ struct BoundActuator {
 /// actuator's element.
 std::vector<BoundActuator> bindActuators(const Model& model, const std::vector<ActuatorSpec>& specs);
 
+/// The model's own enabled CoordinateActuators and ActivationCoordinateActuators (the latter's
+/// activation taken as the control, its range min_control..max_control), which OpenSim's
+/// StaticOptimization uses with the muscles. Their coordinates are checked by bindActuators.
+std::vector<ActuatorSpec> modelCoordinateActuators(const Model& model);
+
 /// A CoordinateActuator on each listed coordinate (name "reserve_<coordinate>").
 std::vector<BoundActuator> reserveActuators(const Model& model, const std::vector<int>& coordinates,
                                             double optimalForce, double maxControl);
