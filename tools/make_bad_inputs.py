@@ -61,8 +61,8 @@ case("not_opensim_document.osim",
      sub(PIN, ('<OpenSimDocument Version="40000">', '<OpenSimModel Version="40000">'),
          ("</OpenSimDocument>", "</OpenSimModel>")),
      "<OpenSimModel", "not an OpenSim document")
-case("old_version.osim", sub(PIN, ('Version="40000"', 'Version="20000"')), "<OpenSimDocument",
-     "version 20000 is not supported")
+case("old_version.osim", sub(PIN, ('Version="40000"', 'Version="10500"')), "<OpenSimDocument",
+     "version 10500 is not supported")
 case("missing_model.osim",
      '<?xml version="1.0" encoding="UTF-8" ?>\n<OpenSimDocument Version="40000">\n</OpenSimDocument>\n',
      "<OpenSimDocument", "missing <Model> in OpenSimDocument")

@@ -471,11 +471,11 @@ ModelSpec Reader::read(const std::string& text) {
   if (std::string(root->Name()) != "OpenSimDocument")
     throw InputError(loc(root), "not an OpenSim document (root element must be OpenSimDocument)");
   int version = root->IntAttribute("Version", 0);
-  if (version < 30000)
+  if (version < 20000)
     throw InputError(loc(root), "OpenSim document version " + std::to_string(version) +
-                                    " is not supported (need 30000 or later; convert it with OpenSim 4)");
+                                    " is not supported (need 20000 or later; convert it with OpenSim 4)");
   const XMLElement* m = xml::requireChild(file_, root, "Model");
-  // OpenSim 3.x layout (joints inside bodies, isDisabled, ...) -> 4.0, as OpenSim 4 does on load.
+  // OpenSim 2.x/3.x layout (joints inside bodies, isDisabled, ...) -> 4.0, as OpenSim 4 does on load.
   if (version < 40000) upgradeOsim30(doc, const_cast<XMLElement*>(m), file_);
   spec_.name = xml::nameAttr(m);
   spec_.file = file_;

@@ -1,5 +1,6 @@
 #include "core/model/osim_upgrade.h"
 
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,25 @@ XMLElement* addText(tinyxml2::XMLDocument& doc, XMLElement* parent, const char* 
 
 std::string childText(const XMLElement* e, const char* name, const std::string& fallback) {
   const XMLElement* c = e->FirstChildElement(name);
-  return c && c->GetText() ? std::string(c->GetText()) : fallback;
+  if (!c || !c->GetText()) return fallback;
+  std::string t = c->GetText();
+  const auto a = t.find_first_not_of(" \t\r\n"), b = t.find_last_not_of(" \t\r\n");
+  return a == std::string::npos ? fallback : t.substr(a, b - a + 1);
+}
+
+// OpenSim 4 writes the converted joint frames with a default std::ostream (6 significant
+// digits: XMLDocument::addPhysicalOffsetFrame30505_30517), so a 3.0 model's joint frames are
+// rounded on load; the same rounding keeps gaitapp's model equal to OpenSim's.
+std::string sixDigits(const std::string& text) {
+  std::istringstream in(text);
+  std::ostringstream out;
+  double v;
+  bool first = true;
+  while (in >> v) {
+    out << (first ? "" : " ") << v;
+    first = false;
+  }
+  return first ? text : out.str();
 }
 
 std::string bodyPath(const std::string& body, const std::string& ground) {
@@ -37,7 +56,9 @@ std::string bodyPath(const std::string& body, const std::string& ground) {
 // Renames element `from` (a child of e) to `to` with its text mapped to a frame path.
 void socketFromBody(XMLElement* e, const char* from, const char* to, const std::string& ground) {
   if (XMLElement* b = e->FirstChildElement(from)) {
-    const std::string name = b->GetText() ? b->GetText() : "";
+    std::string name = b->GetText() ? b->GetText() : "";
+    const auto first = name.find_first_not_of(" \t\r\n"), last = name.find_last_not_of(" \t\r\n");
+    name = first == std::string::npos ? "" : name.substr(first, last - first + 1);
     b->SetName(to);
     b->SetText(bodyPath(name, ground).c_str());
   }
@@ -122,15 +143,16 @@ void upgradeOsim30(tinyxml2::XMLDocument& doc, XMLElement* model, const std::str
         throw InputError(where, "joint '" + xml::nameAttr(joint) + "' is reversed (<reverse>true</reverse>); "
                                 "reversed OpenSim 3 joints are not supported");
       const std::string parent = childText(joint, "parent_body", "");
-      const std::string jname = xml::nameAttr(joint);
+      // Older files leave some joints unnamed; OpenSim then names them after their child body.
+      if (xml::nameAttr(joint).empty()) joint->SetAttribute("name", (name + "_" + joint->Name()).c_str());
       // Frames on the parent (location_in_parent) and the child (location).
       XMLElement* frames = doc.NewElement("frames");
       auto frame = [&](const std::string& fname, const std::string& on, const char* loc, const char* ori) {
         XMLElement* f = doc.NewElement("PhysicalOffsetFrame");
         f->SetAttribute("name", fname.c_str());
         addText(doc, f, "socket_parent", bodyPath(on, ground));
-        addText(doc, f, "translation", childText(joint, loc, "0 0 0"));
-        addText(doc, f, "orientation", childText(joint, ori, "0 0 0"));
+        addText(doc, f, "translation", sixDigits(childText(joint, loc, "0 0 0")));
+        addText(doc, f, "orientation", sixDigits(childText(joint, ori, "0 0 0")));
         frames->InsertEndChild(f);
       };
       frame(parent + "_offset", parent, "location_in_parent", "orientation_in_parent");

@@ -46,6 +46,7 @@ void computeMusclePaths(const Model& model, ModelData& data, PathData& out) {
     PathNodes& nodes = out.nodes;
     buildPathNodes(model, mi, s, out.X_GB, nodes);
     const int n = nodes.n;
+    const bool wraps = !mi.wraps.empty();
 
     // 2. Length and per-point coefficient f_k = e_{k-1} - e_k (dL = sum f_k . dp_k).
     double L = 0;
@@ -62,10 +63,12 @@ void computeMusclePaths(const Model& model, ModelData& data, PathData& out) {
       if (k + 1 < n && nodes.onSurface(mi, k + 1)) {
         L += nodes.arc[k + 1];
       } else if (k + 1 < n) {
-        Eigen::Vector3d d = nodes.p.col(k + 1) - nodes.p.col(k);
+        Eigen::Vector3d d = nodes.pL.col(k + 1) - nodes.pL.col(k);
         double len = d.norm();
         L += len;
-        if (len > 1e-12) e = d / len;
+        // A wrapping path pulls only where it passes between bodies, as OpenSim's
+        // GeometryPath::produceForces (the same sum up to the stale tangent points of several wraps).
+        if (len > 1e-12 && !(wraps && nodes.body[k + 1] == nodes.body[k])) e = d / len;
       }
       Eigen::Vector3d f = ePrev - e;
       ePrev = e;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Geometry>
+
 #include "core/common/error.h"
 #include "core/common/simtk_eigen.h"
 
@@ -35,7 +37,7 @@ Eigen::Vector3d pointInGround(const Model& model, const CompiledPathPoint& p, co
   return toEigen(X_GB.p()) + toEigen(X_GB.R()) * loc;
 }
 
-void insertNode(PathNodes& nodes, int at, const Eigen::Vector3d& p, int body, int wrap, double arc) {
+void insertNode(PathNodes& nodes, int at, const Eigen::Vector3d& p, int body, int wrap, int side, double arc) {
   GAITAPP_DEMAND(nodes.n < nodes.capacity(), "path node capacity exceeded");
   for (int k = nodes.n; k > at; --k) {
     nodes.p.col(k) = nodes.p.col(k - 1);
@@ -46,7 +48,7 @@ void insertNode(PathNodes& nodes, int at, const Eigen::Vector3d& p, int body, in
   }
   nodes.p.col(at) = p;
   nodes.body[at] = body;
-  nodes.point[at] = -1;
+  nodes.point[at] = -side;
   nodes.wrap[at] = wrap;
   nodes.arc[at] = arc;
   ++nodes.n;
@@ -67,10 +69,28 @@ void removeWrap(PathNodes& nodes, int w) {
   nodes.n -= 2;
 }
 
-double pathLength(const MuscleInfo& mi, const PathNodes& nodes) {
+// The ground position OpenSim measures node k with. OpenSim caches a point's ground location
+// the first time it is asked in an evaluation (Point::getLocationInGround), and a tangent
+// point that a later iteration moves keeps that first location for every distance (its new
+// location in its body is still used to wrap the other surfaces). docs/wrapping.md.
+Eigen::Vector3d measured(PathNodes& nodes, int k) {
+  if (nodes.point[k] >= 0) return nodes.p.col(k);
+  const int slot = 2 * nodes.wrap[k] + (-nodes.point[k] - 1);
+  if (!nodes.isCached[slot]) {
+    nodes.cached.col(slot) = nodes.p.col(k);
+    nodes.isCached[slot] = 1;
+  }
+  return nodes.cached.col(slot);
+}
+
+double pathLength(const MuscleInfo& mi, PathNodes& nodes) {
   double L = 0;
-  for (int k = 1; k < nodes.n; ++k)
-    L += nodes.onSurface(mi, k) ? nodes.arc[k] : (nodes.p.col(k) - nodes.p.col(k - 1)).norm();
+  Eigen::Vector3d prev = nodes.n > 0 ? measured(nodes, 0) : Eigen::Vector3d::Zero();
+  for (int k = 1; k < nodes.n; ++k) {
+    const Eigen::Vector3d cur = measured(nodes, k);
+    L += nodes.onSurface(mi, k) ? nodes.arc[k] : (cur - prev).norm();
+    prev = cur;
+  }
   return L;
 }
 
@@ -157,8 +177,9 @@ void applyWraps(const Model& model, const MuscleInfo& mi, const SimTK::Vector& Q
           bestEnd = b;
           break;
         }
-        const double change = (nodes.p.col(a) - F.toG(w.r1)).norm() + w.length +
-                              (nodes.p.col(b) - F.toG(w.r2)).norm() - (nodes.p.col(a) - nodes.p.col(b)).norm();
+        const Eigen::Vector3d pa = measured(nodes, a), pb = measured(nodes, b);
+        const double change =
+            (pa - F.toG(w.r1)).norm() + w.length + (pb - F.toG(w.r2)).norm() - (pa - pb).norm();
         if (change < minChange) {
           have = true;
           best = w;
@@ -167,8 +188,8 @@ void applyWraps(const Model& model, const MuscleInfo& mi, const SimTK::Vector& Q
         }
       }
       if (have) {
-        insertNode(nodes, bestEnd, F.toG(best.r1), obj.body, wi, 0.0);
-        insertNode(nodes, bestEnd + 1, F.toG(best.r2), obj.body, wi, best.length);
+        insertNode(nodes, bestEnd, F.toG(best.r1), obj.body, wi, 1, 0.0);
+        insertNode(nodes, bestEnd + 1, F.toG(best.r2), obj.body, wi, 2, best.length);
         nodes.surface[wi] = best;
       }
     }
@@ -191,6 +212,7 @@ PathNodes::PathNodes(int capacity) { resize(capacity); }
 
 void PathNodes::resize(int capacity) {
   p.resize(3, capacity);
+  pL.resize(3, capacity);
   body.resize(capacity);
   point.resize(capacity);
   wrap.resize(capacity);
@@ -208,6 +230,11 @@ void buildPathNodes(const Model& model, const MuscleInfo& mi, const SimTK::State
                     const std::vector<SimTK::Transform>& X_GB, PathNodes& nodes) {
   if (nodes.capacity() < pathNodeCapacity(mi)) nodes.resize(pathNodeCapacity(mi));
   if (nodes.surface.size() < mi.wraps.size()) nodes.surface.resize(mi.wraps.size());
+  if (nodes.isCached.size() < 2 * mi.wraps.size()) {
+    nodes.isCached.resize(2 * mi.wraps.size());
+    nodes.cached.resize(3, static_cast<Eigen::Index>(2 * mi.wraps.size()));
+  }
+  std::fill(nodes.isCached.begin(), nodes.isCached.end(), 0);
   const SimTK::Vector& Q = s.getQ();
   nodes.n = 0;
   for (int k = 0; k < static_cast<int>(mi.path.size()); ++k) {
@@ -221,6 +248,7 @@ void buildPathNodes(const Model& model, const MuscleInfo& mi, const SimTK::State
     ++nodes.n;
   }
   if (!mi.wraps.empty()) applyWraps(model, mi, Q, X_GB, nodes);
+  for (int k = 0; k < nodes.n; ++k) nodes.pL.col(k) = measured(nodes, k);
 }
 
 int samplePathNodes(const Model& model, const MuscleInfo& mi, const std::vector<SimTK::Transform>& X_GB,

@@ -14,12 +14,19 @@ namespace gaitapp {
 /// The nodes of one muscle's current path, in ground. Sized once for the longest path.
 struct PathNodes {
   Eigen::Matrix<double, 3, Eigen::Dynamic> p;  // 3 x capacity, node positions in ground, m
+  Eigen::Matrix<double, 3, Eigen::Dynamic> pL; // 3 x capacity, the positions OpenSim measures straight
+                                               // segments with (= p, except a tangent point moved by a
+                                               // later iteration of several wraps: docs/wrapping.md), m
   Eigen::VectorXi body;                         // capacity, index into Model::bodies()
-  Eigen::VectorXi point;                        // capacity, index into the muscle's path; -1: tangent point
+  Eigen::VectorXi point;                        // capacity, index into the muscle's path; -1 / -2: tangent
+                                                // point r1 / r2
   Eigen::VectorXi wrap;                         // capacity, index into MuscleInfo::wraps; -1: path point
   Eigen::VectorXd arc;                          // capacity, length over a wrap surface from the
                                                 // previous node to this one (0: straight), m
   std::vector<SurfaceWrap> surface;             // per PathWrap: its wrap when inserted (frame W)
+  Eigen::Matrix<double, 3, Eigen::Dynamic> cached;  // 3 x 2 nwrap: first ground position of each
+                                                    // tangent point measured in this evaluation, m
+  std::vector<char> isCached;                   // 2 nwrap
   int n = 0;                                    // nodes in use
 
   explicit PathNodes(int capacity = 0);

@@ -22,6 +22,7 @@ namespace gaitapp::test {
 struct Errors {
   double length = 0, momentArm = 0;
   int lengthRows = 0, momentArmRows = 0;
+  double rigidOpenSim = 0;  // largest |OpenSim r| about a coordinate that moves the path rigidly, m
   std::string worstLength, worstMomentArm;  // "pose|muscle|[coordinate|]" of the largest errors
 };
 
@@ -73,6 +74,15 @@ inline Errors compare(const std::string& mp, const std::string& dir, const std::
         double ref = a == arms.end() ? 0.0 : a->second;
         double err = std::abs(paths.momentArm(m, c) - ref);
         if (a == arms.end() && std::abs(paths.momentArm(m, c)) <= 1e-6) err = 0;  // below print threshold
+        // A coordinate that moves the whole path rigidly (not spanned): r = -dL/dq = 0 exactly.
+        // OpenSim reports a spurious value there for paths with several wraps (docs/wrapping.md);
+        // it is recorded apart and ours must be 0.
+        const auto& spanned = model->muscles()[m].spannedCoordinates;
+        if (std::find(spanned.begin(), spanned.end(), c) == spanned.end()) {
+          EXPECT_EQ(paths.momentArm(m, c), 0.0) << pid << mn;
+          e.rigidOpenSim = std::max(e.rigidOpenSim, std::abs(ref));
+          continue;
+        }
         if (err > e.momentArm) {
           e.momentArm = err;
           e.worstMomentArm = pid + mn + "|" + model->coordinates()[c].name + "|";

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "core/muscle/wrap_surfaces.h"

@@ -42,8 +42,10 @@ void checkModel(const Case& c) {
   GAITAPP_REQUIRE_OPENSIM_MODEL(osim, c.file);
   ASSERT_TRUE(fs::exists(test::dataPath(std::string("models/") + c.stem + "_lengths.tsv"))) << c.stem;
   test::Errors e = test::compare(osim, test::dataPath("models"), c.stem);
-  std::printf("%s: max |dL| = %.3g m (%s) over %d rows, max |dr| = %.3g m (%s) over %d rows\n", c.stem, e.length,
-              e.worstLength.c_str(), e.lengthRows, e.momentArm, e.worstMomentArm.c_str(), e.momentArmRows);
+  std::printf("%s: max |dL| = %.3g m (%s) over %d rows, max |dr| = %.3g m (%s) over %d rows; OpenSim's largest "
+              "|r| about a coordinate moving a path rigidly %.3g m\n",
+              c.stem, e.length, e.worstLength.c_str(), e.lengthRows, e.momentArm, e.worstMomentArm.c_str(),
+              e.momentArmRows, e.rigidOpenSim);
   EXPECT_GE(e.lengthRows, 101);
   EXPECT_LE(e.length, c.lengthTol);
   EXPECT_LE(e.momentArm, c.momentArmTol);
@@ -62,6 +64,12 @@ TEST(WrappingReference, SubjectWalkArmless18Musc) {
 TEST(WrappingReference, WrapPathCustomJointMomentArm) {
   checkModel({"oracles/wrapping/WrapPathCustomJointMomentArmTest.osim", "WrapPathCustomJointMomentArmTest", 1e-9, 1e-8});
 }
+
+TEST(WrappingReference, Rajagopal2015OpenSim30File) {
+  checkModel({"models/Rajagopal2015.osim", "Rajagopal2015", 1e-9, 1e-8});
+}
+
+TEST(WrappingReference, Falisse2022) { checkModel({"models/Falisse_et_al_2022.osim", "Falisse_et_al_2022", 1e-9, 1e-8}); }
 
 TEST(WrappingReference, Gait2354) { checkModel({"models/gait2354_simbody.osim", "gait2354_simbody", 1e-9, 1e-8}); }
 
