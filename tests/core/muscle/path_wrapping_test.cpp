@@ -27,8 +27,12 @@ std::string replaceOnce(std::string s, const std::string& from, const std::strin
 }
 
 // tests/data/fixtures/pendulum.osim with the muscle from ground (0.3, 1, 0) (level with the
-// pin, 0.3 m to its right) to the bob's (-0.3, 0, 0), over a cylinder on the bob at the pin.
-std::unique_ptr<Model> pulley(const std::string& quadrant, const std::string& cylinderZ = "0") {
+// pin, 0.3 m to its right) to the bob's (-0.3, 0, 0.02), over a cylinder on the bob coaxial
+// with the pin. OpenSim 4.6 gives on this model (tools: same edits of pendulum.osim)
+// L(-0.2) = 0.597676000 m, r(-0.2) = -0.039977598428 m, L(0.2674) = 0.594981517 m.
+// The drum sits 0.05 m below the path's plane: with an end exactly in the cylinder's mid-plane
+// OpenSim's construction turns on the rounding of a zero vector (docs/wrapping.md, step 5).
+std::unique_ptr<Model> pulley(const std::string& quadrant, const std::string& cylinderZ = "-0.05") {
   std::ifstream in(test::dataPath("fixtures/pendulum.osim"));
   std::stringstream ss;
   ss << in.rdbuf();
@@ -64,8 +68,12 @@ Eval at(const Model& m, double q) {
 TEST(PathWrapping, PulleyMomentArmIsTheRadiusWhileWrapped) {
   auto m = pulley("all");
   ASSERT_EQ(m->wrapObjects().size(), 1u);
-  // At q = 0 the straight line crosses the drum's axis; it wraps within about +-15 deg.
-  for (double q : {-0.2, -0.1, 0.0, 0.05, 0.15}) {
+  // At q = 0 the straight line crosses the drum's axis (the wrap changes side there: a kink);
+  // it wraps within about +-15 deg.
+  EXPECT_NEAR(at(*m, -0.2).length, 0.597676000239804, 1e-9);  // OpenSim 4.6
+  EXPECT_NEAR(at(*m, -0.2).momentArm, -0.039977598428, 1e-11);
+  EXPECT_NEAR(at(*m, 0.2674).length, 0.594981517, 1e-9);
+  for (double q : {-0.2, -0.1, 0.02, 0.05, 0.15}) {
     const Eval e = at(*m, q);
     // The insertion sits 0.02 m off the plane: the wrap is a helix, its moment arm about the
     // pin is still the radius projected on the plane normal to the axis.
@@ -73,7 +81,7 @@ TEST(PathWrapping, PulleyMomentArmIsTheRadiusWhileWrapped) {
     const double fd = -(at(*m, q + h).length - at(*m, q - h).length) / (2 * h);
     std::printf("q = %+.2f: L = %.9f m, r = %.12f m, -dL/dq (central) = %.12f m\n", q, e.length, e.momentArm, fd);
     EXPECT_NEAR(std::abs(e.momentArm), kRadius, 2e-4);
-    EXPECT_NEAR(e.momentArm, fd, 2e-4);
+    EXPECT_NEAR(e.momentArm, fd, 1e-8);
   }
   // The straight path (far from the drum): the moment arm is the distance from the pin to the line.
   const Eval far = at(*m, 1.2);
@@ -93,10 +101,10 @@ TEST(PathWrapping, PlanarPulleyIsExact) {
     const double fd = -(at(*planar, q + h).length - at(*planar, q - h).length) / (2 * h);
     EXPECT_NEAR(std::abs(e.momentArm), kRadius, 1e-12);
     EXPECT_NEAR(e.momentArm, fd, 1e-8);
-    // L = 2 sqrt(a^2 - R^2) + R (pi + q - 2 acos(R / a)) for a = 0.3 (the angle between the
-    // two radii is pi + q; the sign of q as the pin turns the bob).
+    // L = 2 sqrt(a^2 - R^2) + R (pi - |q| - 2 acos(R / a)) for a = 0.3: the radii to the two
+    // ends are pi + q apart and the path wraps the short way.
     const double a = 0.3, R = kRadius;
-    const double expected = 2 * std::sqrt(a * a - R * R) + R * (M_PI - std::abs(q) * 0 + q * (e.momentArm < 0 ? 1 : -1) - 2 * std::acos(R / a));
+    const double expected = 2 * std::sqrt(a * a - R * R) + R * (M_PI - std::abs(q) - 2 * std::acos(R / a));
     EXPECT_NEAR(e.length, expected, 1e-12);
   }
 }
@@ -132,11 +140,11 @@ TEST(PathWrapping, QuadrantKeepsThePathOnItsSide) {
 TEST(PathWrapping, RenderedPathFollowsTheDrum) {
   auto m = pulley("all");
   ModelData d(*m);
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(1), u = q;
+  Eigen::VectorXd q = Eigen::VectorXd::Constant(1, 0.1), u = Eigen::VectorXd::Zero(1);
   setCoordinatesAndSpeeds(*m, d, q, u);
   Eigen::Matrix<double, 3, Eigen::Dynamic> pts;
   const int n = activePathPoints(*m, d, 0, pts);
-  ASSERT_GT(n, 4);  // origin, r1, arc samples, r2, insertion
+  ASSERT_GE(n, 4);  // origin, r1, arc samples (one per 5 mm), r2, insertion
   // Inner points lie on the drum (distance R from its axis, the z axis through the pin).
   const Eigen::Vector3d pin(0, 1, 0);
   for (int k = 1; k + 1 < n; ++k) {

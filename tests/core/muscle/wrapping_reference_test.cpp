@@ -19,9 +19,7 @@ namespace fs = std::filesystem;
 
 // ../shared/reference/opensim-models/<rel>, or "" when absent.
 std::string modelsPath(const std::string& rel) {
-  const std::string opensim46 = test::referencePath("");
-  fs::path shared = opensim46.empty() ? fs::path(test::sourceDir()).parent_path() / "shared"
-                                      : fs::path(opensim46).parent_path().parent_path();
+  fs::path shared = fs::path(test::sourceDir()).parent_path() / "shared";
   if (const char* env = std::getenv("GAITAPP_SHARED_DIR")) shared = env;
   fs::path p = shared / "reference" / "opensim-models" / rel;
   return fs::exists(p) ? p.string() : std::string();
@@ -98,6 +96,12 @@ TEST(WrappingReference, OpenSimGeometryPathWrappingRegression) {
       const int col = q.findColumn(ci.name);
       if (col < 0) continue;
       qq[c] = q.data(r, col) * (ci.motionType == MotionType::Translational ? 1.0 : toRad);
+    }
+    // OpenSim assembles each state (StatesTrajectory::createFromStatesTable): coupled
+    // coordinates follow their constraint.
+    for (int c = 0; c < model->ncoord(); ++c) {
+      const auto& ci = model->coordinates()[c];
+      if (ci.independent >= 0) qq[c] = ci.coupling->value(qq[ci.independent]);
     }
     setCoordinatesAndSpeeds(*model, data, qq, u);
     computeMusclePaths(*model, data, paths);
