@@ -9,6 +9,9 @@
 #include <gtest/gtest.h>
 
 #include "core/io/table.h"
+#include "core/model/model.h"
+#include "core/model/model_data.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -95,8 +98,26 @@ TEST(IdCommand, SelfMadeTrialWritesOpenSimColumns) {
   EXPECT_EQ(id.nrow(), 21);
   EXPECT_GE(id.findColumn("knee_angle_r_moment"), 0);
   EXPECT_GE(id.findColumn("pelvis_ty_force"), 0);
-  // Static body held up by 300 N of the 737 N weight: the pelvis carries the rest.
-  EXPECT_NEAR(id.data(10, id.columnIndex("pelvis_ty_force")), 75.1646 * 9.80665 - 300, 30);
+  // Newton for the whole body: the pelvis' vertical generalized force (a ground-frame
+  // translation) is M (g + a_cog,y) - 300 N, the 300 N of the ground force (+y). The COG's
+  // acceleration from the swinging knee, by a central difference of the analytic motion.
+  auto model = loadModel(kBundled, test::builtinRegistry());
+  ModelData d(*model);
+  const int knee = model->coordinateIndex("knee_angle_r"), ty = model->coordinateIndex("pelvis_ty");
+  auto cogY = [&](double tt) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(model->ncoord());
+    q[ty] = 0.95;
+    q[knee] = -0.5 + 0.3 * std::sin(6 * tt);
+    setCoordinates(*model, d, q);
+    return model->matter().calcSystemMassCenterLocationInGround(d.state)[1];
+  };
+  const double t10 = 0.1, h = 1e-3, g = 9.80665;
+  const double ay = (cogY(t10 + h) - 2 * cogY(t10) + cogY(t10 - h)) / (h * h);
+  const double mass = model->matter().calcSystemMass(d.state);
+  ASSERT_NEAR(mass, 75.1646, 1e-4);
+  EXPECT_GT(std::abs(mass * ay), 1.0);  // the swing matters: more than the tolerance below
+  // Measured 1.5e-3 N (of 442 N; the swing adds 4.8 N): the spline against the analytic motion.
+  EXPECT_NEAR(id.data(10, id.columnIndex("pelvis_ty_force")), mass * (g + ay) - 300, 0.02);
   fs::remove_all(t.dir);
 }
 
@@ -110,11 +131,11 @@ TEST(IdCommand, Subject01FromIkMatchesOpenSim) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   Table mine = readStorage(out + "/id.sto"), ref = readStorage(dir + "/subject01_walk1_InverseDynamics.sto");
   ASSERT_EQ(mine.nrow(), ref.nrow());
-  double worst = 0;
+  test::MaxError worst;
   for (int c = 0; c < ref.ncol(); ++c)
     for (int f = 0; f < ref.nrow(); ++f)
-      worst = std::max(worst, std::abs(mine.data(f, mine.columnIndex(ref.labels[c])) - ref.data(f, c)));
-  EXPECT_LE(worst, 1e-4);
+      worst.add(std::abs(mine.data(f, mine.columnIndex(ref.labels[c])) - ref.data(f, c)));
+  EXPECT_TRUE(worst.within(1e-4));
   fs::remove_all(out);
 }
 
@@ -131,7 +152,7 @@ TEST(SoCommand, Subject01WritesOpenSimFiles) {
   Table act = readStorage(out + "/subject01_StaticOptimization_activation.sto");
   Table ref = readStorage(dir + "/subject01_walk1_StaticOptimization_activation.sto");
   ASSERT_EQ(act.labels, ref.labels);  // muscles, then FX..MZ, as OpenSim writes them
-  EXPECT_LE((act.data - ref.data).cwiseAbs().maxCoeff(), 0.01);
+  EXPECT_LE(test::maxAbs(act.data - ref.data), 0.01);
   fs::remove_all(out);
 }
 
@@ -176,11 +197,16 @@ TEST(DynamicsBadInput, UnknownCoordinateColumn) {
 
 TEST(DynamicsBadInput, DegreesInARadiansFile) {
   Trial t = makeTrial("bad_deg");
-  // Frame 5's right hip at 40 (degrees) in a file that says radians.
-  edit(t.motion, "\n0.05\t", "\n0.05\t40\t");
+  // Frame 5's right hip flexion (after pelvis tilt, list, rotation, tx, ty, tz) at 40, a
+  // degree value, in a file that says radians: 40 rad is outside the coordinate's range.
+  edit(t.motion, "\n0.05\t0\t0\t0\t0\t0.95\t0\t0\t", "\n0.05\t0\t0\t0\t0\t0.95\t0\t40\t");
   auto r = test::runGaitapp({"id", "--model", kBundled, "--coordinates", t.motion, "--out", t.dir + "/id.sto"});
-  EXPECT_NE(r.exitCode, 0);
+  EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  // The message names the file and line, the coordinate and the likely cause.
+  EXPECT_NE(r.err.find("motion.mot:13:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'hip_flexion_r' reaches 40"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("inDegrees=no (is the file in degrees?)"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(t.dir + "/id.sto"));
   fs::remove_all(t.dir);
 }
@@ -226,12 +252,12 @@ TEST(CentroidalCommand, StillAndSwingingBody) {
   Table c = readStorage(t.dir + "/still.sto");
   EXPECT_EQ(c.nrow(), 21);
   for (const char* l : {"L_x", "L_y", "L_z", "cog_vx", "cog_vy", "cog_vz"})
-    EXPECT_LE(c.column(l).cwiseAbs().maxCoeff(), 1e-9) << l;
+    EXPECT_LE(test::maxAbs(c.column(l)), 1e-9) << l;
   EXPECT_NEAR(c.column("cog_z").mean(), 0.0, 0.01);  // the body is symmetric but for the bent knee
   r = test::runGaitapp({"centroidal", "--model", kBundled, "--coordinates", t.motion, "--out", t.dir + "/swing.sto"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   Table w = readStorage(t.dir + "/swing.sto");
-  EXPECT_GT(w.column("L_z").cwiseAbs().maxCoeff(), 0.01);  // sagittal component (about ground z)
+  EXPECT_GT(test::maxAbs(w.column("L_z")), 0.01);  // sagittal component (about ground z)
   fs::remove_all(t.dir);
 }
 

@@ -1,7 +1,6 @@
 // OpenSim 3.0 documents (core/model/osim_upgrade.h) and UniversalJoint: a 3.0 version of the
 // pendulum fixture builds the same model as the 4.0 file, and every model of
 // ../shared/reference/opensim-models loads (skipped without it).
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -16,7 +15,6 @@
 namespace gaitapp {
 namespace {
 
-namespace fs = std::filesystem;
 
 // The pendulum fixture (tests/data/fixtures/pendulum.osim) written as OpenSim 3.0 would.
 const char* kPendulum30 = R"(<?xml version="1.0" encoding="UTF-8" ?>
@@ -132,20 +130,13 @@ TEST(OsimUpgrade, ReversedJointIsAnInputError) {
   }
 }
 
-// ../shared/reference/opensim-models/models/<file>, or "" when absent.
-std::string referenceModel(const std::string& file) {
-  fs::path p = fs::path(test::sourceDir()).parent_path() / "shared" / "reference" / "opensim-models" / "models" / file;
-  if (const char* env = std::getenv("GAITAPP_SHARED_DIR"))
-    p = fs::path(env) / "reference" / "opensim-models" / "models" / file;
-  return fs::exists(p) ? p.string() : std::string();
-}
-
 struct Expect {
   const char* file;
   int ncoord, nmuscle;
 };
 
 TEST(OpenSimModels, EveryReferenceModelLoads) {
+  GAITAPP_REQUIRE_SHARED(dir, "reference/opensim-models/models");
   const Expect models[] = {{"Rajagopal2016.osim", 39, 80},
                            {"RajagopalLaiUhlrich2023.osim", 39, 80},
                            {"Rajagopal2015.osim", 39, 80},
@@ -153,19 +144,15 @@ TEST(OpenSimModels, EveryReferenceModelLoads) {
                            {"gait2354_simbody.osim", 23, 54},
                            {"gait10dof18musc.osim", 10, 18},
                            {"Falisse_et_al_2022.osim", 31, 92}};
-  int loaded = 0;
   for (const Expect& e : models) {
-    const std::string path = referenceModel(e.file);
-    if (path.empty()) continue;
+    const std::string path = dir + "/" + e.file;
     std::unique_ptr<Model> m;
     ASSERT_NO_THROW(m = loadModel(path, test::builtinRegistry())) << e.file;
     std::printf("%s: %d coordinates, %d muscles, %zu wrap objects, %zu other forces, %.4f kg\n", e.file, m->ncoord(),
                 m->nmuscle(), m->wrapObjects().size(), m->otherForces().size(), m->totalMass());
     EXPECT_EQ(m->ncoord(), e.ncoord) << e.file;
     EXPECT_EQ(m->nmuscle(), e.nmuscle) << e.file;
-    ++loaded;
   }
-  if (loaded == 0) GTEST_SKIP() << "../shared/reference/opensim-models is absent (reference models are not part of the project)";
 }
 
 }  // namespace

@@ -15,15 +15,15 @@
 #include "core/model/model.h"
 #include "core/model/model_data.h"
 #include "core/muscle/muscle_paths.h"
+#include "max_error.h"
 #include "test_support.h"
 
 namespace gaitapp::test {
 
 struct Errors {
-  double length = 0, momentArm = 0;
+  MaxError length, momentArm;  // m; where: "pose|muscle[|coordinate]"
   int lengthRows = 0, momentArmRows = 0;
   double rigidOpenSim = 0;  // largest |OpenSim r| about a coordinate that moves the path rigidly, m
-  std::string worstLength, worstMomentArm;  // "pose|muscle|[coordinate|]" of the largest errors
 };
 
 // Reads rows "pose_id muscle [coordinate] value" into a map keyed by the text fields.
@@ -64,15 +64,12 @@ inline Errors compare(const std::string& mp, const std::string& dir, const std::
       auto it = lengths.find(pid + mn + "|");
       EXPECT_NE(it, lengths.end()) << pid << mn;
       if (it == lengths.end()) continue;
-      if (std::abs(paths.length[m] - it->second) > e.length) {
-        e.length = std::abs(paths.length[m] - it->second);
-        e.worstLength = it->first;
-      }
+      e.length.add(paths.length[m] - it->second, [&] { return pid + mn; });
       ++e.lengthRows;
       for (int c = 0; c < model->ncoord(); ++c) {
         auto a = arms.find(pid + mn + "|" + model->coordinates()[c].name + "|");
         double ref = a == arms.end() ? 0.0 : a->second;
-        double err = std::abs(paths.momentArm(m, c) - ref);
+        double err = paths.momentArm(m, c) - ref;
         if (a == arms.end() && std::abs(paths.momentArm(m, c)) <= 1e-6) err = 0;  // below print threshold
         // A coordinate that moves the whole path rigidly (not spanned): r = -dL/dq = 0 exactly.
         // OpenSim reports a spurious value there for paths with several wraps (docs/wrapping.md);
@@ -83,10 +80,7 @@ inline Errors compare(const std::string& mp, const std::string& dir, const std::
           e.rigidOpenSim = std::max(e.rigidOpenSim, std::abs(ref));
           continue;
         }
-        if (err > e.momentArm) {
-          e.momentArm = err;
-          e.worstMomentArm = pid + mn + "|" + model->coordinates()[c].name + "|";
-        }
+        e.momentArm.add(err, [&] { return pid + mn + "|" + model->coordinates()[c].name; });
         if (a != arms.end()) ++e.momentArmRows;
       }
     }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 
 #include <gtest/gtest.h>
 
@@ -18,17 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // ../shared/reference/opensim-models/<rel>, or "" when absent.
-std::string modelsPath(const std::string& rel) {
-  fs::path shared = fs::path(test::sourceDir()).parent_path() / "shared";
-  if (const char* env = std::getenv("GAITAPP_SHARED_DIR")) shared = env;
-  fs::path p = shared / "reference" / "opensim-models" / rel;
-  return fs::exists(p) ? p.string() : std::string();
-}
-
-#define GAITAPP_REQUIRE_OPENSIM_MODEL(var, rel)                                         \
-  const std::string var = modelsPath(rel);                                              \
-  if (var.empty()) GTEST_SKIP() << "../shared/reference/opensim-models/" << (rel)       \
-                                << " is absent (reference models are not part of the project)"
+std::string modelsPath(const std::string& rel) { return test::sharedPath("reference/opensim-models/" + rel); }
 
 struct Case {
   const char* file;      // under ../shared/reference/opensim-models
@@ -37,16 +28,15 @@ struct Case {
 };
 
 void checkModel(const Case& c) {
-  GAITAPP_REQUIRE_OPENSIM_MODEL(osim, c.file);
+  GAITAPP_REQUIRE_SHARED(osim, std::string("reference/opensim-models/") + c.file);
   ASSERT_TRUE(fs::exists(test::dataPath(std::string("models/") + c.stem + "_lengths.tsv"))) << c.stem;
   test::Errors e = test::compare(osim, test::dataPath("models"), c.stem);
-  std::printf("%s: max |dL| = %.3g m (%s) over %d rows, max |dr| = %.3g m (%s) over %d rows; OpenSim's largest "
-              "|r| about a coordinate moving a path rigidly %.3g m\n",
-              c.stem, e.length, e.worstLength.c_str(), e.lengthRows, e.momentArm, e.worstMomentArm.c_str(),
-              e.momentArmRows, e.rigidOpenSim);
+  std::cout << c.stem << ": max |dL| = " << e.length << " m over " << e.lengthRows << " rows, max |dr| = "
+            << e.momentArm << " m over " << e.momentArmRows
+            << " rows; OpenSim's largest |r| about a coordinate moving a path rigidly " << e.rigidOpenSim << " m\n";
   EXPECT_GE(e.lengthRows, 101);
-  EXPECT_LE(e.length, c.lengthTol);
-  EXPECT_LE(e.momentArm, c.momentArmTol);
+  EXPECT_TRUE(e.length.within(c.lengthTol));
+  EXPECT_TRUE(e.momentArm.within(c.momentArmTol));
 }
 
 TEST(WrappingReference, Rajagopal2016) { checkModel({"models/Rajagopal2016.osim", "Rajagopal2016", 1e-9, 1e-8}); }
@@ -79,7 +69,7 @@ TEST(WrappingReference, Hamner2010) {
 
 // OpenSim's testGeometryPathWrapping: lengths of the 18 muscles along 238 frames of a walk.
 TEST(WrappingReference, OpenSimGeometryPathWrappingRegression) {
-  GAITAPP_REQUIRE_OPENSIM_MODEL(osim, "oracles/wrapping/subject_walk_armless_18musc.osim");
+  GAITAPP_REQUIRE_SHARED(osim, "reference/opensim-models/oracles/wrapping/subject_walk_armless_18musc.osim");
   auto model = loadModel(osim, test::builtinRegistry());
   Table q = readStorage(modelsPath("oracles/wrapping/subject_walk_armless_coordinates.mot"));
   Table ref = readStorage(modelsPath("oracles/wrapping/std_testGeometryPathWrapping_subject_walk_armless_muscle_lengths.sto"));
@@ -88,8 +78,7 @@ TEST(WrappingReference, OpenSimGeometryPathWrappingRegression) {
   PathData paths(*model);
   Eigen::VectorXd qq = model->defaultCoordinates(), u = Eigen::VectorXd::Zero(model->ncoord());
   const double toRad = q.inDegrees() ? M_PI / 180.0 : 1.0;
-  double worst = 0;
-  std::string where;
+  test::MaxError worst;
   for (int r = 0; r < q.nrow(); ++r) {
     for (int c = 0; c < model->ncoord(); ++c) {
       const auto& ci = model->coordinates()[c];
@@ -108,16 +97,13 @@ TEST(WrappingReference, OpenSimGeometryPathWrappingRegression) {
     for (int m = 0; m < model->nmuscle(); ++m) {
       const int col = ref.findColumn("/forceset/" + model->muscles()[m].name + "|length");
       ASSERT_GE(col, 0) << model->muscles()[m].name;
-      const double err = std::abs(paths.length[m] - ref.data(r, col));
-      if (err > worst) {
-        worst = err;
-        where = model->muscles()[m].name + " at t = " + std::to_string(q.time[r]);
-      }
+      worst.add(paths.length[m] - ref.data(r, col),
+                [&] { return model->muscles()[m].name + " at t = " + std::to_string(q.time[r]); });
     }
   }
-  std::printf("testGeometryPathWrapping regression: max |dL| = %.3g m (%s) over %d frames x %d muscles\n", worst,
-              where.c_str(), q.nrow(), model->nmuscle());
-  EXPECT_LE(worst, 1e-6);
+  std::cout << "testGeometryPathWrapping regression: max |dL| = " << worst << " m over " << q.nrow() << " frames x "
+            << model->nmuscle() << " muscles\n";
+  EXPECT_TRUE(worst.within(1e-6));
 }
 
 }  // namespace
