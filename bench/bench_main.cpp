@@ -110,6 +110,30 @@ int main(int argc, char** argv) {
   std::snprintf(label, sizeof label, "lengths + moment arms, %d muscles, one pose", model->nmuscle());
   report(label, tPaths, 100e-6, base, "paths_one_pose");
 
+  // 2b. Rajagopal2016 (80 muscles over 40 wrap cylinders): load + build, paths at one pose.
+  const std::string raj = ref + "/../opensim-models/models/Rajagopal2016.osim";
+  if (std::fopen(raj.c_str(), "r") != nullptr) {
+    double tLoadRaj = best(3, 3, [&] { loadModel(raj, registry); });
+    report("load + build Rajagopal2016", tLoadRaj, 20e-3, base, "rajagopal_load_build");
+    auto rm = loadModel(raj, registry);
+    ModelData rd(*rm);
+    PathData rp(*rm);
+    Eigen::VectorXd rq = rm->defaultCoordinates(), ru = Eigen::VectorXd::Zero(rm->ncoord());
+    for (int c = 0; c < rm->ncoord(); ++c) {
+      const CoordinateInfo& ci = rm->coordinates()[c];
+      if (ci.motionType == MotionType::Rotational && !ci.locked && ci.independent < 0) rq[c] = 0.1 * ((c % 5) - 2);
+    }
+    for (int c = 0; c < rm->ncoord(); ++c)
+      if (rm->coordinates()[c].independent >= 0)
+        rq[c] = rm->coordinates()[c].coupling->value(rq[rm->coordinates()[c].independent]);
+    double tRaj = best(5, 100, [&] {
+      rd.state.invalidateAllCacheAtOrAbove(SimTK::Stage::Position);
+      setCoordinatesAndSpeeds(*rm, rd, rq, ru);
+      computeMusclePaths(*rm, rd, rp);
+    });
+    report("lengths + moment arms, Rajagopal2016 80 muscles", tRaj, 100e-6, base, "rajagopal_paths_one_pose");
+  }
+
   // 3. Static optimization over subject01 0.6-1.8 s (73 frames), per frame.
   if (haveRef) {
     std::string walk = ref + "/subject01_walk1";

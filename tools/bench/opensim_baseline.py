@@ -5,6 +5,7 @@ Usage: opensim_baseline.py REFERENCE_DIR
 Prints one line per measurement: `name seconds` (best of a few runs), for
   load_build        Model(gait2392) + initSystem()
   paths_one_pose    getLength + computeMomentArm (all muscles x all coordinates) at one pose
+  rajagopal_*       the same two for Rajagopal2016 (../opensim-models, if present)
   so_per_frame      AnalyzeTool StaticOptimization on subject01 0.6-1.8 s, per frame
 Exits 3 if opensim is not importable.
 """
@@ -59,6 +60,30 @@ def paths():
 
 
 print("paths_one_pose %.9g" % best(paths, 3))
+
+# Rajagopal2016 (80 muscles, 42 wrapping): load + build, and lengths + all moment arms at the
+# benchmark's pose (rotational coordinates 0.1 ((c mod 5) - 2) rad, as bench_main.cpp).
+raj = os.path.join(ref, "..", "opensim-models", "models", "Rajagopal2016.osim")
+if os.path.exists(raj):
+    def load_raj():
+        mr = osim.Model(raj)
+        mr.initSystem()
+    print("rajagopal_load_build %.9g" % best(load_raj, 3))
+    mr = osim.Model(raj)
+    sr = mr.initSystem()
+    rc = [mr.getCoordinateSet().get(i) for i in range(mr.getCoordinateSet().getSize())]
+    for i, c in enumerate(rc):
+        if c.getMotionType() == osim.Coordinate.Rotational and not c.get_locked() and not c.isDependent(sr):
+            c.setValue(sr, 0.1 * ((i % 5) - 2), False)
+    mr.realizePosition(sr)
+    rm = [mr.getMuscles().get(i) for i in range(mr.getMuscles().getSize())]
+
+    def paths_raj():
+        for mu in rm:
+            mu.getLength(sr)
+            for c in rc:
+                mu.computeMomentArm(sr, c)
+    print("rajagopal_paths_one_pose %.9g" % best(paths_raj, 2))
 
 # Static optimization: the AnalyzeTool from the reference setup, in a scratch folder.
 work = tempfile.mkdtemp(prefix="gaitapp_osim_so_")
