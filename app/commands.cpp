@@ -1,11 +1,13 @@
 #include "app/commands.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <map>
 
 #include "app/plugins_command.h"
 #include "core/common/error.h"
+#include "core/common/interrupt.h"
 
 namespace gaitapp::app {
 
@@ -117,7 +119,8 @@ const char* const kStudyHelp =
     "  --out DIR     output folder (default: the study's <output>, relative to the study file)\n"
     "  --threads N   threads for the optimization (default: the machine's cores)\n"
     "  --no-report   skip the video, figures and index.html (<out>/report/)\n"
-    "Exit status 130 after Ctrl-C: the optimization stopped early, the files hold the best so far.\n";
+    "Exit status 130 after Ctrl-C (143 after SIGTERM): during the optimization it stops early and\n"
+    "the files hold the best so far; at any other point the output folder is left as it was.\n";
 
 void printHelp() {
   std::printf("gaitapp %s - musculoskeletal gait simulator (Komura et al. EIPM method)\n\n",
@@ -141,6 +144,13 @@ int runGuarded(const std::function<int()>& fn) {
   } catch (const NumericalError& e) {
     std::fprintf(stderr, "gaitapp: numerical failure: %s\n", e.what());
     return 3;
+  } catch (const Interrupted& e) {
+    std::fprintf(stderr, "gaitapp: interrupted: %s; nothing more was written\n", e.what());
+    return e.exitCode();
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave that the file system refuses (a symlink loop, ...): bad input.
+    std::fprintf(stderr, "gaitapp: error: %s: %s\n", e.path1().string().c_str(), e.code().message().c_str());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gaitapp: error: %s\n", e.what());
     return 1;

@@ -29,6 +29,7 @@ KinematicsOptions kinematicsOptions(const Options& o) {
 // `--states` layout: state_id, q_*, u_*, udot_* by coordinate name; writes state_id, tau_*.
 int idFromStates(const Model& model, const Options& o) {
   Table t = readTsv(o.require("states"));
+  requireRows(t, 1, "states");
   std::string outPath = o.require("out");
   std::vector<int> qc(model.ncoord()), uc(model.ncoord()), ac(model.ncoord());
   for (int c = 0; c < model.ncoord(); ++c) {

@@ -71,7 +71,8 @@ int runPaths(Registry& registry, const std::vector<std::string>& args) {
   if (!o.positional().empty()) throw UsageError("paths: unexpected argument '" + o.positional()[0] + "'");
   auto model = loadModel(o.require("model"), registry);
   Table poses = readTsv(o.require("poses"));
-  OutputDir out(o.require("out"));
+  requireRows(poses, 1, "poses");
+  const std::string outDir = o.require("out");
   // Every pose column must be a coordinate; every unlocked independent coordinate must be given.
   std::vector<int> cols(model->ncoord(), -1);
   for (const auto& l : poses.labels)
@@ -98,6 +99,13 @@ int runPaths(Registry& registry, const std::vector<std::string>& args) {
     setCoordinatesAndSpeeds(*model, data, q, u);
     computeMusclePaths(*model, data, paths);
     std::string pid = formatDouble(poses.time[r]);
+    // No output file holds a NaN or an infinity (docs/errors.md): a pose that breaks the
+    // path geometry is a numerical failure, and nothing is written.
+    for (int m = 0; m < model->nmuscle(); ++m)
+      if (!std::isfinite(paths.length[m]) || !paths.momentArm.row(m).allFinite())
+        throw NumericalError("paths", poses.time[r], "muscle '" + model->muscles()[m].name + "'",
+                             "length or moment arm not finite at pose_id " + pid + " (" + poses.source + " line " +
+                                 std::to_string(poses.lines.empty() ? 0 : poses.lines[r]) + ")");
     for (int m = 0; m < model->nmuscle(); ++m) {
       const std::string& mn = model->muscles()[m].name;
       lengths << pid << '\t' << mn << '\t' << formatDouble(paths.length[m]) << '\n';
@@ -106,6 +114,8 @@ int runPaths(Registry& registry, const std::vector<std::string>& args) {
           arms << pid << '\t' << mn << '\t' << model->coordinates()[c].name << '\t' << formatDouble(paths.momentArm(m, c)) << '\n';
     }
   }
+  // The folder only now: a pose that fails leaves no empty folder behind.
+  OutputDir out(outDir);
   writeTextAtomically(out.file("lengths.tsv"), lengths.str());
   writeTextAtomically(out.file("moment_arms.tsv"), arms.str());
   std::printf("wrote %s and %s (%d poses x %d muscles)\n", out.file("lengths.tsv").c_str(),

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 #include "app/commands.h"
 
@@ -60,8 +61,15 @@ double Options::getDouble(const std::string& name, double fallback) const {
 }
 
 int Options::getInt(const std::string& name, int fallback) const {
+  return getInt(name, fallback, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+}
+
+int Options::getInt(const std::string& name, int fallback, int lo, int hi) const {
   double v = getDouble(name, fallback);
-  if (v != std::floor(v)) throw UsageError(command_ + ": option --" + name + " expects an integer");
+  // Checked as a double: a value beyond int would wrap in the conversion.
+  if (v != std::floor(v) || v < lo || v > hi)
+    throw UsageError(command_ + ": option --" + name + " expects a whole number in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "], got '" + get(name) + "'");
   return static_cast<int>(v);
 }
 

@@ -24,6 +24,8 @@ class Options {
   std::string get(const std::string& name, const std::string& fallback = "") const;
   double getDouble(const std::string& name, double fallback) const;
   int getInt(const std::string& name, int fallback) const;
+  /// The same, and a UsageError naming the option unless the value lies in [lo, hi].
+  int getInt(const std::string& name, int fallback, int lo, int hi) const;
   std::vector<std::string> all(const std::string& name) const;
   const std::vector<std::string>& positional() const { return positional_; }
 

@@ -7,6 +7,8 @@
 #include "app/commands.h"
 #include "app/options.h"
 #include "core/dynamics/kinematics_input.h"
+#include "core/common/interrupt.h"
+#include "core/io/output_folder.h"
 #include "core/io/table.h"
 #include "core/model/model_data.h"
 #include "core/render/frame_pipeline.h"
@@ -33,9 +35,13 @@ int runRender(Registry& registry, const std::vector<std::string>& args) {
   const bool haveForces = o.has("forces");
   if (haveForces) {
     forces = readStorage(o.require("forces"));
+    requireTimeSeries(forces, 1, "--forces");
     for (int mu = 0; mu < model->nmuscle(); ++mu) forceCol[mu] = forces.findColumn(model->muscles()[mu].name);
   }
   const std::string out = o.require("out");
+  // Ctrl-C / SIGTERM stop between frames: the temporary video is removed, exit 130 / 143.
+  InterruptScope interrupts;
+  removeStaleTemporaries(out);  // a killed render's .<name>.tmp<pid>
 
   RendererOptions ro;
   ro.samples = o.getInt("samples", 1);
@@ -54,6 +60,8 @@ int runRender(Registry& registry, const std::vector<std::string>& args) {
   const double t0 = m.time[0], t1 = m.time[m.nframe() - 1];
   const int nframes = std::max(1, static_cast<int>(std::floor((t1 - t0) * fps)) + 1);
   for (int f = 0; f < nframes; ++f) {
+    throwIfInterrupted("rendering frame " + std::to_string(f + 1) + " of " + std::to_string(nframes) +
+                       " (" + out + " not written)");
     // Coordinates at this frame's time (linear between the motion's samples).
     const double t = t0 + f / static_cast<double>(fps);
     int i = 0;

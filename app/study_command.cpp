@@ -12,7 +12,9 @@
 #include "app/options.h"
 #include "core/gait/gait_outputs.h"
 #include "core/gait/gait_summary.h"
-#include "core/io/atomic_file.h"
+#include "core/common/interrupt.h"
+#include "core/io/json_file.h"
+#include "core/io/output_folder.h"
 #include "core/plugin/plugin_loader.h"
 #include "core/optimize/composite_objective.h"
 #include "core/optimize/outer_optimizer.h"
@@ -57,6 +59,9 @@ void writeOptimizationTable(const OptimizationResult& o, const std::string& path
   writeStorage(t, path);
 }
 
+// What a study writes into its output folder (replaced as a whole by each run).
+const std::vector<std::string> kStudyOutputs = {"normal", "pathological", "optimization.sto", "report", "summary.json"};
+
 double integralOf(const GaitResult& r, const std::vector<int>& muscles) {
   double s = 0;
   for (int m : muscles) s += forceIntegral(r, m);
@@ -70,13 +75,25 @@ int runStudy(Registry& registry, const std::vector<std::string>& args) {
   if (o.positional().size() != 1)
     throw UsageError("usage: gaitapp STUDY.xml [--out DIR] [--threads N] [--no-report]");
   const auto wall0 = std::chrono::steady_clock::now();
+  // Ctrl-C / SIGTERM: the optimization stops after its iteration; elsewhere the run stops and
+  // leaves the output folder as it was (core/common/interrupt.h, core/io/output_folder.h).
+  InterruptScope interrupts;
   StudySpec study = readStudy(o.positional()[0]);
   if (o.has("out")) study.outputDir = o.get("out");
-  if (o.has("threads")) study.optimizer.threads = o.getInt("threads", 0);
+  else if (study.outputLoc.line == 0) requirePlainName(study.name, SourceLoc{study.file, 0, "GaitStudy"}, "study name");
+  if (o.has("threads")) study.optimizer.threads = o.getInt("threads", 0, 0, 1024);
   for (const auto& lib : study.pluginLibraries) loadPlugin(registry, lib, SourceLoc{study.file, 0, "plugins"});
 
   // Everything is read and checked before any computation or output.
-  auto model = loadModel(study.modelFile, registry);
+  // A model path that is no readable file (a folder, a FIFO, a device) is the study's error.
+  auto model = [&] {
+    try {
+      return loadModel(study.modelFile, registry);
+    } catch (const InputError& e) {
+      if (e.loc().file != study.modelFile || e.loc().line != 0) throw;
+      throw InputError(SourceLoc{study.file, 0, "model"}, "model file '" + study.modelFile + "': " + e.message());
+    }
+  }();
   auto planner = makeStudyPlanner(study, *model, registry);
   std::vector<std::string> muscleNames;
   for (const auto& m : model->muscles()) muscleNames.push_back(m.name);
@@ -93,14 +110,14 @@ int runStudy(Registry& registry, const std::vector<std::string>& args) {
   GaitPipeline weakened(*model, *planner,
                         makePipelineSettings(study, weak.mode == "weaken" ? weak.activationUpperBound : std::vector<double>{}));
   // An unusable <output> folder is an error at that element; one from --out names the folder.
-  OutputDir out = [&] {
-    try {
-      return OutputDir(study.outputDir);
-    } catch (const InputError& e) {
-      if (o.has("out") || study.outputLoc.line == 0) throw;
-      throw InputError(study.outputLoc, "'" + study.outputDir + "': " + e.message());
-    }
-  }();
+  std::unique_ptr<OutputFolder> folder;
+  try {
+    folder = std::make_unique<OutputFolder>(study.outputDir, kStudyOutputs);
+  } catch (const InputError& e) {
+    if (o.has("out") || study.outputLoc.line == 0) throw;
+    throw InputError(study.outputLoc, "'" + study.outputDir + "': " + e.message());
+  }
+  const OutputFolder& out = *folder;
 
   // The normal gait: the healthy model at the study's initial parameters.
   Eigen::VectorXd p0(planner->parameters().size());
@@ -108,6 +125,7 @@ int runStudy(Registry& registry, const std::vector<std::string>& args) {
   PipelineWorkspace ws0(healthy);
   GaitResult normal = healthy.evaluate(p0, ws0);
   for (const auto& w : normal.warnings) std::fprintf(stderr, "gaitapp: warning: normal gait: %s\n", w.c_str());
+  throwIfInterrupted("the normal gait");
   writeGaitFiles(*model, normal, out.file("normal"));
   std::printf("normal gait: %.3f m/s, cycle %.3f s, %d frames, %.3f s\n", normal.speed, normal.cycleTime,
               normal.nframe(), normal.wallSeconds);
@@ -171,7 +189,7 @@ int runStudy(Registry& registry, const std::vector<std::string>& args) {
     interrupted = opt.interrupted;
   }
   summary["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  writeTextAtomically(out.file("summary.json"), summary.dump(2) + "\n");
+  writeJsonAtomically(out.file("summary.json"), summary);
 
   // The offscreen report (video, figures, index.html).
   if (!o.has("no-report") && !interrupted) {
@@ -200,15 +218,16 @@ int runStudy(Registry& registry, const std::vector<std::string>& args) {
                             "pathological/com.sto", "pathological/angular_momentum.sto", "optimization.sto"})
         in.dataFiles.push_back(f);
     ReportStats rs = writeReport(in, out.path());
-    std::printf("report: %s/report/index.html (%.1f s)\n", out.path().c_str(), rs.totalMs / 1000);
+    std::printf("report: %s/report/index.html (%.1f s)\n", out.finalPath().c_str(), rs.totalMs / 1000);
   }
-  std::printf("wrote %s\n", out.path().c_str());
+  folder->commit();
+  std::printf("wrote %s\n", out.finalPath().c_str());
   if (interrupted) {
     // Ctrl-C: the optimization stopped after the running iteration; what is written is complete
     // (the best gait found so far) and summary.json says so. Exit status 130 (128 + SIGINT).
     std::fprintf(stderr, "gaitapp: interrupted: the optimization stopped early; %s holds the best gait so far\n",
-                 out.path().c_str());
-    return 130;
+                 out.finalPath().c_str());
+    return interruptExitCode(130);
   }
   return 0;
 }

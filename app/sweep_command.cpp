@@ -10,6 +10,7 @@
 
 #include "app/commands.h"
 #include "app/options.h"
+#include "core/io/output_folder.h"
 #include "core/optimize/worker_pool.h"
 #include "core/study/study.h"
 #include "core/sweep/sweep_mpi.h"
@@ -67,8 +68,8 @@ int runSweep(Registry& registry, const std::vector<std::string>& args) {
   const std::vector<SweepStudy> studies = expandSweep(spec);
   const std::string outDir = o.has("out") ? o.get("out") : spec.outputDir;
   SweepRunOptions options;
-  options.threads = o.getInt("threads", spec.threads);
-  options.studyThreads = o.getInt("study-threads", 0);
+  options.threads = o.getInt("threads", spec.threads, 0, 1024);
+  options.studyThreads = o.getInt("study-threads", 0, 0, 1024);
   options.retryFailed = o.has("retry-failed");
   options.progress = &std::cout;
   if (options.threads < 0 || options.studyThreads < 0) throw UsageError("sweep: --threads and --study-threads must be >= 0");
@@ -81,7 +82,10 @@ int runSweep(Registry& registry, const std::vector<std::string>& args) {
       return runStudy(registry, a);
     });
   };
-  if (o.has("bench")) return benchmark(spec, studies, outDir, run, options);
+  if (o.has("bench")) {
+    FolderLock lock(outDir);  // one sweep at a time in a folder
+    return benchmark(spec, studies, outDir, run, options);
+  }
 
   SweepRunSummary s;
   const int mpiSize = mpiLaunchSize();
@@ -98,6 +102,7 @@ int runSweep(Registry& registry, const std::vector<std::string>& args) {
       if (r && std::atoi(r) != 0) return 0;
       std::fprintf(stderr, "gaitapp: warning: built without MPI: rank 0 runs the whole sweep on this machine\n");
     }
+    FolderLock lock(outDir);  // one sweep at a time in a folder: a second exits 2, "in use by PID N"
     s = runSweepLocal(spec, studies, outDir, run, options);
   }
   const std::string tsv = (fs::path(outDir) / "sweep.tsv").string();

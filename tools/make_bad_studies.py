@@ -108,6 +108,10 @@ bad("bounds_not_numbers.xml", [("<x_hr>0.08 0.16</x_hr>", "<x_hr>low high</x_hr>
 # Planner (#5): unknown planner, negative step length, a parameter that is not a number.
 bad("unknown_planner.xml", [('type="eipm"', 'type="lipm"')], "<planner", "unknown planner 'lipm'; registered: eipm")
 bad("negative_step_length.xml", [("<step_length>0.55<", "<step_length>-0.55<")], "<step_length>", "step_length")
+bad("huge_step_length.xml", [("<step_length>0.55<", "<step_length>1e6<")], "<step_length>",
+    "must be at most twice the COG height")
+bad("step_length_1e308.xml", [("<step_length>0.55<", "<step_length>1e308<")], "<step_length>",
+    "must be at most twice the COG height")
 bad("parameter_not_a_number.xml", [("<x_hr>0.12</x_hr>", "<x_hr>0,12</x_hr>")], "<x_hr>0,12",
     "expected a number, got '0,12'")
 bad("vertical_profile_unknown.xml",

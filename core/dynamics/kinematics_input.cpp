@@ -75,6 +75,7 @@ void completeFrame(const Model& model, const std::vector<int>& cols, Motion& m, 
 
 Motion readKinematics(const Model& model, const KinematicsOptions& o) {
   Table coords = readStorage(o.coordinatesFile);
+  requireTimeSeries(coords, 1, "coordinates");
   std::vector<int> cols = mapColumns(model, coords, "coordinates");
   if (!o.speedsFile.empty() != !o.accelerationsFile.empty())
     throw InputError("--speeds and --accelerations must be given together");
@@ -85,6 +86,8 @@ Motion readKinematics(const Model& model, const KinematicsOptions& o) {
   if (!o.speedsFile.empty()) {
     // Explicit q, u, udot: same times and columns in all three files.
     Table speeds = readStorage(o.speedsFile), accs = readStorage(o.accelerationsFile);
+    requireTimeSeries(speeds, 1, "speeds");
+    requireTimeSeries(accs, 1, "accelerations");
     for (Table* t : {&coords, &speeds, &accs}) {
       mapColumns(model, *t, t == &coords ? "coordinates" : t == &speeds ? "speeds" : "accelerations");
       toRadians(model, *t, t == &coords);
@@ -94,6 +97,7 @@ Motion readKinematics(const Model& model, const KinematicsOptions& o) {
     std::vector<int> keep;
     for (int r = 0; r < coords.nrow(); ++r)
       if (coords.time[r] >= o.startTime - 1e-12 && coords.time[r] <= o.endTime + 1e-12) keep.push_back(r);
+    if (keep.empty()) throw InputError(SourceLoc{coords.source, 0, "time"}, "no frame in the requested time range");
     m.time.resize(keep.size());
     m.q.setZero(keep.size(), model.ncoord());
     m.u = m.q;

@@ -161,6 +161,10 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
         r.maxPelvisResidualForce = std::max(r.maxPelvisResidualForce, v);
     }
     const SoFrame& fr = ws.so.solveFrame(t, udot, ws.splitter.bodyLoads());
+    // A NaN here (e.g. a reserve_optimal_force that overflows the QP) must stop, not be written.
+    if (!fr.muscleForce.allFinite() || !fr.activation.allFinite() || !fr.actuatorForce.allFinite())
+      throw NumericalError("static optimization", t, "muscle forces and reserve controls",
+                           "not finite (reserve optimal force " + std::to_string(settings_.reserveOptimalForce) + " N m)");
     if (!fr.status.converged())
       r.warnings.push_back("static optimization at t=" + std::to_string(t) + " s: " +
                            (fr.status.code == QpStatus::Code::Infeasible ? "infeasible" : "not converged"));

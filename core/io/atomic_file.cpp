@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/common/error.h"
+#include "core/io/output_folder.h"
 
 namespace fs = std::filesystem;
 
@@ -23,7 +24,8 @@ std::string temporaryBeside(const std::string& path) {
   static thread_local std::mt19937_64 rng(std::random_device{}());
   fs::path p(path);
   std::ostringstream name;
-  name << "." << p.filename().string() << ".tmp" << std::hex << rng();
+  // .<name>.tmp<pid>.<random>: the PID tells a later run whether its writer still lives.
+  name << "." << p.filename().string() << ".tmp" << getpid() << "." << std::hex << rng();
   return (p.parent_path() / name.str()).string();
 }
 
@@ -42,6 +44,7 @@ void fsyncFile(const std::string& tmp, const std::string& target) {
 
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
   const std::string tmp = temporaryBeside(path);
+  removeStaleTemporaries(path);  // what a killed writer of the same file left
   try {
     // Write the content to the temporary.
     {

@@ -68,6 +68,7 @@ ExternalLoadsSpec parseExternalLoads(const std::string& xmlText, const std::stri
     throw InputError(dataLoc, "data file '" + datafile + "' is not a regular file (" + spec.datafile + ")");
   spec.data = readStorage(spec.datafile);
   if (spec.data.nrow() == 0) throw InputError(dataLoc, "data file '" + datafile + "' has no data rows");
+  requireTimeSeries(spec.data, 1, "ExternalLoads data");
   spec.dataSecondDerivs = naturalCubicSecondDerivs(spec.data);
   // Each ExternalForce under <objects>.
   const tinyxml2::XMLElement* objects = xml::child(loads, "objects");

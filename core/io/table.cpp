@@ -11,6 +11,7 @@
 
 #include "core/common/error.h"
 #include "core/io/atomic_file.h"
+#include "core/io/output_folder.h"
 
 namespace gaitapp {
 
@@ -68,7 +69,10 @@ std::vector<std::string> splitLines(const std::string& text) {
 
 std::string readWholeFile(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+  const auto st = std::filesystem::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw InputError(SourceLoc{path, 0, ""}, "cannot open file for reading: " + ec.message());
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
     throw InputError(SourceLoc{path, 0, ""}, "not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(SourceLoc{path, 0, ""}, "cannot open file for reading");
@@ -253,6 +257,7 @@ Table parseStorage(const std::string& text, const std::string& path) {
   while (li < lines.size() && trim(lines[li]).empty()) ++li;
   if (li == lines.size()) throw InputError(SourceLoc{path, static_cast<int>(end) + 1, ""}, "no column labels after endheader");
   setLabels(t, splitWhitespace(lines[li]), path, static_cast<int>(li) + 1);
+  t.labelLine = static_cast<int>(li) + 1;
   parseRows(t, lines, li + 1, false, true, path);
   return t;
 }
@@ -278,6 +283,7 @@ Table parseTsv(const std::string& text, const std::string& path, bool requireInc
     throw InputError(SourceLoc{path, std::max<int>(1, static_cast<int>(lines.size())), ""},
                      lines.empty() ? "the file is empty" : "no header row (only comments or blank lines)");
   setLabels(t, splitTabs(lines[i]), path, static_cast<int>(i) + 1);
+  t.labelLine = static_cast<int>(i) + 1;
   parseRows(t, lines, i + 1, true, requireIncreasing, path);
   return t;
 }
@@ -295,9 +301,39 @@ std::string formatDouble(double value) {
   return buf;
 }
 
-void writeStorage(const Table& table, const std::string& path) {
+void requireRows(const Table& table, int minRows, const std::string& what) {
+  if (table.nrow() >= minRows) return;
+  throw InputError(SourceLoc{table.source, table.labelLine, ""},
+                   what + " file has " + std::to_string(table.nrow()) + " data row" + (table.nrow() == 1 ? "" : "s") +
+                       " after its column labels; at least " + std::to_string(minRows) + " needed");
+}
+
+void requireTimeSeries(const Table& table, int minRows, const std::string& what) {
+  if (lower(table.firstLabel) != "time")
+    throw InputError(SourceLoc{table.source, table.labelLine, table.firstLabel},
+                     what + " file: the first column must be 'time', got '" + table.firstLabel + "'");
+  requireRows(table, minRows, what);
+}
+
+void requireFiniteTable(const Table& table, const std::string& path) {
   GAITAPP_DEMAND(table.data.rows() == table.nrow() && table.data.cols() == table.ncol(),
                  "table data shape does not match time and labels");
+  for (int r = 0; r < table.nrow(); ++r) {
+    const double key = std::isfinite(table.time[r]) ? table.time[r] : 0.0;
+    if (!std::isfinite(table.time[r]))
+      throw NumericalError("writing " + committedPath(path), key, "column " + table.firstLabel,
+                           "row " + std::to_string(r + 1) + " is " + formatDouble(table.time[r]) +
+                               "; the file is not written");
+    for (int c = 0; c < table.ncol(); ++c)
+      if (!std::isfinite(table.data(r, c)))
+        throw NumericalError("writing " + committedPath(path), key, "column " + table.labels[c],
+                             formatDouble(table.data(r, c)) + " at " + table.firstLabel + " " + formatDouble(key) +
+                                 " (row " + std::to_string(r + 1) + "); the file is not written");
+  }
+}
+
+void writeStorage(const Table& table, const std::string& path) {
+  requireFiniteTable(table, path);
   writeFileAtomically(path, [&](std::ostream& os) {
     // Header in OpenSim version=1 form.
     os << (table.name.empty() ? baseName(path) : table.name) << "\n";
@@ -329,8 +365,7 @@ void writeStorage(const Table& table, const std::string& path) {
 }
 
 void writeTsv(const Table& table, const std::string& path) {
-  GAITAPP_DEMAND(table.data.rows() == table.nrow() && table.data.cols() == table.ncol(),
-                 "table data shape does not match time and labels");
+  requireFiniteTable(table, path);
   writeFileAtomically(path, [&](std::ostream& os) {
     for (const auto& c : table.comments) os << "# " << c << "\n";
     os << table.firstLabel;

@@ -22,6 +22,7 @@ struct Table {
   std::map<std::string, std::string> header;  // key=value header lines (inDegrees, version, ...)
   std::vector<std::string> comments;          // free header lines (.sto) or '#' lines (TSV)
   std::vector<int> lines;                     // nrow 1-based file line of each row (empty if none)
+  int labelLine = 0;                          // 1-based file line of the column label row (0: in memory)
 
   int nrow() const { return static_cast<int>(time.size()); }
   int ncol() const { return static_cast<int>(labels.size()); }
@@ -52,10 +53,24 @@ Table parseStorage(const std::string& text, const std::string& path);
 /// Parses TSV text already in memory.
 Table parseTsv(const std::string& text, const std::string& path, bool requireIncreasing);
 
+/// Throws InputError at the label row of a file read as a time series unless its first column
+/// is labelled "time" (any case) and it has at least minRows data rows; `what` names the
+/// file's role ("coordinates", "--forces"). User input must not reach the interpolation with
+/// no rows (an internal check) or a pose_id column where times are meant.
+void requireTimeSeries(const Table& table, int minRows, const std::string& what);
+/// The same for a table of any first column (poses, states): at least minRows data rows.
+void requireRows(const Table& table, int minRows, const std::string& what);
+
+/// Throws NumericalError("writing <file>", row key, "column <label>", ...) unless every value
+/// of the table is finite: no output file holds a NaN or an infinity (docs/errors.md).
+void requireFiniteTable(const Table& table, const std::string& path);
+
 /// Writes an OpenSim version=1 storage (name, version, nRows, nColumns, inDegrees,
-/// comments, endheader, labels) with 17 significant digits, atomically.
+/// comments, endheader, labels) with 17 significant digits, atomically. Refuses a table
+/// with a non-finite value (requireFiniteTable) before the file is created.
 void writeStorage(const Table& table, const std::string& path);
-/// Writes a TSV ('#' comments, header row, rows) with shortest round-trip doubles, atomically.
+/// Writes a TSV ('#' comments, header row, rows) with shortest round-trip doubles, atomically;
+/// refuses non-finite values as writeStorage does.
 void writeTsv(const Table& table, const std::string& path);
 
 /// Formats a double as the shortest decimal string that reads back to the same value.

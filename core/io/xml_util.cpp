@@ -40,7 +40,10 @@ std::string resolvePath(const std::string& file, const std::string& p) {
 
 std::string readFile(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+  const auto st = std::filesystem::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw InputError(SourceLoc{path, 0, ""}, "cannot open file: " + ec.message());
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
     throw InputError(SourceLoc{path, 0, ""}, "not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(SourceLoc{path, 0, ""}, "cannot open file");

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <coin/IpDenseVector.hpp>
@@ -14,44 +15,14 @@
 #include <coin/IpIpoptData.hpp>
 #include <coin/IpTNLP.hpp>
 
+#include "core/common/interrupt.h"
+
 namespace gaitapp {
 
 namespace {
 
 using Ipopt::Index;
 using Ipopt::Number;
-
-// SIGINT flag. A signal handler can only reach a global; it is installed only while
-// optimizeGait runs (SigintGuard) and the previous handler is restored after.
-volatile std::sig_atomic_t gSigint = 0;
-
-extern "C" void onSigint(int) {
-  if (gSigint) {  // second Ctrl-C: default action
-    std::signal(SIGINT, SIG_DFL);
-    std::raise(SIGINT);
-  }
-  gSigint = 1;
-}
-
-class SigintGuard {
- public:
-  explicit SigintGuard(bool install) : installed_(install) {
-    gSigint = 0;
-    if (!installed_) return;
-    struct sigaction sa {};
-    sa.sa_handler = onSigint;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_);
-  }
-  ~SigintGuard() {
-    if (installed_) sigaction(SIGINT, &old_, nullptr);
-    gSigint = 0;
-  }
-
- private:
-  bool installed_;
-  struct sigaction old_ {};
-};
 
 std::string statusName(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
@@ -282,7 +253,7 @@ class GaitNlp : public Ipopt::TNLP {
   }
 
  private:
-  bool stopRequested() const { return gSigint || (run_.options->stop && run_.options->stop->load()); }
+  bool stopRequested() const { return interruptRequested() || (run_.options->stop && run_.options->stop->load()); }
 
   // Ipopt must not see C++ exceptions from callbacks: keep the first, make Ipopt stop.
   template <class F>
@@ -385,6 +356,15 @@ OptimizationResult optimizeGait(const std::vector<PlanParameter>& parameters, co
   // J at the initial parameters: must succeed; it sets the failure value.
   const PointValue v0 = J.evaluate(run.p0);
   if (v0.failed) std::rethrow_exception(v0.exception);
+  // A weight or a term that overflows makes J meaningless: a numerical failure, not a result.
+  if (!std::isfinite(v0.objective)) {
+    std::ostringstream terms;
+    for (int k = 0; k < v0.terms.size(); ++k)
+      terms << (k ? ", " : "") << (k < static_cast<int>(res.termLabels.size()) ? res.termLabels[k] : "term") << " "
+            << v0.terms[k];
+    throw NumericalError("outer optimization", 0, "objective J at the initial p",
+                         "not finite (" + std::to_string(v0.objective) + "; terms: " + terms.str() + ")");
+  }
   res.pInitial = run.p0;
   res.objectiveInitial = v0.objective;
   res.termsInitial = v0.terms;
@@ -392,7 +372,9 @@ OptimizationResult optimizeGait(const std::vector<PlanParameter>& parameters, co
   J.setFailureValue(v0.objective + penalty);
   res.failureValue = J.failureValue();
 
-  SigintGuard sigint(options.handleSigint);
+  // Ctrl-C or SIGTERM stops after the current iteration (core/common/interrupt.h).
+  std::optional<InterruptScope> interrupts;
+  if (options.handleSigint) interrupts.emplace();
   if (options.objectiveThreshold >= 0 && v0.objective < options.objectiveThreshold) {
     // Already below the threshold: nothing to do.
     res.thresholdReached = true;
@@ -419,6 +401,10 @@ OptimizationResult optimizeGait(const std::vector<PlanParameter>& parameters, co
     st = app->OptimizeTNLP(nlp);
     if (run.error) std::rethrow_exception(run.error);
     res.status = statusName(st);
+    if (st == Ipopt::Invalid_Number_Detected)
+      throw NumericalError("outer optimization", 0, "objective J or its gradient",
+                           "Ipopt stopped with Invalid_Number_Detected (a NaN or infinity) after " +
+                               std::to_string(res.history.size()) + " iterations");
   }
 
   // Final point: Ipopt's, else the last iterate.

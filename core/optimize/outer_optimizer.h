@@ -99,9 +99,11 @@ struct OptimizationResult {
 /// parameters with lower == upper stay fixed). evaluate(p, thread) runs one pipeline
 /// evaluation; J(p_initial) must succeed (its error is rethrown). Deterministic: the same
 /// inputs give the same history for any thread count.
-/// SIGINT: while this runs (options.handleSigint), the first Ctrl-C sets a flag so that the
-/// run stops at the next iteration (status "User_Requested_Stop", interrupted = true, results
-/// kept); a second Ctrl-C kills the process as usual. The previous handler is restored after.
+/// SIGINT, SIGTERM: while this runs (options.handleSigint; core/common/interrupt.h), the first
+/// Ctrl-C or SIGTERM sets a flag so that the run stops at the next iteration (status
+/// "User_Requested_Stop", interrupted = true, results kept); a second one kills the process as
+/// usual. The previous handlers are restored after.
+/// A non-finite J at the initial p, or Ipopt's Invalid_Number_Detected, is a NumericalError.
 /// `constraints` (optional): g(p) >= 0 kept by Ipopt; finite-difference steps that would cross
 /// one go the other way.
 OptimizationResult optimizeGait(const std::vector<PlanParameter>& parameters, const CompositeObjective& objective,

@@ -43,6 +43,10 @@ void checkSettings(const EipmParams& p) {
   if (p.gravity <= 0) fail("gravity", "must be > 0 m/s^2, got " + num(p.gravity));
   if (p.height <= 0) fail("height", "COG height H must be > 0 m, got " + num(p.height));
   if (p.step_length <= 0) fail("step_length", "must be > 0 m, got " + num(p.step_length));
+  // Legs of about the COG height cannot reach a step of more than twice it (and far longer
+  // steps lose the closed forms' periodicity to rounding).
+  if (p.step_length > 2 * p.height)
+    fail("step_length", "must be at most twice the COG height H = " + num(p.height) + " m, got " + num(p.step_length));
   if (!(p.heel < p.metatarsal && p.metatarsal < p.toe))
     fail("metatarsal", "foot points must satisfy heel < metatarsal < toe, got " + num(p.heel) +
                            ", " + num(p.metatarsal) + ", " + num(p.toe));

@@ -7,6 +7,7 @@
 
 #include "core/common/error.h"
 #include "core/model/model_data.h"
+#include "core/common/interrupt.h"
 #include "core/render/frame_pipeline.h"
 #include "core/render/mp4_writer.h"
 #include "core/render/osmesa_renderer.h"
@@ -267,6 +268,7 @@ GaitVideoStats writeGaitVideo(const std::string& path, const Model& model, const
   // Frame f + 1 is drawn here while the encoder thread encodes frame f.
   FramePipeline pipeline([&](const Image& frame) { video.addFrame(frame); }, 3);
   for (int f = 0; f < frames.frames(); ++f) {
+    throwIfInterrupted("the report video (frame " + std::to_string(f + 1) + ")");
     Image& frame = pipeline.acquire();
     frames.draw(f, frame);
     if (poster && f == frames.posterFrame()) *poster = frame;

@@ -65,19 +65,54 @@ std::string oneLine(std::string s) {
   return s.empty() ? "-" : s;
 }
 
-// A complete summary.json: parses, and the optimization (if any) was not interrupted.
-bool completeSummary(const std::string& text) {
-  if (text.empty()) return false;
-  json j = json::parse(text, nullptr, false);
-  if (j.is_discarded() || !j.contains("normal")) return false;
-  if (j.contains("optimization") && j["optimization"].value("status", "").find("interrupted") != std::string::npos)
-    return false;
-  return true;
-}
-
 const char* const kGaitFields[] = {"speed_m_s", "thorax_frontal_range_deg", "thorax_lean_toward_stance_deg",
                                    "frontal_angular_momentum_p2p", "peak_hip_abduction_moment_nm_per_kg",
                                    "max_reserve_torque_nm"};
+
+// True when j[key] is absent or satisfies ok.
+template <class F>
+bool absentOr(const json& j, const char* key, F ok) {
+  return !j.contains(key) || ok(j[key]);
+}
+bool isNumberObject(const json& j) {
+  if (!j.is_object()) return false;
+  for (const auto& [k, v] : j.items())
+    if (!v.is_number()) return false;
+  return true;
+}
+// A gait summary with the types the sweep reads: the headline numbers and the force integrals.
+bool validGait(const json& g) {
+  if (!g.is_object()) return false;
+  for (const char* f : kGaitFields)
+    if (!absentOr(g, f, [](const json& v) { return v.is_number(); })) return false;
+  return absentOr(g, "muscle_force_integral_ns", isNumberObject);
+}
+
+// A complete summary.json: parses, has the types the sweep reads (a damaged file, valid JSON
+// with other types, counts as missing and is rerun), and the optimization (if any) was not
+// interrupted.
+bool completeSummary(const std::string& text) {
+  if (text.empty()) return false;
+  json j = json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("normal") || !validGait(j["normal"])) return false;
+  if (!absentOr(j, "pathological", validGait) || !absentOr(j, "wall_s", [](const json& v) { return v.is_number(); }))
+    return false;
+  if (j.contains("optimization")) {
+    const json& o = j["optimization"];
+    if (!o.is_object() || !o.contains("status") || !o["status"].is_string()) return false;
+    for (const char* f : {"objective_final", "iterations"})
+      if (!absentOr(o, f, [](const json& v) { return v.is_number(); })) return false;
+    if (!absentOr(o, "p_final", isNumberObject)) return false;
+    if (o["status"].get<std::string>().find("interrupted") != std::string::npos) return false;
+  }
+  return true;
+}
+
+// A study folder a run left mid-swap (core/io/output_folder.h) holds no complete result.
+bool midSwap(const std::string& dir) {
+  std::error_code ec;
+  return fs::exists(fs::path(dir) / "INCOMPLETE.txt", ec);
+}
 
 }  // namespace
 
@@ -121,7 +156,7 @@ StudyOutcome readStudyOutcome(const std::string& dir, int exitCode, double wallS
   o.exitCode = exitCode;
   o.wallSeconds = wallSeconds;
   const std::string summary = slurp(dir + "/summary.json");
-  if (exitCode == 0 && completeSummary(summary)) {
+  if (exitCode == 0 && completeSummary(summary) && !midSwap(dir)) {
     o.status = "ok";
     o.summaryJson = summary;
     json j = json::parse(summary);
@@ -163,7 +198,7 @@ SweepBook::SweepBook(const SweepSpec& spec, const std::vector<SweepStudy>& studi
     if (!waits) seed(s.index);
     const bool same = !waits && slurp(dir + "/study.xml") == s.studyXml;
     const std::string summary = same ? slurp(dir + "/summary.json") : "";
-    if (same && completeSummary(summary)) {
+    if (same && completeSummary(summary) && !midSwap(dir)) {
       outcomes_[s.index] = readStudyOutcome(dir, 0, 0);
       outcomes_[s.index].reused = true;
       ++reused_;

@@ -1,6 +1,7 @@
 #include "core/sweep/sweep_spec.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -97,6 +98,22 @@ SweepAxis readModels(const std::string& file, const XMLElement* e) {
   return a;
 }
 
+// Element names separated by '/': each an XML name (a letter or '_', then letters, digits,
+// '_', '-', '.'), so that "./model", "planner/../model" or "planner/@type" cannot address
+// anything but an element of the study.
+bool validSettingPath(const std::string& path) {
+  std::istringstream is(path);
+  std::string part;
+  int parts = 0;
+  while (std::getline(is, part, '/')) {
+    ++parts;
+    if (part.empty() || !(std::isalpha(static_cast<unsigned char>(part[0])) || part[0] == '_')) return false;
+    for (char c : part)
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
+  }
+  return parts > 0 && path.back() != '/';
+}
+
 // <setting path="planner/step_length">0.5 0.55</setting> or <value> children (texts with spaces).
 SweepAxis readSetting(const std::string& file, const XMLElement* e) {
   SweepAxis a;
@@ -104,8 +121,9 @@ SweepAxis readSetting(const std::string& file, const XMLElement* e) {
   const SourceLoc loc = xml::locOf(file, e);
   a.path = e->Attribute("path") ? e->Attribute("path") : "";
   if (a.path.empty()) throw InputError(loc, "a setting axis needs a path attribute (e.g. path=\"planner/step_length\")");
-  if (a.path.find(' ') != std::string::npos || a.path.front() == '/' || a.path.back() == '/')
-    throw InputError(loc, "setting path '" + a.path + "' must be element names separated by '/'");
+  if (!validSettingPath(a.path))
+    throw InputError(loc, "setting path '" + a.path + "' must be element names separated by '/' (each a letter or '_' "
+                          "then letters, digits, '_', '-', '.'; no '.', '..', '@' or empty parts)");
   a.name = a.path;
   for (char& c : a.name)
     if (c == '/') c = '.';
@@ -152,8 +170,12 @@ SweepSpec readSweep(const std::string& path) {
   if (s.baseStudyFile.empty() || !fs::is_regular_file(s.baseStudyFile))
     throw InputError(xml::locOf(path, study), "base study '" + s.baseStudyFile + "' does not exist");
   s.outputDir = xml::resolvePath(path, xml::childText(root, "output", "out/" + s.name));
-  s.threads = static_cast<int>(xml::childDouble(path, root, "threads", 0));
-  if (s.threads < 0) throw InputError(xml::locOf(path, xml::child(root, "threads")), "threads must be >= 0");
+  const double threads = xml::childDouble(path, root, "threads", 0);
+  // Checked as a double: a value beyond int would wrap in the conversion.
+  if (!(threads >= 0 && threads <= 1024 && threads == std::floor(threads)))
+    throw InputError(xml::locOf(path, xml::child(root, "threads")),
+                     "threads must be a whole number in [0, 1024], got " + xml::childText(root, "threads"));
+  s.threads = static_cast<int>(threads);
   const XMLElement* axes = xml::requireChild(path, root, "axes");
   xml::requireKnown(path, axes, {"weakness", "strength", "models", "setting"});
   std::set<std::string> seen;

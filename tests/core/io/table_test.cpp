@@ -1,5 +1,6 @@
 #include "core/io/table.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -178,6 +179,61 @@ TEST(Table, ReadsReferenceFormats) {
   EXPECT_EQ(p.firstLabel, "pose_id");
   EXPECT_EQ(p.nrow(), 51);
   EXPECT_EQ(p.labels.size(), 7u);
+}
+
+}  // namespace
+}  // namespace gaitapp
+
+namespace gaitapp {
+namespace {
+
+TEST(TableChecks, ZeroRowsAndAFirstColumnOtherThanTimeAreLocatedAtTheLabelRow) {
+  const Table empty = parseStorage("Coordinates\nversion=1\nendheader\ntime\tq\n", "zero.mot");
+  EXPECT_EQ(empty.labelLine, 4);
+  try {
+    requireTimeSeries(empty, 1, "coordinates");
+    FAIL() << "zero rows accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("zero.mot:4:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("0 data rows"), std::string::npos) << e.what();
+  }
+  const Table frames = parseStorage("x\nendheader\nframe\tq\n1\t0\n2\t0\n", "frames.mot");
+  try {
+    requireTimeSeries(frames, 1, "coordinates");
+    FAIL() << "'frame' accepted as time";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("frames.mot:3:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the first column must be 'time', got 'frame'"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(requireTimeSeries(parseStorage("x\nendheader\nTime\tq\n0\t1\n", "ok.mot"), 1, "coordinates"));
+  EXPECT_NO_THROW(requireRows(frames, 2, "poses"));
+  EXPECT_THROW(requireRows(frames, 3, "poses"), InputError);
+}
+
+TEST(TableChecks, WritersRefuseNonFiniteValuesNamingFileAndColumn) {
+  const std::string dir = test::tempDir("table_finite");
+  Table t;
+  t.labels = {"a", "b"};
+  t.time.resize(2);
+  t.time << 0, 0.01;
+  t.data.resize(2, 2);
+  t.data << 1, 2, 3, std::nan("");
+  for (bool tsv : {false, true}) {
+    const std::string p = dir + (tsv ? "/t.tsv" : "/t.sto");
+    try {
+      tsv ? writeTsv(t, p) : writeStorage(t, p);
+      FAIL() << "NaN written to " << p;
+    } catch (const NumericalError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("writing " + p), std::string::npos) << m;
+      EXPECT_NE(m.find("column b"), std::string::npos) << m;
+      EXPECT_NE(m.find("row 2"), std::string::npos) << m;
+    }
+    EXPECT_FALSE(std::filesystem::exists(p));
+  }
+  t.data(1, 1) = 4;
+  t.time(1) = HUGE_VAL;
+  EXPECT_THROW(writeStorage(t, dir + "/u.sto"), NumericalError);
 }
 
 }  // namespace

@@ -1,0 +1,32 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The default normal gait of the bundled model (docs/study.md). -->
+<GaitStudy name="normal_gait">
+  <description>Normal gait from the EIPM parameters p (Komura et al. 2004).</description>
+  <!-- <model> omitted: the bundled models/osim/komura2004_29dof86.osim -->
+  <output>out</output>
+  <planner type="eipm">
+    <height>0.94</height>
+    <vertical_amplitude>0.02</vertical_amplitude>
+    <step_length>0.52</step_length>
+    <pivot_height>0.15</pivot_height>
+    <!-- p: COG at OTO, HR, OIC (from the stance ankle), velocity at OTO, s, c_y -->
+    <x_oto>-0.14</x_oto>
+    <x_hr>0.14</x_hr>
+    <x_oic>0.28</x_oic>
+    <v_oto>1.2</v_oto>
+    <s>0.065</s>
+    <c_y>1.0</c_y>
+  </planner>
+  <sample_rate>100</sample_rate>
+  <cycles>2</cycles>  <!-- a run-in cycle, then the reported one (docs/whole_body_ik.md) -->
+  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot></pipeline>
+  <static_optimization>
+    <reserve_optimal_force>1</reserve_optimal_force>
+  </static_optimization>
+  <weakness><muscles>glut_med*_r glut_med*_l</muscles></weakness>
+  <objectives>
+    <objective type="muscle_force_integral" weight="1e308"/>
+    <objective type="reserve_penalty" weight="1e308"/>
+  </objectives>
+  <optimizer><max_iterations>1</max_iterations><finite_difference_step>0.02</finite_difference_step></optimizer>
+</GaitStudy>
