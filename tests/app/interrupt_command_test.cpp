@@ -30,10 +30,10 @@ struct Spawned {
 // Starts gaitapp with args, stdout and stderr to files in logDir.
 Spawned spawnGaitapp(const std::vector<std::string>& args, const std::string& logDir) {
   Spawned s;
-  s.err = logDir + "/err";
+  s.err = logDir + "/run.err";
   s.pid = fork();
   if (s.pid == 0) {
-    freopen((logDir + "/out").c_str(), "w", stdout);
+    freopen((logDir + "/run.out").c_str(), "w", stdout);
     freopen(s.err.c_str(), "w", stderr);
     std::vector<std::string> all = {test::gaitappExe()};
     all.insert(all.end(), args.begin(), args.end());
@@ -165,7 +165,7 @@ TEST_F(InterruptedRun, CtrlCInRenderExits130AndLeavesNoTemporary) {
 
 TEST_F(InterruptedRun, ASecondRunIntoABusyFolderExits2NamingThePid) {
   const Spawned s = spawnGaitapp({optimizeStudy, "--no-report"}, dir);
-  ASSERT_TRUE(waitUntil([&] { return exists(out + "/.gaitapp.lock") && exists(staging(s.pid)); }));
+  ASSERT_TRUE(waitUntil([&] { return exists(out + "/.gaitapp.lock") && exists(staging(s.pid)); })) << test::slurp(s.err);
   const test::RunResult second = test::runGaitapp({normalStudy, "--no-report"});
   EXPECT_EQ(second.exitCode, 2) << second.err;
   EXPECT_NE(second.err.find("output folder in use by PID " + std::to_string(s.pid)), std::string::npos) << second.err;
