@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 SECONDS_PER_TARGET="${1:-60}"
 shift || true
 TARGETS=("$@")
-[ ${#TARGETS[@]} -eq 0 ] && TARGETS=(fuzz_storage fuzz_actuator_set fuzz_external_loads fuzz_osim fuzz_study)
+[ ${#TARGETS[@]} -eq 0 ] && TARGETS=(fuzz_storage fuzz_actuator_set fuzz_external_loads fuzz_osim fuzz_study fuzz_sweep)
 CLANG="${CLANG:-$(command -v clang-14 || command -v clang)}"
 CLANGXX="${CLANGXX:-$(command -v clang++-14 || command -v clang++)}"
 [ -n "$CLANG" ] && [ -n "$CLANGXX" ] || { echo "clang not found: run scripts/setup_fuzz.sh" >&2; exit 2; }

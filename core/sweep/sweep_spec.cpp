@@ -92,7 +92,8 @@ SweepAxis readModels(const std::string& file, const XMLElement* e) {
     std::string path = xml::resolvePath(file, xml::text(m));
     std::string label = xml::nameAttr(m);
     if (label.empty()) label = path.empty() ? "bundled" : fs::path(path).stem().string();
-    if (!path.empty() && !fs::exists(path)) throw InputError(loc, "model file '" + path + "' does not exist");
+    std::error_code ec;
+    if (!path.empty() && !fs::exists(path, ec)) throw InputError(loc, "model file '" + path + "' does not exist");
     a.values.push_back({label, path});
   }
   return a;
@@ -153,9 +154,11 @@ std::string sweepNumber(double v) {
   return b;
 }
 
-SweepSpec readSweep(const std::string& path) {
+SweepSpec readSweep(const std::string& path) { return parseSweep(xml::readFile(path), path); }
+
+SweepSpec parseSweep(const std::string& xmlText, const std::string& path) {
   tinyxml2::XMLDocument doc;
-  xml::loadFile(doc, path);
+  xml::parseText(doc, xmlText, path);
   const XMLElement* root = doc.RootElement();
   if (std::string(root->Name()) != "GaitSweep")
     throw InputError(xml::locOf(path, root), "not a gaitapp sweep (root element must be GaitSweep)");
@@ -167,7 +170,8 @@ SweepSpec readSweep(const std::string& path) {
   if (s.name.empty()) s.name = fs::path(path).stem().string();
   const XMLElement* study = xml::requireChild(path, root, "study");
   s.baseStudyFile = xml::resolvePath(path, xml::text(study));
-  if (s.baseStudyFile.empty() || !fs::is_regular_file(s.baseStudyFile))
+  std::error_code ec;
+  if (s.baseStudyFile.empty() || !fs::is_regular_file(s.baseStudyFile, ec))
     throw InputError(xml::locOf(path, study), "base study '" + s.baseStudyFile + "' does not exist");
   s.outputDir = xml::resolvePath(path, xml::childText(root, "output", "out/" + s.name));
   const double threads = xml::childDouble(path, root, "threads", 0);

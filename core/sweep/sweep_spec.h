@@ -43,6 +43,10 @@ struct SweepSpec {
 /// reaches its end), duplicate axes and a missing base study.
 SweepSpec readSweep(const std::string& path);
 
+/// The same from XML text already in memory; `path` names it in errors and anchors the
+/// relative paths (base study, models, output). Used by the fuzz target.
+SweepSpec parseSweep(const std::string& xmlText, const std::string& path);
+
 /// A number as it appears in labels and studies: shortest of %.6g (0.8, 1, 0.05).
 std::string sweepNumber(double v);
 

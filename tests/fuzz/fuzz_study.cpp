@@ -39,6 +39,11 @@ struct Fixture {
 
 }  // namespace
 
+// Half of the mutations put NaN, infinities, 1e308, denormals or hex floats into a number.
+extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size, size_t maxSize, unsigned int seed) {
+  return gaitapp::fuzz::mutateNumbers(data, size, maxSize, seed);
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace gaitapp;
   static const Fixture f;
