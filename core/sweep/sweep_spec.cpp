@@ -62,8 +62,10 @@ SweepAxis readStrength(const std::string& file, const XMLElement* e) {
     const double step = std::abs(parseDouble(e->Attribute("step"), loc));
     if (!(step > 0)) throw InputError(loc, "strength range step must be > 0");
     const double dir = to >= from ? 1 : -1;
-    const int n = static_cast<int>(std::floor(std::abs(to - from) / step + 1e-9));
-    if (n > 10000) throw InputError(loc, "strength range has more than 10000 values");
+    // Counted as a double: a huge count (to = 1e300) would overflow the int conversion.
+    const double count = std::floor(std::abs(to - from) / step + 1e-9);
+    if (!(count <= 10000)) throw InputError(loc, "strength range has more than 10000 values");
+    const int n = static_cast<int>(count);
     for (int i = 0; i <= n; ++i) ks.push_back(from + dir * i * step);
     if (std::abs(ks.back() - to) > 1e-9 * std::max(1.0, std::abs(to)))
       throw InputError(loc, "strength range from " + sweepNumber(from) + " by " + sweepNumber(step) +

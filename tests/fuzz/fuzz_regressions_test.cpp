@@ -12,6 +12,9 @@
 #include "core/model/model_data.h"
 #include "core/model/osim_reader.h"
 #include "core/muscle/muscle_paths.h"
+#include "core/study/study.h"
+#include "core/sweep/sweep_expand.h"
+#include "core/sweep/sweep_spec.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -71,6 +74,31 @@ TEST(FuzzRegressions, Osim) {
 TEST(FuzzRegressions, ActuatorSet) {
   for (const auto& p : inputs("fuzz_actuator_set"))
     expectNoCrash(p, [&](const std::string& text) { parseActuatorSet(text, p); });
+}
+
+// Sweeps are read beside the base study the fuzz target puts next to them (fuzz_sweep.cpp).
+TEST(FuzzRegressions, Sweep) {
+  const std::string dir = test::tempDir("fuzz_sweep_replay");
+  fs::copy_file(test::sourceDir() + "/tests/fuzz/corpus/fuzz_study/pendulum_weaken.xml", dir + "/base.xml");
+  for (const auto& p : inputs("fuzz_sweep"))
+    expectNoCrash(p, [&](const std::string& text) {
+      for (const auto& study : expandSweep(parseSweep(text, dir + "/sweep.xml"))) parseStudy(study.studyXml, dir + "/s.xml");
+    });
+}
+
+// The UBSan finding (an int conversion of 4e300 values) is now a located refusal.
+TEST(FuzzRegressions, SweepStrengthRangeTo1e300IsRefused) {
+  const std::string dir = test::tempDir("fuzz_sweep_replay");
+  fs::copy_file(test::sourceDir() + "/tests/fuzz/corpus/fuzz_study/pendulum_weaken.xml", dir + "/base.xml");
+  const std::string text = test::slurp(test::sourceDir() + "/tests/fuzz/regressions/fuzz_sweep/strength_range_to_1e300.xml");
+  try {
+    parseSweep(text, dir + "/sweep.xml");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sweep.xml:6: <strength>: strength range has more than 10000 values"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
