@@ -29,6 +29,12 @@ std::string num(double v) {
   return os.str();
 }
 
+// The half cycle's periodicity (exact in closed form) lost to rounding: settings of absurd scale.
+[[noreturn]] void failScale(const EipmParams& p, const std::string& what) {
+  fail("height", "no periodic gait to 1e-9 (sagittal " + what + ") at this scale: H = " + num(p.height) +
+                     " m, step_length = " + num(p.step_length) + " m, pivot_height = " + num(p.pivot_height) + " m");
+}
+
 // Every setting finite, positive where it must be, foot points in order.
 void checkSettings(const EipmParams& p) {
   const std::pair<const char*, double> all[] = {
@@ -134,7 +140,8 @@ void planSagittal(const EipmParams& p, EipmPlan& plan) {
     t += st.duration;
     plan.events[i + 1] = t;
   }
-  GAITAPP_DEMAND(std::fabs(v[4] - v[0]) <= 1e-9 * v[0], "EIPM sagittal velocity not periodic");
+  // Exact in exact arithmetic; settings of absurd scale (H = 1e11 m) lose it to rounding.
+  if (!(std::fabs(v[4] - v[0]) <= 1e-9 * v[0])) failScale(p, "velocity");
   // Angular momentum about the COG: integrate the moments, then remove the half-cycle mean.
   double Lrun = 0.0, area = 0.0;
   for (auto& st : plan.sagittal) {
@@ -145,8 +152,7 @@ void planSagittal(const EipmParams& p, EipmPlan& plan) {
   }
   const double mean = area / t;
   for (auto& st : plan.sagittal) st.L0 -= mean;
-  GAITAPP_DEMAND(std::fabs(Lrun) <= 1e-9 * p.mass * v[0] * H + 1e-12,
-                 "EIPM sagittal angular momentum not periodic");
+  if (!(std::fabs(Lrun) <= 1e-9 * p.mass * v[0] * H + 1e-12)) failScale(p, "angular momentum");
   plan.half_cycle = t;
 }
 

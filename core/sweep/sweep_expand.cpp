@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -80,7 +81,8 @@ void applyValue(const SweepSpec& spec, const SweepAxis& axis, const SweepAxisVal
     if (!w)
       throw InputError(axis.loc, "the strength axis needs a weakness: the base study " + spec.baseStudyFile +
                                      " has no <weakness> and there is no <weakness> axis");
-    const double k = std::stod(v.text);
+    // strtod, not stod: a denormal k (4.9e-324) is a value, not an out_of_range exception.
+    const double k = std::strtod(v.text.c_str(), nullptr);
     if (axis.continuation) {
       // Continuation: every k optimized with the capacity cap (k = 1 too: the baseline is the
       // objective's optimum at full strength, so the chain starts on the same objective).

@@ -13,6 +13,7 @@
 #include "core/model/osim_reader.h"
 #include "core/muscle/muscle_paths.h"
 #include "core/study/study.h"
+#include "core/study/study_setup.h"
 #include "core/sweep/sweep_expand.h"
 #include "core/sweep/sweep_spec.h"
 #include "test_support.h"
@@ -84,6 +85,30 @@ TEST(FuzzRegressions, Sweep) {
     expectNoCrash(p, [&](const std::string& text) {
       for (const auto& study : expandSweep(parseSweep(text, dir + "/sweep.xml"))) parseStudy(study.studyXml, dir + "/s.xml");
     });
+}
+
+// Studies are checked against the pendulum fixture, as in fuzz_study.cpp.
+TEST(FuzzRegressions, Study) {
+  const auto model = loadModel(test::dataPath("fixtures/pendulum.osim"), test::builtinRegistry());
+  const std::string dir = test::tempDir("fuzz_study_replay");
+  for (const auto& p : inputs("fuzz_study"))
+    expectNoCrash(p, [&](const std::string& text) {
+      makeStudyPlanner(parseStudy(text, dir + "/study.xml"), *model, test::builtinRegistry());
+    });
+}
+
+// The planner's periodicity check was an internal abort for settings of absurd scale
+// (H = 1e11 m): now an input error at the planner.
+TEST(FuzzRegressions, EipmAtAbsurdScaleIsAnInputError) {
+  const auto model = loadModel(test::dataPath("fixtures/pendulum.osim"), test::builtinRegistry());
+  const std::string p = test::sourceDir() + "/tests/fuzz/regressions/fuzz_study/eipm_scale_1e11.xml";
+  try {
+    makeStudyPlanner(parseStudy(test::slurp(p), test::tempDir("fuzz_study_replay") + "/study.xml"), *model,
+                     test::builtinRegistry());
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no periodic gait to 1e-9"), std::string::npos) << e.what();
+  }
 }
 
 // The UBSan finding (an int conversion of 4e300 values) is now a located refusal.
