@@ -103,9 +103,9 @@ CASES = [
     ("objective_weights_1e308", 3, "{D}/weights_1e308.xml --no-report", None, "objective J at the initial p: not finite"),
     ("paths_at_1e300", 3, f"paths --model {M} --poses {{D}}/poses_1e300.tsv --out {{D}}/paths", None, "not finite"),
     # 3. A model path that is no file: the study's error, exit 2.
-    ("model_is_folder", 2, "{D}/model_is_folder.xml --no-report", None, "model_is_folder.xml: <model>:"),
-    ("model_is_dev_zero", 2, "{D}/model_is_dev_zero.xml --no-report", None, "model_is_dev_zero.xml: <model>:"),
-    ("model_is_fifo", 2, "{D}/model_is_fifo.xml --no-report", None, "model_is_fifo.xml: <model>:"),
+    ("model_is_folder", 2, "{D}/model_is_folder.xml --no-report", ("model_is_folder.xml", "  <model>"), "not a regular file"),
+    ("model_is_dev_zero", 2, "{D}/model_is_dev_zero.xml --no-report", ("model_is_dev_zero.xml", "  <model>"), "not a regular file"),
+    ("model_is_fifo", 2, "{D}/model_is_fifo.xml --no-report", ("model_is_fifo.xml", "  <model>"), "not a regular file"),
     ("model_symlink_loop", 2, "{D}/model_symlink_loop.xml --no-report", None, "loop.osim"),
     # 6. Sweep files: setting paths that are no element path, threads out of range.
     ("sweep_setting_path_dot", 2, "sweep {D}/sweep_path_dot.xml", ("sweep_path_dot.xml", "<setting"),

@@ -124,7 +124,8 @@ TEST_F(InterruptedRun, SigkillLeavesTheEarlierResultAndTheNextRunCleansUp) {
 TEST_F(InterruptedRun, SigtermDuringTheOptimizationWritesTheBestSoFarMarkedAndExits143) {
   earlierResult();
   const Spawned s = spawnGaitapp({optimizeStudy, "--no-report"}, dir);
-  ASSERT_TRUE(waitUntil([&] { return exists(staging(s.pid) + "/normal/motion.mot"); }));
+  // In the optimization: its first progress line is out.
+  ASSERT_TRUE(waitUntil([&] { return test::slurp(dir + "/run.out").find("iter   1") != std::string::npos; }));
   kill(s.pid, SIGTERM);
   EXPECT_EQ(waitFor(s.pid), 143) << test::slurp(s.err);
   EXPECT_EQ(entries(out), (std::set<std::string>{"normal", "pathological", "optimization.sto", "summary.json"}));

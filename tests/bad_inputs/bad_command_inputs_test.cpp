@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "bad_inputs/bad_input_corpus.h"
-#include "core/study/study.h"
+#include "core/study/study_spec.h"
 
 namespace gaitapp {
 namespace {

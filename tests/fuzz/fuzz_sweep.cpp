@@ -16,8 +16,8 @@
 #include "core/model/model.h"
 #include "core/optimize/composite_objective.h"
 #include "core/optimize/outer_optimizer.h"
-#include "core/optimize/weakness.h"
-#include "core/study/study_setup.h"
+#include "core/study/study_compile.h"
+#include "core/study/weakness.h"
 #include "core/sweep/sweep_expand.h"
 #include "core/sweep/sweep_spec.h"
 #include "plugins/builtin/register_builtins.h"
@@ -59,12 +59,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     for (size_t i = 0; i < studies.size() && i < 4; ++i) {
       StudySpec study = parseStudy(studies[i].studyXml, f.sweepPath);
       auto planner = makeStudyPlanner(study, *f.model, f.registry);
-      WeaknessApplication weak = study.hasWeakness ? resolveWeakness(study.weakness, f.muscleNames)
-                                                   : noWeakness(f.model->nmuscle());
+      Weakness weak = study.hasWeakness ? resolveWeakness(study.weakness, f.muscleNames)
+                                        : noWeakness(f.model->nmuscle());
       if (!study.objectives.empty())
         CompositeObjective(f.registry, study.objectives, objectiveContext(*f.model, weak), study.optimizer.loc);
       if (study.optimize) OuterOptions::fromSpec(study.optimizer);
-      makePipelineSettings(study, weak.activationUpperBound);
+      makePipelineSettings(study, weak.soForceScale());
     }
   });
   return 0;

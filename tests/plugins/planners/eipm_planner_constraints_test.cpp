@@ -9,8 +9,8 @@
 #include "core/gait/gait_pipeline.h"
 #include "core/gait/plan_targets.h"
 #include "core/plan/eipm.h"
-#include "core/study/study.h"
-#include "core/study/study_setup.h"
+#include "core/study/study_spec.h"
+#include "core/study/study_compile.h"
 #include "example_study.h"
 #include "max_error.h"
 #include "test_support.h"
@@ -92,7 +92,7 @@ TEST_F(EipmConstraintsTest, ZmpSupportMarginIsTheEipmZmpsDistanceFromTheFootLine
   e.height = s.planner.getDouble("height", e.height);
   e.step_length = s.planner.getDouble("step_length", e.step_length);
   e.pivot_height = s.planner.getDouble("pivot_height", e.pivot_height);
-  // Foot points, mass and gravity as the study sets them (core/study/study_setup.cpp).
+  // Foot points, mass and gravity as the study sets them (core/study/study_compile.cpp).
   const FootMeasures fm = measureFoot(*model);
   e.heel = fm.heel + 0.01;
   e.toe = fm.ball + 0.25 * (fm.tip - fm.ball);
