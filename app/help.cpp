@@ -116,7 +116,8 @@ const char* const kStudyHelp =
     "  --out DIR     output folder (default: the study's <output>, relative to the study file)\n"
     "  --threads N   threads for the optimization (default: the machine's cores)\n"
     "  --no-report   skip the video, figures and index.html (<out>/report/)\n"
-    "Exit status 130 after Ctrl-C: the optimization stopped early, the files hold the best so far.\n";
+    "Exit status 130 after Ctrl-C (143 after SIGTERM): during the optimization it stops early and\n"
+    "the files hold the best so far; at any other point the output folder is left as it was.\n";
 
 void printHelp() {
   std::printf("gaitapp %s - musculoskeletal gait simulator (Komura et al. EIPM method)\n\n",

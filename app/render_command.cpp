@@ -4,6 +4,8 @@
 #include "app/commands.h"
 #include "app/options.h"
 #include "core/dynamics/kinematics_input.h"
+#include "core/common/interrupt.h"
+#include "core/io/output_folder.h"
 #include "core/io/table.h"
 #include "core/report/report_module.h"
 
@@ -21,13 +23,19 @@ int runRender(Registry& registry, const std::vector<std::string>& args) {
     throw UsageError("render: --width and --height must be even and >= 64");
   if (fps < 1 || fps > 120) throw UsageError("render: --fps must be in 1..120");
   Table forces;
-  if (o.has("forces")) forces = readStorage(o.require("forces"));
+  if (o.has("forces")) {
+    forces = readStorage(o.require("forces"));
+    requireTimeSeries(forces, 1, "--forces");
+  }
   MotionVideoSettings vs;
   vs.out = o.require("out");
   vs.width = width;
   vs.height = height;
   vs.fps = fps;
   vs.samples = o.getInt("samples", 1);
+  // Ctrl-C / SIGTERM stop between frames: the temporary video is removed, exit 130 / 143.
+  InterruptScope interrupts;
+  removeStaleTemporaries(vs.out);  // a killed render's .<name>.tmp<pid>
   // The render library (GL, libav) is loaded for this command only.
   const MotionVideoInfo info = reportModule().renderMotionVideo(*model, m, o.has("forces") ? &forces : nullptr, vs);
   std::printf("wrote %s (%d frames, %dx%d, %d fps, %s)\n", vs.out.c_str(), info.frames, width, height, fps,

@@ -13,7 +13,7 @@ int runStudy(Registry& registry, const std::vector<std::string>& args) {
     throw UsageError("usage: gaitapp STUDY.xml [--out DIR] [--threads N] [--no-report]");
   StudyFileOptions options;
   if (o.has("out")) options.outputDir = o.get("out");
-  options.threads = o.getInt("threads", 0);
+  options.threads = o.getInt("threads", 0, 0, 1024);
   options.report = !o.has("no-report");
   return runStudyFile(registry, o.positional()[0], options);
 }

@@ -2,7 +2,10 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
+
+#include "core/common/interrupt.h"
 
 namespace gaitapp {
 
@@ -39,12 +42,18 @@ InternalError::InternalError(const std::string& function, const std::string& qua
     : std::runtime_error(function + ": " + quantity + ": " + detail) {}
 
 int exitStatusOf(const std::exception& e) {
+  if (auto* i = dynamic_cast<const Interrupted*>(&e)) return i->exitCode();
+  // A path the user gave that the file system refuses (a symlink loop, ...): bad input.
+  if (dynamic_cast<const std::filesystem::filesystem_error*>(&e)) return 2;
   if (dynamic_cast<const InputError*>(&e)) return 2;
   if (dynamic_cast<const NumericalError*>(&e)) return 3;
   return 1;
 }
 
 std::string errorLine(const std::exception& e) {
+  if (dynamic_cast<const Interrupted*>(&e)) return std::string("interrupted: ") + e.what() + "; nothing more was written";
+  if (auto* f = dynamic_cast<const std::filesystem::filesystem_error*>(&e))
+    return "error: " + f->path1().string() + ": " + f->code().message();
   if (dynamic_cast<const NumericalError*>(&e)) return std::string("numerical failure: ") + e.what();
   if (dynamic_cast<const InternalError*>(&e)) return std::string("internal error: ") + e.what();
   return std::string("error: ") + e.what();

@@ -29,6 +29,12 @@ std::string num(double v) {
   return os.str();
 }
 
+// The half cycle's periodicity (exact in closed form) lost to rounding: settings of absurd scale.
+[[noreturn]] void failScale(const EipmParams& p, const std::string& what) {
+  fail("height", "no periodic gait to 1e-9 (sagittal " + what + ") at this scale: H = " + num(p.height) +
+                     " m, step_length = " + num(p.step_length) + " m, pivot_height = " + num(p.pivot_height) + " m");
+}
+
 // Every setting finite, positive where it must be, foot points in order.
 void checkSettings(const EipmParams& p) {
   const std::pair<const char*, double> all[] = {
@@ -43,6 +49,10 @@ void checkSettings(const EipmParams& p) {
   if (p.gravity <= 0) fail("gravity", "must be > 0 m/s^2, got " + num(p.gravity));
   if (p.height <= 0) fail("height", "COG height H must be > 0 m, got " + num(p.height));
   if (p.step_length <= 0) fail("step_length", "must be > 0 m, got " + num(p.step_length));
+  // Legs of about the COG height cannot reach a step of more than twice it (and far longer
+  // steps lose the closed forms' periodicity to rounding).
+  if (p.step_length > 2 * p.height)
+    fail("step_length", "must be at most twice the COG height H = " + num(p.height) + " m, got " + num(p.step_length));
   if (!(p.heel < p.metatarsal && p.metatarsal < p.toe))
     fail("metatarsal", "foot points must satisfy heel < metatarsal < toe, got " + num(p.heel) +
                            ", " + num(p.metatarsal) + ", " + num(p.toe));
@@ -130,7 +140,8 @@ void planSagittal(const EipmParams& p, EipmPlan& plan) {
     t += st.duration;
     plan.events[i + 1] = t;
   }
-  GAITAPP_DEMAND(std::fabs(v[4] - v[0]) <= 1e-9 * v[0], "EIPM sagittal velocity not periodic");
+  // Exact in exact arithmetic; settings of absurd scale (H = 1e11 m) lose it to rounding.
+  if (!(std::fabs(v[4] - v[0]) <= 1e-9 * v[0])) failScale(p, "velocity");
   // Angular momentum about the COG: integrate the moments, then remove the half-cycle mean.
   double Lrun = 0.0, area = 0.0;
   for (auto& st : plan.sagittal) {
@@ -141,8 +152,7 @@ void planSagittal(const EipmParams& p, EipmPlan& plan) {
   }
   const double mean = area / t;
   for (auto& st : plan.sagittal) st.L0 -= mean;
-  GAITAPP_DEMAND(std::fabs(Lrun) <= 1e-9 * p.mass * v[0] * H + 1e-12,
-                 "EIPM sagittal angular momentum not periodic");
+  if (!(std::fabs(Lrun) <= 1e-9 * p.mass * v[0] * H + 1e-12)) failScale(p, "angular momentum");
   plan.half_cycle = t;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/common/interrupt.h"
 #include "core/model/model_data.h"
 #include "core/render/frame_pipeline.h"
 #include "core/render/mp4_writer.h"
@@ -36,6 +37,8 @@ MotionVideoInfo renderMotionVideo(const Model& model, const Motion& m, const Tab
   const double t0 = m.time[0], t1 = m.time[m.nframe() - 1];
   const int nframes = std::max(1, static_cast<int>(std::floor((t1 - t0) * fps)) + 1);
   for (int f = 0; f < nframes; ++f) {
+    throwIfInterrupted("rendering frame " + std::to_string(f + 1) + " of " + std::to_string(nframes) + " (" + s.out +
+                       " not written)");
     // Coordinates at this frame's time (linear between the motion's samples).
     const double t = t0 + f / static_cast<double>(fps);
     int i = 0;

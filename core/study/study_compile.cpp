@@ -113,7 +113,15 @@ Eigen::VectorXd Study::initialParameters() const {
 std::unique_ptr<const Study> compileStudy(const StudySpec& spec, const Registry& registry) {
   auto study = std::make_unique<Study>();
   study->spec = spec;
-  std::unique_ptr<Model> model = loadModel(spec.modelFile, registry);
+  // A model path that is no readable file (a folder, a FIFO, a device) is the study's error.
+  std::unique_ptr<Model> model = [&] {
+    try {
+      return loadModel(spec.modelFile, registry);
+    } catch (const InputError& e) {
+      if (e.loc().file != spec.modelFile || e.loc().line != 0) throw;
+      throw InputError(spec.modelLoc, "model file '" + spec.modelFile + "': " + e.message());
+    }
+  }();
   // The foot, measured once: the planner's defaults and both pipelines use it.
   const std::optional<FootMeasures> foot = modelFoot(*model);
   study->planner = makeStudyPlanner(spec, *model, registry, foot);

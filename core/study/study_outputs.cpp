@@ -4,6 +4,7 @@
 
 #include "core/gait/gait_outputs.h"
 #include "core/gait/gait_summary.h"
+#include "core/io/json_file.h"
 #include "core/io/atomic_file.h"
 #include "core/io/table.h"
 
@@ -90,7 +91,7 @@ void writeStudyFiles(const Study& study, const StudyResult& res, const std::stri
     writeGaitFiles(*study.model, *patho, (d / "pathological").string());
     writeOptimizationTable(*res.optimization, (d / "optimization.sto").string());
   }
-  writeTextAtomically((d / "summary.json").string(), studySummaryJson(study, res).dump(2) + "\n");
+  writeJsonAtomically((d / "summary.json").string(), studySummaryJson(study, res));  // refuses NaN / inf
 }
 
 }  // namespace gaitapp

@@ -92,9 +92,11 @@ StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
   s.modelFile = xml::resolvePath(path, xml::childText(root, "model"));
   if (s.modelFile.empty()) s.modelFile = bundledModelPath();
   s.modelLoc = locOrParent(path, root, "model");
-  if (!fs::exists(s.modelFile)) {
+  std::error_code ec;  // a symlink loop is an error here, not a filesystem_error
+  if (!fs::exists(s.modelFile, ec)) {
     const XMLElement* m = xml::child(root, "model");
-    throw InputError(m ? xml::locOf(path, m) : xml::locOf(path, root), "model file '" + s.modelFile + "' does not exist");
+    throw InputError(m ? xml::locOf(path, m) : xml::locOf(path, root),
+                     "model file '" + s.modelFile + "' does not exist" + (ec ? " (" + ec.message() + ")" : ""));
   }
   s.outputDir = xml::resolvePath(path, xml::childText(root, "output", "out/" + s.name));
   s.outputLoc = xml::child(root, "output") ? xml::locOf(path, xml::child(root, "output")) : SourceLoc{path, 0, ""};

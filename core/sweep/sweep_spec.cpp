@@ -1,6 +1,7 @@
 #include "core/sweep/sweep_spec.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -61,8 +62,10 @@ SweepAxis readStrength(const std::string& file, const XMLElement* e) {
     const double step = std::abs(parseDouble(e->Attribute("step"), loc));
     if (!(step > 0)) throw InputError(loc, "strength range step must be > 0");
     const double dir = to >= from ? 1 : -1;
-    const int n = static_cast<int>(std::floor(std::abs(to - from) / step + 1e-9));
-    if (n > 10000) throw InputError(loc, "strength range has more than 10000 values");
+    // Counted as a double: a huge count (to = 1e300) would overflow the int conversion.
+    const double count = std::floor(std::abs(to - from) / step + 1e-9);
+    if (!(count <= 10000)) throw InputError(loc, "strength range has more than 10000 values");
+    const int n = static_cast<int>(count);
     for (int i = 0; i <= n; ++i) ks.push_back(from + dir * i * step);
     if (std::abs(ks.back() - to) > 1e-9 * std::max(1.0, std::abs(to)))
       throw InputError(loc, "strength range from " + sweepNumber(from) + " by " + sweepNumber(step) +
@@ -91,10 +94,27 @@ SweepAxis readModels(const std::string& file, const XMLElement* e) {
     std::string path = xml::resolvePath(file, xml::text(m));
     std::string label = xml::nameAttr(m);
     if (label.empty()) label = path.empty() ? "bundled" : fs::path(path).stem().string();
-    if (!path.empty() && !fs::exists(path)) throw InputError(loc, "model file '" + path + "' does not exist");
+    std::error_code ec;
+    if (!path.empty() && !fs::exists(path, ec)) throw InputError(loc, "model file '" + path + "' does not exist");
     a.values.push_back({label, path});
   }
   return a;
+}
+
+// Element names separated by '/': each an XML name (a letter or '_', then letters, digits,
+// '_', '-', '.'), so that "./model", "planner/../model" or "planner/@type" cannot address
+// anything but an element of the study.
+bool validSettingPath(const std::string& path) {
+  std::istringstream is(path);
+  std::string part;
+  int parts = 0;
+  while (std::getline(is, part, '/')) {
+    ++parts;
+    if (part.empty() || !(std::isalpha(static_cast<unsigned char>(part[0])) || part[0] == '_')) return false;
+    for (char c : part)
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
+  }
+  return parts > 0 && path.back() != '/';
 }
 
 // <setting path="planner/step_length">0.5 0.55</setting> or <value> children (texts with spaces).
@@ -104,8 +124,9 @@ SweepAxis readSetting(const std::string& file, const XMLElement* e) {
   const SourceLoc loc = xml::locOf(file, e);
   a.path = e->Attribute("path") ? e->Attribute("path") : "";
   if (a.path.empty()) throw InputError(loc, "a setting axis needs a path attribute (e.g. path=\"planner/step_length\")");
-  if (a.path.find(' ') != std::string::npos || a.path.front() == '/' || a.path.back() == '/')
-    throw InputError(loc, "setting path '" + a.path + "' must be element names separated by '/'");
+  if (!validSettingPath(a.path))
+    throw InputError(loc, "setting path '" + a.path + "' must be element names separated by '/' (each a letter or '_' "
+                          "then letters, digits, '_', '-', '.'; no '.', '..', '@' or empty parts)");
   a.name = a.path;
   for (char& c : a.name)
     if (c == '/') c = '.';
@@ -135,9 +156,11 @@ std::string sweepNumber(double v) {
   return b;
 }
 
-SweepSpec readSweep(const std::string& path) {
+SweepSpec readSweep(const std::string& path) { return parseSweep(xml::readFile(path), path); }
+
+SweepSpec parseSweep(const std::string& xmlText, const std::string& path) {
   tinyxml2::XMLDocument doc;
-  xml::loadFile(doc, path);
+  xml::parseText(doc, xmlText, path);
   const XMLElement* root = doc.RootElement();
   if (std::string(root->Name()) != "GaitSweep")
     throw InputError(xml::locOf(path, root), "not a gaitapp sweep (root element must be GaitSweep)");
@@ -149,11 +172,16 @@ SweepSpec readSweep(const std::string& path) {
   if (s.name.empty()) s.name = fs::path(path).stem().string();
   const XMLElement* study = xml::requireChild(path, root, "study");
   s.baseStudyFile = xml::resolvePath(path, xml::text(study));
-  if (s.baseStudyFile.empty() || !fs::is_regular_file(s.baseStudyFile))
+  std::error_code ec;
+  if (s.baseStudyFile.empty() || !fs::is_regular_file(s.baseStudyFile, ec))
     throw InputError(xml::locOf(path, study), "base study '" + s.baseStudyFile + "' does not exist");
   s.outputDir = xml::resolvePath(path, xml::childText(root, "output", "out/" + s.name));
-  s.threads = static_cast<int>(xml::childDouble(path, root, "threads", 0));
-  if (s.threads < 0) throw InputError(xml::locOf(path, xml::child(root, "threads")), "threads must be >= 0");
+  const double threads = xml::childDouble(path, root, "threads", 0);
+  // Checked as a double: a value beyond int would wrap in the conversion.
+  if (!(threads >= 0 && threads <= 1024 && threads == std::floor(threads)))
+    throw InputError(xml::locOf(path, xml::child(root, "threads")),
+                     "threads must be a whole number in [0, 1024], got " + xml::childText(root, "threads"));
+  s.threads = static_cast<int>(threads);
   const XMLElement* axes = xml::requireChild(path, root, "axes");
   xml::requireKnown(path, axes, {"weakness", "strength", "models", "setting"});
   std::set<std::string> seen;
