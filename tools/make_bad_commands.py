@@ -120,7 +120,7 @@ CASES = [
     ("threads_out_of_range", 2, "{D}/normal.xml --threads 99999999999 --no-report", None,
      "option --threads expects a whole number in [0, 1024], got '99999999999'"),
     ("output_is_root", 2, "{D}/output_root.xml --no-report", ("output_root.xml", "<output>"), "file-system root"),
-    ("study_name_escapes_out", 2, "{D}/name_escapes_out.xml --no-report", None,
+    ("study_name_escapes_out", 2, "{D}/name_escapes_out.xml --no-report", ("name_escapes_out.xml", "<GaitStudy"),
      "study name '../../escaped' must be a plain name"),
 ]
 

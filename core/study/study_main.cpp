@@ -23,7 +23,7 @@ int runStudyFile(Registry& registry, const std::string& file, const StudyFileOpt
   StudySpec spec = readStudy(file);
   const bool outFromCommandLine = !options.outputDir.empty();
   if (outFromCommandLine) spec.outputDir = options.outputDir;
-  else if (spec.outputLoc.line == 0) requirePlainName(spec.name, SourceLoc{spec.file, 0, "GaitStudy"}, "study name");
+  else if (spec.outputLoc.line == 0) requirePlainName(spec.name, spec.nameLoc, "study name");
   loadStudyPlugins(spec, registry);
   std::unique_ptr<const Study> study = compileStudy(spec, registry);
   // An unusable <output> folder is an error at that element; one from --out names the folder.

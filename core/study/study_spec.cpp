@@ -88,6 +88,7 @@ StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
   StudySpec s;
   s.file = path;
   s.name = xml::nameAttr(root);
+  s.nameLoc = xml::locOf(path, root);
   if (s.name.empty()) s.name = fs::path(path).stem().string();
   s.modelFile = xml::resolvePath(path, xml::childText(root, "model"));
   if (s.modelFile.empty()) s.modelFile = bundledModelPath();

@@ -46,6 +46,7 @@ struct OptimizerSpec {
 
 struct StudySpec {
   std::string name;
+  SourceLoc nameLoc;                // the root element, whose name attribute gives it
   std::string file;                 // the study file
   std::string modelFile;            // resolved; default the bundled model
   SourceLoc modelLoc;               // <model> (the root element when absent)

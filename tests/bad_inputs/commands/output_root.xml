@@ -18,7 +18,7 @@
     <c_y>1.0</c_y>
   </planner>
   <sample_rate>100</sample_rate>
-  <cycles>2</cycles>  <!-- a run-in cycle, then the reported one (docs/whole_body_ik.md) -->
+  <cycles>1</cycles>  <!-- from the stored steady state: no run-in cycle needed (docs/whole_body_ik.md, "Steady start") -->
   <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot></pipeline>
   <static_optimization>
     <reserve_optimal_force>1</reserve_optimal_force>
