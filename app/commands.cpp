@@ -6,6 +6,7 @@
 
 #include "app/plugins_command.h"
 #include "core/common/error.h"
+#include "core/common/version.h"
 
 namespace gaitapp::app {
 
@@ -30,6 +31,20 @@ const char* const kSweepHelp =
     "  --bench             run the sweep from scratch with 1 thread and with N, print studies\n"
     "                      per minute and the speed-up (into DIR/bench_1, DIR/bench_N)\n"
     "Exit status 0 all studies ok, 3 some failed (see sweep.tsv), 130 after Ctrl-C.\n";
+
+const char* const kRunToolHelp =
+    "usage: gaitapp run-tool SETUP.xml [--model MODEL.osim]\n\n"
+    "Runs an OpenSim 4.x setup file as `opensim-cmd run-tool` does: InverseKinematicsTool (marker IK\n"
+    "from a .trc), InverseDynamicsTool, AnalyzeTool with StaticOptimization, Kinematics and\n"
+    "MuscleAnalysis (lengths, moment arms). Relative paths are relative to the setup file; results go\n"
+    "to its results_directory with OpenSim's file names and columns. Every element is honoured or\n"
+    "refused with one line naming file, line and element (docs/run_tool.md).\n"
+    "  --model FILE   use this model instead of the setup's model_file\n"
+    "Exit status 3 when static optimization could not meet some frames (listed).\n";
+const char* const kPrintSetupHelp =
+    "usage: gaitapp print-setup TOOL\n\n"
+    "Writes a template setup file (every element run-tool honours, with comments) to stdout, as\n"
+    "`opensim-cmd print-xml` does. TOOL: InverseKinematicsTool, InverseDynamicsTool, AnalyzeTool.\n";
 
 struct Command {
   std::string summary;
@@ -92,6 +107,8 @@ const std::map<std::string, Command>& commands() {
         "(kg m^2/s, ground axes: x forward, y up, z right; L_x is the frontal-plane component)\n"
         "for each frame, e.g. of a measured walk to compare with a planned gait.\n",
         runCentroidal}},
+      {"run-tool", {"run an OpenSim setup file (IK, ID, AnalyzeTool: SO, Kinematics, MuscleAnalysis)", kRunToolHelp, runRunTool}},
+      {"print-setup", {"write a template OpenSim setup file for run-tool", kPrintSetupHelp, runPrintSetup}},
       {"sweep", {"run many studies: the product of a sweep file's axes (threads or MPI)", kSweepHelp, runSweep}},
       {"plugins", {"list muscle models, objectives and planners", kPluginsHelp, runPluginsCommand}},
       {"render",
@@ -120,8 +137,7 @@ const char* const kStudyHelp =
     "Exit status 130 after Ctrl-C: the optimization stopped early, the files hold the best so far.\n";
 
 void printHelp() {
-  std::printf("gaitapp %s - musculoskeletal gait simulator (Komura et al. EIPM method)\n\n",
-              "0.1.0");
+  std::printf("%s - musculoskeletal gait simulator (Komura et al. EIPM method)\n\n", versionLine().c_str());
   std::printf("usage: gaitapp STUDY.xml [--out DIR] [--threads N]   run a study (gaitapp STUDY.xml --help)\n");
   std::printf("       gaitapp COMMAND [options]   (gaitapp COMMAND --help for details)\n\n");
   for (const auto& [name, c] : commands()) std::printf("  %-10s %s\n", name.c_str(), c.summary.c_str());
@@ -151,6 +167,10 @@ int runCommand(Registry& registry, const std::vector<std::string>& args) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     printHelp();
     return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "--version" || args[0] == "version") {
+    std::printf("%s\n", versionLine().c_str());
+    return 0;
   }
   // `gaitapp STUDY.xml ...` runs a study.
   if (args[0].size() > 4 && args[0].compare(args[0].size() - 4, 4, ".xml") == 0) {

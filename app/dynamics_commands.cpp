@@ -6,8 +6,10 @@
 #include "app/options.h"
 #include "core/dynamics/inverse_dynamics.h"
 #include "core/dynamics/kinematics_input.h"
+#include "core/dynamics/motion_dynamics.h"
 #include "core/io/atomic_file.h"
 #include "core/io/table.h"
+#include "core/setup/tool_output.h"
 #include "core/so/static_optimization.h"
 
 namespace gaitapp::app {
@@ -70,23 +72,13 @@ int idFromMotion(const Model& model, const Options& o) {
     requireTimeRange(loadsSpec.data, m.time[0], m.time[m.nframe() - 1], "motion " + k.coordinatesFile);
     loads = bindExternalLoads(model, loadsSpec);
   }
-  ModelData data(model);
-  IdData id(model);
-  std::vector<BodyLoad> bl;
   Table out;
   out.name = "Inverse Dynamics Generalized Forces";
   for (const auto& ci : model.coordinates())
     out.labels.push_back(ci.name + (ci.motionType == MotionType::Rotational ? "_moment" : "_force"));
   out.time = m.time;
-  out.data.resize(m.nframe(), model.ncoord());
+  out.data = inverseDynamicsOverMotion(model, m, haveLoads ? &loads : nullptr);
   out.header["inDegrees"] = "no";
-  Eigen::VectorXd tau;
-  for (int f = 0; f < m.nframe(); ++f) {
-    setCoordinatesAndSpeeds(model, data, m.q.row(f).transpose(), m.u.row(f).transpose());
-    if (haveLoads) sampleBodyLoads(model, data, loads, m.time[f], bl);
-    inverseDynamics(model, data, id, m.udot.row(f).transpose(), bl, tau);
-    out.data.row(f) = tau.transpose();
-  }
   writeStorage(out, outPath);
   std::printf("wrote %s (%d frames, %.4f-%.4f s)\n", outPath.c_str(), m.nframe(), m.time[0], m.time[m.nframe() - 1]);
   return 0;
@@ -136,19 +128,9 @@ int runSo(Registry& registry, const std::vector<std::string>& args) {
   for (const auto& issue : r.issues) std::fprintf(stderr, "gaitapp: warning: %s\n", issue.describe().c_str());
 
   // OpenSim's two files: activations/controls and forces, muscles then actuators.
-  auto table = [&](const Eigen::MatrixXd& values, const std::string& name) {
-    Table t;
-    t.name = name;
-    t.labels = r.muscleNames;
-    t.labels.insert(t.labels.end(), r.actuatorNames.begin(), r.actuatorNames.end());
-    t.time = r.time;
-    t.data = values;
-    t.header["inDegrees"] = "no";
-    return t;
-  };
   std::string base = model->name() + "_StaticOptimization_";
-  writeStorage(table(r.activation, "Static Optimization"), out.file(base + "activation.sto"));
-  writeStorage(table(r.force, "ModelForces"), out.file(base + "force.sto"));
+  writeStorage(staticOptimizationTable(r, "activation"), out.file(base + "activation.sto"));
+  writeStorage(staticOptimizationTable(r, "force"), out.file(base + "force.sto"));
   std::printf("wrote %s and %s (%d frames, %zu infeasible)\n", out.file(base + "activation.sto").c_str(),
               out.file(base + "force.sto").c_str(), m.nframe(), r.issues.size());
   return r.issues.empty() ? 0 : 3;

@@ -10,6 +10,7 @@
 
 #include "app/commands.h"
 #include "app/options.h"
+#include "core/common/version.h"
 #include "core/gait/gait_outputs.h"
 #include "core/gait/gait_summary.h"
 #include "core/io/atomic_file.h"
@@ -171,6 +172,9 @@ int runStudy(Registry& registry, const std::vector<std::string>& args) {
     interrupted = opt.interrupted;
   }
   summary["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  summary["schema_version"] = kSummarySchemaVersion;  // which gaitapp wrote it (docs/study.md)
+  summary["gaitapp_version"] = version();
+  summary["git_revision"] = gitRevision();
   writeTextAtomically(out.file("summary.json"), summary.dump(2) + "\n");
 
   // The offscreen report (video, figures, index.html).

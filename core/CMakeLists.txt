@@ -11,6 +11,7 @@ if(NOT (GAITAPP_MPI AND MPI_C_FOUND))
   list(FILTER GAITAPP_CORE_SOURCES EXCLUDE REGEX "/sweep/sweep_mpi\\.cpp$")
 endif()
 add_library(gaitapp_core SHARED ${GAITAPP_CORE_SOURCES})
+include(${PROJECT_SOURCE_DIR}/cmake/version.cmake)  # core/common/version.cpp's stamp
 add_library(gaitapp::core ALIAS gaitapp_core)
 target_include_directories(gaitapp_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

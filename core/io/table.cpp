@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/common/error.h"
+#include "core/common/version.h"
 #include "core/io/atomic_file.h"
 
 namespace gaitapp {
@@ -305,8 +306,11 @@ void writeStorage(const Table& table, const std::string& path) {
     os << "nRows=" << table.nrow() << "\n";
     os << "nColumns=" << table.ncol() + 1 << "\n";
     os << "inDegrees=" << (table.inDegrees() ? "yes" : "no") << "\n";
+    os << "gaitapp_version=" << version() << " (git " << gitRevision() << ")\n";  // which gaitapp wrote it
     for (const auto& kv : table.header) {
-      if (kv.first == "version" || kv.first == "nRows" || kv.first == "nColumns" || kv.first == "inDegrees") continue;
+      if (kv.first == "version" || kv.first == "nRows" || kv.first == "nColumns" || kv.first == "inDegrees" ||
+          kv.first == "gaitapp_version")
+        continue;
       os << kv.first << "=" << kv.second << "\n";
     }
     for (const auto& c : table.comments) os << c << "\n";

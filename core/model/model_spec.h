@@ -124,7 +124,17 @@ struct ConstraintSpec {
   SourceLoc loc;
 };
 
-/// A marker or other component kept for output but not simulated.
+/// A model marker (MarkerSet): a point fixed in a body frame, matched to motion-capture data
+/// by name in marker-based inverse kinematics (core/ik).
+struct MarkerSpec {
+  std::string name;
+  FrameRef frame;                                      // the frame it is fixed in
+  Eigen::Vector3d location = Eigen::Vector3d::Zero();  // in that frame, m
+  bool fixed = false;                                  // OpenSim's <fixed> (scaling only)
+  SourceLoc loc;
+};
+
+/// A component kept for output but not simulated.
 struct OtherComponentSpec {
   std::string type, name;
   SourceLoc loc;
@@ -140,6 +150,7 @@ struct ModelSpec {
   std::vector<CoordinateSpec> coordinates;  // CoordinateSet order (file order)
   std::vector<ConstraintSpec> constraints;
   std::vector<ForceSpec> forces;            // ForceSet order
+  std::vector<MarkerSpec> markers;          // MarkerSet order
   std::vector<OtherComponentSpec> ignored;  // read and reported by inspect, not simulated
 };
 

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "core/io/xml_util.h"
+#include "core/model/marker_set.h"
 
 namespace gaitapp {
 
@@ -485,7 +486,9 @@ ModelSpec Reader::read(const std::string& text) {
   if (const XMLElement* js = xml::child(m, "JointSet")) readJoints(js);
   if (const XMLElement* cs = xml::child(m, "ConstraintSet")) readConstraints(cs);
   if (const XMLElement* fs = xml::child(m, "ForceSet")) readForces(fs);
-  for (const char* setName : {"MarkerSet", "ContactGeometrySet", "ControllerSet", "ComponentSet", "ProbeSet"})
+  if (const XMLElement* ms = xml::child(m, "MarkerSet"))
+    spec_.markers = readMarkerSet(file_, ms, [this](const std::string& p, const SourceLoc& l) { return resolveFrame(p, l); });
+  for (const char* setName : {"ContactGeometrySet", "ControllerSet", "ComponentSet", "ProbeSet"})
     if (const XMLElement* s = xml::child(m, setName))
       for (const XMLElement* o : xml::setObjects(s)) spec_.ignored.push_back({o->Name(), xml::nameAttr(o), loc(o)});
 

@@ -1,0 +1,60 @@
+#include "core/setup/tool_output.h"
+
+#include <cmath>
+
+#include "core/dynamics/kinematics_input.h"
+
+namespace gaitapp {
+
+Table coordinatesTable(const Model& model, const Eigen::VectorXd& time, const Eigen::MatrixXd& q, bool inDegrees,
+                       const std::string& name) {
+  Table t;
+  t.name = name;
+  t.time = time;
+  t.data = q;
+  for (int c = 0; c < model.ncoord(); ++c) {
+    const CoordinateInfo& ci = model.coordinates()[c];
+    t.labels.push_back(ci.name);
+    if (inDegrees && ci.motionType == MotionType::Rotational) t.data.col(c) *= 180.0 / M_PI;
+  }
+  t.header["inDegrees"] = inDegrees ? "yes" : "no";
+  t.comments = {"", "Units are S.I. units (second, meters, Newtons, ...)",
+                "If the header above contains a line with 'inDegrees', this indicates whether rotational values are "
+                "in degrees (yes) or radians (no).",
+                ""};
+  return t;
+}
+
+void readTrialInputs(const Model& model, const std::string& coordinatesFile, double lowpassHz, double startTime,
+                     double endTime, const std::string& externalLoadsFile, TrialInputs& out) {
+  KinematicsOptions k;
+  k.coordinatesFile = coordinatesFile;
+  k.lowpassHz = lowpassHz;
+  k.startTime = startTime;
+  k.endTime = endTime;
+  out.motion = readKinematics(model, k);
+  out.haveLoads = !externalLoadsFile.empty();
+  if (out.haveLoads) {
+    out.loadsSpec = readExternalLoads(externalLoadsFile);
+    const Motion& m = out.motion;
+    requireTimeRange(out.loadsSpec.data, m.time[0], m.time[m.nframe() - 1], "motion " + coordinatesFile);
+    out.loads = bindExternalLoads(model, out.loadsSpec);
+  }
+}
+
+Table staticOptimizationTable(const SoResult& r, const std::string& which) {
+  const bool act = which == "activation";
+  Table t;
+  t.name = act ? "Static Optimization" : "ModelForces";
+  t.labels = r.muscleNames;
+  t.labels.insert(t.labels.end(), r.actuatorNames.begin(), r.actuatorNames.end());
+  t.time = r.time;
+  t.data = act ? r.activation : r.force;
+  t.header["inDegrees"] = "no";
+  t.comments = {act ? "This file contains static optimization results."
+                    : "This file contains the forces exerted on a model during a simulation.",
+                ""};
+  return t;
+}
+
+}  // namespace gaitapp
