@@ -105,26 +105,13 @@ AnalyzeToolSetup readAnalyzeTool(const SetupDocument& doc) {
 
 namespace {
 
-// Frames of an analysis: within its start/end, every step_interval-th of the tool's frames.
+// Frames of an analysis: from its start to its end time (at or before, as the tool's frames)
+// every step_interval-th.
 std::vector<int> analysisFrames(const Motion& m, const AnalysisSetup& a) {
   std::vector<int> rows;
-  for (int f = 0; f < m.nframe(); ++f)
-    if (f % a.stepInterval == 0 && m.time[f] >= a.startTime - 1e-9 && m.time[f] <= a.endTime + 1e-9) rows.push_back(f);
-  if (rows.empty()) throw InputError(a.loc, "analysis '" + a.name + "' has no frame in its time range");
+  for (int r : framesAtOrBefore(m.time, a.startTime, a.endTime))
+    if (r % a.stepInterval == 0) rows.push_back(r);
   return rows;
-}
-
-Motion subset(const Motion& m, const std::vector<int>& rows) {
-  Motion s;
-  s.coordinates = m.coordinates;
-  const int n = static_cast<int>(rows.size());
-  s.time.resize(n);
-  s.q.resize(n, m.ncoord()), s.u.resize(n, m.ncoord()), s.udot.resize(n, m.ncoord());
-  for (int i = 0; i < n; ++i) {
-    s.time[i] = m.time[rows[i]];
-    s.q.row(i) = m.q.row(rows[i]), s.u.row(i) = m.u.row(rows[i]), s.udot.row(i) = m.udot.row(rows[i]);
-  }
-  return s;
 }
 
 const char* const kMuscleAnalysisComment =
@@ -150,7 +137,6 @@ ToolRun runAnalyzeTool(const AnalyzeToolSetup& s, const Registry& registry, cons
       if (c != "all" && model->coordinateIndex(c) < 0) throw InputError(a.loc, "coordinate '" + c + "' is not in the model");
     for (const auto& mu : a.muscles)
       if (mu != "all" && model->muscleIndex(mu) < 0) throw InputError(a.loc, "muscle '" + mu + "' is not in the model");
-    analysisFrames(m, a);
   }
   OutputDir out(s.paths.resultsDirectory);
   ToolRun run;
@@ -160,7 +146,7 @@ ToolRun runAnalyzeTool(const AnalyzeToolSetup& s, const Registry& registry, cons
   };
   std::string notes;
   for (const auto& a : s.analyses) {
-    const Motion ma = subset(m, analysisFrames(m, a));
+    const Motion ma = selectFrames(m, analysisFrames(m, a));
     if (a.type == "Kinematics") {
       Table q = coordinatesTable(*model, ma.time, ma.q, a.inDegrees), u = coordinatesTable(*model, ma.time, ma.u, a.inDegrees, "Speeds");
       if (!a.coordinates.empty() && a.coordinates[0] != "all") {

@@ -1,5 +1,6 @@
 #include "core/setup/tool_output.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/dynamics/kinematics_input.h"
@@ -25,14 +26,40 @@ Table coordinatesTable(const Model& model, const Eigen::VectorXd& time, const Ei
   return t;
 }
 
+std::vector<int> framesAtOrBefore(const Eigen::VectorXd& time, double startTime, double endTime) {
+  auto lastAtOrBefore = [&](double t) {
+    int i = 0;
+    while (i < time.size() && !(t < time[i])) ++i;
+    return std::max(i - 1, 0);
+  };
+  std::vector<int> rows;
+  for (int r = lastAtOrBefore(startTime); r <= lastAtOrBefore(endTime); ++r) rows.push_back(r);
+  return rows;
+}
+
+Motion selectFrames(const Motion& m, const std::vector<int>& rows) {
+  Motion s;
+  s.coordinates = m.coordinates;
+  const int n = static_cast<int>(rows.size());
+  s.time.resize(n);
+  s.q.resize(n, m.ncoord()), s.u.resize(n, m.ncoord()), s.udot.resize(n, m.ncoord());
+  for (int i = 0; i < n; ++i) {
+    s.time[i] = m.time[rows[i]];
+    s.q.row(i) = m.q.row(rows[i]), s.u.row(i) = m.u.row(rows[i]), s.udot.row(i) = m.udot.row(rows[i]);
+  }
+  return s;
+}
+
 void readTrialInputs(const Model& model, const std::string& coordinatesFile, double lowpassHz, double startTime,
                      double endTime, const std::string& externalLoadsFile, TrialInputs& out) {
   KinematicsOptions k;
   k.coordinatesFile = coordinatesFile;
   k.lowpassHz = lowpassHz;
-  k.startTime = startTime;
-  k.endTime = endTime;
-  out.motion = readKinematics(model, k);
+  // OpenSim's tools run from the last frame at or before the start time to the last at or
+  // before the end time (Storage::findIndex), e.g. 0.59999926 s for a start of 0.6 s.
+  Motion all = readKinematics(model, k);
+  const std::vector<int> rows = framesAtOrBefore(all.time, startTime, endTime);
+  out.motion = selectFrames(all, rows);
   out.haveLoads = !externalLoadsFile.empty();
   if (out.haveLoads) {
     out.loadsSpec = readExternalLoads(externalLoadsFile);

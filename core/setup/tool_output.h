@@ -1,6 +1,7 @@
 #pragma once
 // Output tables in the layouts OpenSim's tools write (shared by the run-tool tools).
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -27,6 +28,11 @@ struct TrialInputs {
   bool haveLoads = false;
   const BoundExternalLoads* loadsOrNull() const { return haveLoads ? &loads : nullptr; }
 };
+/// Rows from the last time <= startTime to the last time <= endTime (OpenSim's Storage::findIndex;
+/// row 0 when none is earlier).
+std::vector<int> framesAtOrBefore(const Eigen::VectorXd& time, double startTime, double endTime);
+/// The motion at those rows.
+Motion selectFrames(const Motion& m, const std::vector<int>& rows);
 void readTrialInputs(const Model& model, const std::string& coordinatesFile, double lowpassHz, double startTime,
                      double endTime, const std::string& externalLoadsFile, TrialInputs& out);
 
