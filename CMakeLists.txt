@@ -57,6 +57,7 @@ if(GAITAPP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(python)  # `import gaitapp` (docs/python.md), when pybind11 is found
 if(GAITAPP_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

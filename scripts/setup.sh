@@ -10,6 +10,7 @@ PKGS=(
   libfreetype-dev fonts-dejavu-core nlohmann-json3-dev libpng-dev
   libplplot-dev plplot-driver-cairo
   libopenmpi-dev openmpi-bin
+  python3-dev pybind11-dev python3-numpy python3-pytest
 )
 PKGS+=("$@")  # extra packages from callers (scripts/setup_fuzz.sh)
 missing=()
