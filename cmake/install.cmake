@@ -27,3 +27,5 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/gaitappConfigVersion.cmak
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/gaitappConfig.cmake ${PROJECT_BINARY_DIR}/gaitappConfigVersion.cmake
   DESTINATION ${GAITAPP_CMAKE_DIR})
+# The licence (docs/license.md).
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/NOTICE DESTINATION ${CMAKE_INSTALL_DOCDIR})

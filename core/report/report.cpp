@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/common/error.h"
+#include "core/common/version.h"
 #include "core/io/atomic_file.h"
 #include "core/report/gait_figures.h"
 #include "core/report/gait_series.h"
@@ -101,6 +102,7 @@ std::string reportHtml(const ReportInput& in, const std::vector<std::array<std::
     }
     h << "</ul>\n";
   }
+  h << "<p><small>Made by " << esc(versionLine()) << "</small></p>\n";
   h << "</body>\n</html>\n";
   return h.str();
 }

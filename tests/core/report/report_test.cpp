@@ -10,6 +10,7 @@
 #include <tinyxml2.h>
 
 #include "core/common/error.h"
+#include "core/common/version.h"
 #include "core/render/mp4_writer.h"
 #include "core/render/render_fixture.h"
 #include "synthetic_gait.h"
@@ -95,6 +96,7 @@ TEST(Report, SmallReportHasVideoPlotsAndIndex) {
   EXPECT_NE(html.find("<source src=\"gait.mp4\" type=\"video/mp4\">"), std::string::npos);
   EXPECT_NE(html.find("<td>peak GMED force (N)</td><td>1200</td><td>480</td>"), std::string::npos);
   EXPECT_NE(html.find("href=\"../weak/so_forces.sto\""), std::string::npos);
+  EXPECT_NE(html.find("Made by " + versionLine()), std::string::npos);  // which gaitapp made it
   for (const std::string& f : stats.files) EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
   // Only the finished folder is left in the output folder, and nothing temporary inside it.
   int entries = 0;
