@@ -140,7 +140,7 @@ void printHelp() {
   std::printf("%s - musculoskeletal gait simulator (Komura et al. EIPM method)\n\n", versionLine().c_str());
   std::printf("usage: gaitapp STUDY.xml [--out DIR] [--threads N]   run a study (gaitapp STUDY.xml --help)\n");
   std::printf("       gaitapp COMMAND [options]   (gaitapp COMMAND --help for details)\n\n");
-  for (const auto& [name, c] : commands()) std::printf("  %-10s %s\n", name.c_str(), c.summary.c_str());
+  for (const auto& [name, c] : commands()) std::printf("  %-12s %s\n", name.c_str(), c.summary.c_str());
 }
 
 }  // namespace

@@ -9,6 +9,9 @@ file(STRINGS ${PROJECT_SOURCE_DIR}/core/common/registry.h _api REGEX "kPluginApi
 string(REGEX REPLACE ".*= ([0-9]+).*" "\\1" GAITAPP_PLUGIN_API_VERSION "${_api}")
 
 set_target_properties(gaitapp_core PROPERTIES EXPORT_NAME core)
+# libgaitapp_core.so.0.1 -> .so.0.1.0: before 1.0 a minor release may change the ABI.
+set_target_properties(gaitapp_core PROPERTIES VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 set_target_properties(gaitapp_simbody PROPERTIES EXPORT_NAME simbody)
 set_target_properties(gaitapp PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS gaitapp_core gaitapp_simbody EXPORT gaitappTargets
@@ -29,3 +32,10 @@ install(FILES ${PROJECT_BINARY_DIR}/gaitappConfig.cmake ${PROJECT_BINARY_DIR}/ga
   DESTINATION ${GAITAPP_CMAKE_DIR})
 # The licence (docs/license.md).
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/NOTICE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# `man gaitapp`: made from the --help texts of the built executable (cmake/make_man.cmake).
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/gaitapp.1
+  COMMAND ${CMAKE_COMMAND} -DGAITAPP=$<TARGET_FILE:gaitapp> -DOUT=${PROJECT_BINARY_DIR}/gaitapp.1
+          -P ${PROJECT_SOURCE_DIR}/cmake/make_man.cmake
+  DEPENDS gaitapp ${PROJECT_SOURCE_DIR}/cmake/make_man.cmake VERBATIM)
+add_custom_target(gaitapp_man ALL DEPENDS ${PROJECT_BINARY_DIR}/gaitapp.1)
+install(FILES ${PROJECT_BINARY_DIR}/gaitapp.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

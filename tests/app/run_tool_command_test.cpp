@@ -34,5 +34,18 @@ TEST(RunToolCommand, PrintSetupThenRunIsOneLocatedErrorWithExitStatus2) {
   EXPECT_NE(u.err.find("InverseKinematicsTool"), std::string::npos);
 }
 
+TEST(RunToolCommand, ManPageHoldsEveryCommandsHelp) {
+  const std::string man = test::slurp(std::string(GAITAPP_BINARY_DIR) + "/gaitapp.1");
+  ASSERT_FALSE(man.empty()) << "build/gaitapp.1 (target gaitapp_man) is missing";
+  EXPECT_EQ(man.rfind(".TH GAITAPP 1", 0), 0u);
+  const auto help = test::runGaitapp({"--help"});
+  for (const char* cmd : {"inspect", "paths", "id", "so", "centroidal", "render", "sweep", "plugins", "run-tool", "print-setup"}) {
+    const auto h = test::runGaitapp({cmd, "--help"});
+    const std::string first = h.out.substr(0, h.out.find('\n'));
+    EXPECT_NE(man.find(first), std::string::npos) << cmd << ": " << first;
+    EXPECT_NE(help.out.find(std::string("  ") + cmd + " "), std::string::npos) << cmd;
+  }
+}
+
 }  // namespace
 }  // namespace gaitapp
