@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "core/common/error.h"
+#include "tests/max_error.h"
 
 namespace gaitapp {
 namespace {
@@ -43,7 +44,8 @@ EipmParams randomParams(std::mt19937& rng) {
 TEST(EipmMargins, EqualThePlansNumbersWhereItSucceeds) {
   std::mt19937 rng(11);
   int planned = 0;
-  double worstMs = 0, worstSpeed = 0;
+  test::MaxError worstMs;
+  test::MaxError worstSpeed;
   for (int n = 0; n < 1500; ++n) {
     const EipmParams p = randomParams(rng);
     const EipmMargins m = eipmMargins(p, kFloor);
@@ -54,7 +56,8 @@ TEST(EipmMargins, EqualThePlansNumbersWhereItSucceeds) {
     EXPECT_NEAR(m.hr_after_oto, x[1] - x[0], 1e-15);
     EXPECT_NEAR(m.oic_after_hr, x[2] - x[1], 1e-15);
     EXPECT_NEAR(m.accel_drop, (plan.a_events[2] - plan.a_events[4]) * (p.height + p.pivot_height) / p.gravity, 1e-12);
-    worstMs = std::max({worstMs, std::abs(m.ms_after_oic - (x[3] - x[2])), std::abs(m.ms_before_to - (x[4] - x[3]))});
+    worstMs.add(m.ms_after_oic - (x[3] - x[2]));
+    worstMs.add(m.ms_before_to - (x[4] - x[3]));
     // Smallest v^2 against the plan sampled densely (an upper bound that converges to it).
     double vmin2 = 1e300;
     for (int k = 0; k <= 4000; ++k) {
@@ -63,13 +66,13 @@ TEST(EipmMargins, EqualThePlansNumbersWhereItSucceeds) {
     }
     const double stopped = 1e-6 * p.v_oto * p.v_oto;  // the plan's standstill threshold
     EXPECT_LE(m.min_speed_sq + stopped, vmin2 + 1e-12);
-    worstSpeed = std::max(worstSpeed, vmin2 - m.min_speed_sq - stopped);
+    worstSpeed.add(vmin2 - m.min_speed_sq - stopped);
   }
   EXPECT_GT(planned, 100);
-  EXPECT_LT(worstMs, 1e-12);
-  EXPECT_LT(worstSpeed, 1e-4);
+  EXPECT_TRUE(worstMs.within(1e-12));
+  EXPECT_TRUE(worstSpeed.within(1e-4));
   std::printf("%d planned p: |MS margins - plan| <= %.1e m, sampled min v^2 - margin <= %.1e m^2/s^2\n", planned,
-              worstMs, worstSpeed);
+              worstMs.value(), worstSpeed.value());
 }
 
 TEST(EipmMargins, AreFiniteAndPositiveExactlyWherePlanEipmSucceeds) {
@@ -137,23 +140,37 @@ TEST(EipmMargins, MinSpeedVanishesWherePlanEipmStartsToThrow) {
 
 TEST(EipmMargins, AreContinuousAcrossTheAccelerationDrop) {
   // x_oic through toe + x_oto - heel, where a_OIC = a_TO: the floored margins stay finite and
-  // move by O(step).
+  // are continuous there: the largest change between neighbouring samples shrinks with the
+  // step like the step itself (a jump would keep it), and stays below a Lipschitz bound.
   EipmParams p;
   p.x_oto = 0.0;
   p.x_hr = 0.02;
   p.step_length = 0.6;
   const double wall = p.toe + p.x_oto - p.heel;
-  EipmMargins prev = eipmMargins(p, kFloor);
-  for (int k = 0; k <= 200; ++k) {
-    p.x_oic = wall - 0.02 + 0.04 * k / 200.0;
-    const EipmMargins m = eipmMargins(p, kFloor);
-    if (k > 0) {
-      EXPECT_LT(std::abs(m.ms_after_oic - prev.ms_after_oic), 0.05) << p.x_oic;
-      EXPECT_LT(std::abs(m.ms_before_to - prev.ms_before_to), 0.05) << p.x_oic;
-      EXPECT_LT(std::abs(m.min_speed_sq - prev.min_speed_sq), 0.05) << p.x_oic;
+  // Largest |change| of each margin between neighbouring x_oic, n steps over +-2 cm.
+  auto largestSteps = [&](int n) {
+    Eigen::Vector3d worst = Eigen::Vector3d::Zero();
+    p.x_oic = wall - 0.02;
+    EipmMargins prev = eipmMargins(p, kFloor);
+    for (int k = 1; k <= n; ++k) {
+      p.x_oic = wall - 0.02 + 0.04 * k / n;
+      const EipmMargins m = eipmMargins(p, kFloor);
+      const Eigen::Vector3d d(m.ms_after_oic - prev.ms_after_oic, m.ms_before_to - prev.ms_before_to,
+                              m.min_speed_sq - prev.min_speed_sq);
+      EXPECT_TRUE(d.allFinite()) << p.x_oic;
+      worst = worst.cwiseMax(d.cwiseAbs());
+      if (m.accel_drop <= 0) EXPECT_FALSE(plans(p)) << p.x_oic;
+      prev = m;
     }
-    if (m.accel_drop <= 0) EXPECT_FALSE(plans(p)) << p.x_oic;
-    prev = m;
+    return worst;
+  };
+  const Eigen::Vector3d coarse = largestSteps(200), fine = largestSteps(800);
+  const double h = 0.04 / 200;
+  std::printf("largest change per %.0e m step: %.3g %.3g %.3g; per step / 4: %.3g %.3g %.3g\n", h, coarse[0],
+              coarse[1], coarse[2], fine[0], fine[1], fine[2]);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LE(fine[i], 0.35 * coarse[i] + 1e-12) << "margin " << i << ": a jump, not O(step)";
+    EXPECT_LE(coarse[i], 200.0 * h) << "margin " << i;  // steep near the wall: measured |dm/dx_oic| <= 131
   }
 }
 
