@@ -10,8 +10,10 @@ import gaitapp
 
 SOURCE = os.environ.get("GAITAPP_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 BUNDLED = os.path.join(SOURCE, "models", "osim", "komura2004_29dof86.osim")
-SHARED = os.path.join(SOURCE, "..", "shared", "reference", "opensim46")
-need_shared = pytest.mark.skipif(not os.path.isdir(SHARED), reason="../shared/reference is absent (not part of the project)")
+SHARED = os.path.join(os.environ.get("GAITAPP_SHARED_DIR", os.path.join(SOURCE, "..", "shared")), "reference", "opensim46")
+# Under GAITAPP_REQUIRE_SHARED=1 (.ci/run) a missing ../shared fails instead of skipping.
+need_shared = pytest.mark.skipif(not os.path.isdir(SHARED) and os.environ.get("GAITAPP_REQUIRE_SHARED") != "1",
+                                 reason="../shared/reference is absent (not part of the project)")
 
 
 @pytest.fixture(scope="module")

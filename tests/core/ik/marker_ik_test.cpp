@@ -15,6 +15,7 @@
 #include "core/model/osim_reader.h"
 #include "core/setup/run_tool.h"
 #include "test_support.h"
+#include "tests/max_error.h"
 
 namespace gaitapp {
 namespace {
@@ -37,14 +38,9 @@ struct Subject01Run {
 };
 
 // Runs OpenSim's own example setup (subject01_Setup_IK.xml) through run-tool, once.
-const Subject01Run* subject01() {
+const Subject01Run* subject01(const std::string& pipeline, const std::string& model) {
   static std::unique_ptr<Subject01Run> run;
-  static bool tried = false;
-  if (tried) return run.get();
-  tried = true;
-  const std::string pipeline = test::referencePath("../opensim-models/data/gait2392_pipeline");
-  const std::string model = test::referencePath("models/subject01_simbody_adjusted.osim");
-  if (pipeline.empty() || model.empty()) return nullptr;
+  if (run) return run.get();
   const std::string dir = test::tempDir("ik_subject01");
   for (const char* f : {"subject01_Setup_IK.xml", "subject01_walk1.trc"}) fs::copy_file(pipeline + "/" + f, dir + "/" + f);
   runSetupFile(dir + "/subject01_Setup_IK.xml", test::builtinRegistry(), model);
@@ -55,23 +51,22 @@ const Subject01Run* subject01() {
   return run.get();
 }
 
-#define REQUIRE_SUBJECT01(r)                                                                              \
-  GAITAPP_REQUIRE_REFERENCE(shared_models_, "models/subject01_simbody_adjusted.osim");                   \
-  const Subject01Run* r = subject01();                                                                   \
-  if (!r) GTEST_SKIP() << "../shared/reference/opensim-models/data/gait2392_pipeline is absent"
+#define REQUIRE_SUBJECT01(r)                                                                  \
+  GAITAPP_REQUIRE_REFERENCE(shared_model_, "models/subject01_simbody_adjusted.osim");        \
+  GAITAPP_REQUIRE_SHARED(shared_pipeline_, "reference/opensim-models/data/gait2392_pipeline"); \
+  const Subject01Run* r = subject01(shared_pipeline_, shared_model_)
 
 // Largest |ours - OpenSim| over frames, in rotational (rad) and translational (m) columns.
-void compareCoordinates(const Subject01Run& r, const Table& golden, double& rot, double& trans) {
+void compareCoordinates(const Subject01Run& r, const Table& golden, test::MaxError& rot, test::MaxError& trans) {
   ASSERT_EQ(golden.nrow(), r.q.nrow());
   ASSERT_EQ(golden.labels, r.q.labels);
-  rot = trans = 0;
   for (int f = 0; f < golden.nrow(); ++f) {
     ASSERT_NEAR(golden.time[f], r.q.time[f], 1e-12);
     for (int c = 0; c < golden.ncol(); ++c) {
       const int k = r.model->coordinateIndex(golden.labels[c]);
-      const double d = std::abs(golden.data(f, c) - r.q.data(f, c));
-      (r.model->coordinates()[k].motionType == MotionType::Rotational ? rot : trans) =
-          std::max(d, r.model->coordinates()[k].motionType == MotionType::Rotational ? rot : trans);
+      const bool rotational = r.model->coordinates()[k].motionType == MotionType::Rotational;
+      (rotational ? rot : trans).add(golden.data(f, c) - r.q.data(f, c),
+                                     [&] { return golden.labels[c] + " at t = " + std::to_string(golden.time[f]); });
     }
   }
 }
@@ -79,11 +74,11 @@ void compareCoordinates(const Subject01Run& r, const Table& golden, double& rot,
 TEST(MarkerIkSubject01, MatchesConvergedOpenSim) {
   REQUIRE_SUBJECT01(r);
   const Table golden = readRadians(test::dataPath("ik/subject01_walk1_ik_accuracy1e-9.mot"), *r->model);
-  double rot, trans;
+  test::MaxError rot, trans;
   compareCoordinates(*r, golden, rot, trans);
   // Measured: 1.3e-6 rad, 4.7e-8 m.
-  EXPECT_LT(rot, 1e-5);
-  EXPECT_LT(trans, 1e-6);
+  EXPECT_TRUE(rot.within(1e-5));
+  EXPECT_TRUE(trans.within(1e-6));
   const Table e = readStorage(test::dataPath("ik/subject01_ik_marker_errors_accuracy1e-9.sto"));
   ASSERT_EQ(e.labels, r->errors.labels);
   ASSERT_EQ(e.labels, (std::vector<std::string>{"total_squared_error", "marker_error_RMS", "marker_error_max"}));
@@ -98,10 +93,10 @@ TEST(MarkerIkSubject01, AtLeastAsGoodAsOpenSimAtTheSetupsAccuracy) {
   // OpenSim with the setup's accuracy (1e-5) stops short of the optimum: its own converged
   // run differs from it by up to 2.4e-3 rad (lumbar_rotation). Ours is the optimum.
   const Table golden = readRadians(test::dataPath("ik/subject01_walk1_ik.mot"), *r->model);
-  double rot, trans;
+  test::MaxError rot, trans;
   compareCoordinates(*r, golden, rot, trans);
-  EXPECT_LT(rot, 3e-3);    // measured 2.44e-3 rad
-  EXPECT_LT(trans, 1e-4);  // measured 4.9e-5 m
+  EXPECT_TRUE(rot.within(3e-3));    // measured 2.44e-3 rad
+  EXPECT_TRUE(trans.within(1e-4));  // measured 4.9e-5 m
   const Table e = readStorage(test::dataPath("ik/subject01_ik_marker_errors.sto"));
   double meanDiff = 0;
   for (int f = 0; f < e.nrow(); ++f) {
@@ -210,7 +205,7 @@ TEST(MarkerIkSynthetic, RecoversTheMotionThatMadeTheMarkers) {
   EXPECT_DOUBLE_EQ(r.time[0], 0.01);
   for (int f = 0; f < r.nframe(); ++f) {
     const Eigen::VectorXd truth = trueCoordinates(*model, r.time[f]);
-    EXPECT_LT((r.q.row(f).transpose() - truth).cwiseAbs().maxCoeff(), 1e-8) << "t = " << r.time[f];
+    EXPECT_LE(test::maxAbs(r.q.row(f).transpose() - truth), 1e-8) << "t = " << r.time[f];
     EXPECT_LT(r.markerErrors(f, 1), 1e-9);
     EXPECT_LT(r.iterations[f], 60);
   }

@@ -46,7 +46,7 @@ TEST(Trc, ReadsMillimetresAsMetresAndBlanksAsMissing) {
 }
 
 TEST(Trc, ReadsSubject01) {
-  GAITAPP_REQUIRE_REFERENCE(trc, "../opensim-models/data/gait2392_pipeline/subject01_walk1.trc");
+  GAITAPP_REQUIRE_SHARED(trc, "reference/opensim-models/data/gait2392_pipeline/subject01_walk1.trc");
   const MarkerTrajectories m = readTrc(trc);
   EXPECT_EQ(m.nmarker(), 41);
   EXPECT_EQ(m.nframe(), 151);

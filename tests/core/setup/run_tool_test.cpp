@@ -14,6 +14,7 @@
 #include "core/setup/id_tool.h"
 #include "core/setup/run_tool.h"
 #include "test_support.h"
+#include "tests/max_error.h"
 
 namespace gaitapp {
 namespace {
@@ -23,13 +24,13 @@ namespace fs = std::filesystem;
 // Largest |a - b| over b's rows and columns, matched by label (b's labels must all be in a).
 double maxDiff(const Table& a, const Table& b, int ncolumns = -1) {
   EXPECT_GE(a.nrow(), b.nrow());
-  double d = 0;
+  test::MaxError d;
   const int nc = ncolumns < 0 ? b.ncol() : ncolumns;
   for (int r = 0; r < b.nrow() && r < a.nrow(); ++r) {
     EXPECT_NEAR(a.time[r], b.time[r], 1e-12);
-    for (int c = 0; c < nc; ++c) d = std::max(d, std::abs(a.data(r, a.columnIndex(b.labels[c])) - b.data(r, c)));
+    for (int c = 0; c < nc; ++c) d.add(a.data(r, a.columnIndex(b.labels[c])) - b.data(r, c));
   }
-  return d;
+  return d.value();  // NaN when any sample was
 }
 
 // The shared setups (relative paths) copied with their inputs into a fresh folder.
@@ -147,7 +148,7 @@ TEST(RunTool, InverseDynamicsToolWritesTreeOrderOverTheTimeRange) {
   for (int c = 0; c < model->ncoord(); ++c) {
     const auto& ci = model->coordinates()[c];
     const Eigen::VectorXd col = t.column(ci.name + (ci.motionType == MotionType::Rotational ? "_moment" : "_force"));
-    EXPECT_EQ((col - tau.col(c).segment(5, 21)).cwiseAbs().maxCoeff(), 0) << ci.name;
+    EXPECT_EQ(test::maxAbs(col - tau.col(c).segment(5, 21)), 0) << ci.name;
   }
   EXPECT_GT(t.column("knee_angle_r_moment").maxCoeff() - t.column("knee_angle_r_moment").minCoeff(), 0.1);
 }
