@@ -59,7 +59,8 @@ int runInspect(Registry& registry, const std::vector<std::string>& args) {
     std::printf("\nother forces, kept but not simulated (%zu):\n", model->otherForces().size());
     for (const auto& f : model->otherForces()) std::printf("  %s\n", f.c_str());
   }
-  if (!s.ignored.empty()) std::printf("\nother components, not simulated: %zu (markers, probes, ...)\n", s.ignored.size());
+  if (!s.markers.empty()) std::printf("\nmarkers (for marker IK, docs/ik.md): %zu\n", s.markers.size());
+  if (!s.ignored.empty()) std::printf("\nother components, not simulated: %zu (probes, contact geometry, ...)\n", s.ignored.size());
   for (const auto& w : model->warnings()) std::printf("\nwarning: %s\n", w.c_str());
   std::printf("\ntotal mass %.4f kg, %d coordinates, %d unlocked degrees of freedom, %d muscles\n", model->totalMass(),
               model->ncoord(), model->numUnlockedDofs(), model->nmuscle());

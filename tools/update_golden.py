@@ -21,7 +21,7 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 GOLDEN = os.path.join(ROOT, "tests", "data", "golden")
-VOLATILE_KEYS = {"wall_s"}
+VOLATILE_KEYS = {"wall_s", "git_revision", "gaitapp_version"}
 VOLATILE_COLUMNS = {"elapsed_s"}
 
 

@@ -109,7 +109,7 @@ void compareJson(const nlohmann::json& got, const nlohmann::json& want, const st
   if (want.is_object()) {
     ASSERT_TRUE(got.is_object()) << path;
     for (auto it = want.begin(); it != want.end(); ++it) {
-      if (it.key() == "wall_s") continue;
+      if (it.key() == "wall_s" || it.key() == "git_revision" || it.key() == "gaitapp_version") continue;  // volatile
       ASSERT_TRUE(got.contains(it.key())) << path << "/" << it.key() << " is missing";
       compareJson(got[it.key()], it.value(), path + "/" + it.key(), compared);
     }
