@@ -22,6 +22,9 @@ if(GIT_FOUND)
     endif()
   endif()
 endif()
-set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/common/version.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+# Source properties are per directory: core/ (gaitapp_core) and app/ (the launcher) include this.
+set_property(SOURCE ${PROJECT_SOURCE_DIR}/core/common/version.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   GAITAPP_VERSION_STRING="${PROJECT_VERSION}" GAITAPP_GIT_REVISION="${GAITAPP_GIT_REVISION}")
-message(STATUS "gaitapp: version ${PROJECT_VERSION} (git ${GAITAPP_GIT_REVISION})")
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL "${PROJECT_SOURCE_DIR}/core")
+  message(STATUS "gaitapp: version ${PROJECT_VERSION} (git ${GAITAPP_GIT_REVISION})")
+endif()

@@ -1,12 +1,12 @@
 // PlanTargets: the planner's centroidal plan and the footstep keyframes as whole-body IK
-// targets, on the eipm planner built as a study builds it (core/study/study_setup).
+// targets, on the eipm planner built as a study builds it (core/study/study_compile).
 #include "core/gait/plan_targets.h"
 
 #include <cstdio>
 
 #include "core/common/error.h"
-#include "core/study/study.h"
-#include "core/study/study_setup.h"
+#include "core/study/study_spec.h"
+#include "core/study/study_compile.h"
 #include "max_error.h"
 #include "test_support.h"
 
