@@ -19,6 +19,7 @@ if(GAITAPP_MPI)
   find_package(MPI COMPONENTS C)
 endif()
 add_library(gaitapp_core SHARED ${GAITAPP_CORE_SOURCES})
+include(${PROJECT_SOURCE_DIR}/cmake/version.cmake)  # core/common/version.cpp's stamp
 add_library(gaitapp::core ALIAS gaitapp_core)
 target_include_directories(gaitapp_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

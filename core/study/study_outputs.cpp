@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "core/common/version.h"
 #include "core/gait/gait_outputs.h"
 #include "core/gait/gait_summary.h"
 #include "core/io/json_file.h"
@@ -81,6 +82,9 @@ nlohmann::ordered_json studySummaryJson(const Study& study, const StudyResult& r
     summary["optimization"] = oj;
   }
   summary["wall_s"] = res.wallSeconds;
+  summary["schema_version"] = kSummarySchemaVersion;  // which gaitapp wrote it (docs/study.md)
+  summary["gaitapp_version"] = version();
+  summary["git_revision"] = gitRevision();
   return summary;
 }
 

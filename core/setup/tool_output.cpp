@@ -1,0 +1,87 @@
+#include "core/setup/tool_output.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/dynamics/kinematics_input.h"
+
+namespace gaitapp {
+
+Table coordinatesTable(const Model& model, const Eigen::VectorXd& time, const Eigen::MatrixXd& q, bool inDegrees,
+                       const std::string& name) {
+  Table t;
+  t.name = name;
+  t.time = time;
+  t.data = q;
+  for (int c = 0; c < model.ncoord(); ++c) {
+    const CoordinateInfo& ci = model.coordinates()[c];
+    t.labels.push_back(ci.name);
+    if (inDegrees && ci.motionType == MotionType::Rotational) t.data.col(c) *= 180.0 / M_PI;
+  }
+  t.header["inDegrees"] = inDegrees ? "yes" : "no";
+  t.comments = {"", "Units are S.I. units (second, meters, Newtons, ...)",
+                "If the header above contains a line with 'inDegrees', this indicates whether rotational values are "
+                "in degrees (yes) or radians (no).",
+                ""};
+  return t;
+}
+
+std::vector<int> framesAtOrBefore(const Eigen::VectorXd& time, double startTime, double endTime) {
+  auto lastAtOrBefore = [&](double t) {
+    int i = 0;
+    while (i < time.size() && !(t < time[i])) ++i;
+    return std::max(i - 1, 0);
+  };
+  std::vector<int> rows;
+  for (int r = lastAtOrBefore(startTime); r <= lastAtOrBefore(endTime); ++r) rows.push_back(r);
+  return rows;
+}
+
+Motion selectFrames(const Motion& m, const std::vector<int>& rows) {
+  Motion s;
+  s.coordinates = m.coordinates;
+  const int n = static_cast<int>(rows.size());
+  s.time.resize(n);
+  s.q.resize(n, m.ncoord()), s.u.resize(n, m.ncoord()), s.udot.resize(n, m.ncoord());
+  for (int i = 0; i < n; ++i) {
+    s.time[i] = m.time[rows[i]];
+    s.q.row(i) = m.q.row(rows[i]), s.u.row(i) = m.u.row(rows[i]), s.udot.row(i) = m.udot.row(rows[i]);
+  }
+  return s;
+}
+
+void readTrialInputs(const Model& model, const std::string& coordinatesFile, double lowpassHz, double startTime,
+                     double endTime, const std::string& externalLoadsFile, TrialInputs& out) {
+  KinematicsOptions k;
+  k.coordinatesFile = coordinatesFile;
+  k.lowpassHz = lowpassHz;
+  // OpenSim's tools run from the last frame at or before the start time to the last at or
+  // before the end time (Storage::findIndex), e.g. 0.59999926 s for a start of 0.6 s.
+  Motion all = readKinematics(model, k);
+  const std::vector<int> rows = framesAtOrBefore(all.time, startTime, endTime);
+  out.motion = selectFrames(all, rows);
+  out.haveLoads = !externalLoadsFile.empty();
+  if (out.haveLoads) {
+    out.loadsSpec = readExternalLoads(externalLoadsFile);
+    const Motion& m = out.motion;
+    requireTimeRange(out.loadsSpec.data, m.time[0], m.time[m.nframe() - 1], "motion " + coordinatesFile);
+    out.loads = bindExternalLoads(model, out.loadsSpec);
+  }
+}
+
+Table staticOptimizationTable(const SoResult& r, const std::string& which) {
+  const bool act = which == "activation";
+  Table t;
+  t.name = act ? "Static Optimization" : "ModelForces";
+  t.labels = r.muscleNames;
+  t.labels.insert(t.labels.end(), r.actuatorNames.begin(), r.actuatorNames.end());
+  t.time = r.time;
+  t.data = act ? r.activation : r.force;
+  t.header["inDegrees"] = "no";
+  t.comments = {act ? "This file contains static optimization results."
+                    : "This file contains the forces exerted on a model during a simulation.",
+                ""};
+  return t;
+}
+
+}  // namespace gaitapp
