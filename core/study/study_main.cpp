@@ -43,11 +43,13 @@ int runStudyFile(Registry& registry, const std::string& file, const StudyFileOpt
   if (!result.interrupted()) throwIfInterrupted("the study");
   result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   writeStudyFiles(*study, result, out.path());
+  if (!result.interrupted()) throwIfInterrupted("writing the results");
 
   // The offscreen report (video, figures, index.html), from the report library.
   if (options.report && !result.interrupted()) {
     const double seconds = reportModule().writeStudyReport(*study, result, out.path());
     std::printf("report: %s/report/index.html (%.1f s)\n", out.finalPath().c_str(), seconds);
+    throwIfInterrupted("the report");
   }
   folder->commit();
   std::printf("wrote %s\n", out.finalPath().c_str());
