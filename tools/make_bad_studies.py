@@ -112,6 +112,22 @@ bad("huge_step_length.xml", [("<step_length>0.55<", "<step_length>1e6<")], "<ste
     "must be at most twice the COG height")
 bad("step_length_1e308.xml", [("<step_length>0.55<", "<step_length>1e308<")], "<step_length>",
     "must be at most twice the COG height")
+# Repeated singleton elements (issue 21, class 7): refused at the second one.
+bad("duplicate_output.xml", [("<output>out</output>", "<output>out</output>\n  <output>out2</output>")],
+    "<output>out2", "duplicate <output> (the first is at line 3)")
+bad("duplicate_planner.xml", [("  <sample_rate>100</sample_rate>", '  <planner type="eipm"><height>0.9</height></planner>\n  <sample_rate>100</sample_rate>')],
+    '<planner type="eipm"><height>0.9', "duplicate <planner>")
+bad("duplicate_mode.xml", [("<mode>deactivate</mode>", "<mode>deactivate</mode>\n    <mode>weaken</mode>")],
+    "<mode>weaken", "duplicate <mode>")
+bad("duplicate_bound.xml", [("<s>0.03 0.12</s>", "<s>0.03 0.12</s>\n      <s>0.04 0.10</s>")],
+    "<s>0.04 0.10", "duplicate <bounds.s> (the first is at line 20)")
+# Foot settings out of range (issue 21, class 3): named at their line.
+FOOT = ("  <sample_rate>100</sample_rate>", "  <sample_rate>100</sample_rate>\n  <pipeline><foot><apex_time>0.15</apex_time><l_s>0.3</l_s></foot></pipeline>")
+bad("foot_apex_time_negative.xml", [FOOT, ("<apex_time>0.15<", "<apex_time>-1<")], "<apex_time>",
+    "apex_time must lie in (0, 1), got -1")
+bad("foot_l_s_zero.xml", [FOOT, ("<l_s>0.3<", "<l_s>0<")], "<l_s>", "l_s must be > 0 m, got 0")
+bad("step_length_two_metres.xml", [("<step_length>0.55<", "<step_length>2<")], "<step_length>",
+    "must be at most twice the COG height")
 bad("parameter_not_a_number.xml", [("<x_hr>0.12</x_hr>", "<x_hr>0,12</x_hr>")], "<x_hr>0,12",
     "expected a number, got '0,12'")
 bad("vertical_profile_unknown.xml",
