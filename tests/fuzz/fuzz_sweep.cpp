@@ -8,35 +8,19 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 
-#include <unistd.h>
-
-#include "core/common/registry.h"
-#include "core/model/model.h"
-#include "core/optimize/composite_objective.h"
-#include "core/optimize/outer_optimizer.h"
-#include "core/study/study_compile.h"
-#include "core/study/weakness.h"
 #include "core/sweep/sweep_expand.h"
 #include "core/sweep/sweep_spec.h"
-#include "plugins/builtin/register_builtins.h"
+#include "tests/fuzz/fuzz_study_checks.h"
 #include "tests/fuzz/fuzz_support.h"
 
 namespace {
 
-struct Fixture {
-  gaitapp::Registry registry;
-  std::unique_ptr<gaitapp::Model> model;
-  std::vector<std::string> muscleNames;
+// The study fixture plus the fixed base study the fuzzed sweeps name.
+struct SweepFixture : gaitapp::fuzz::StudyFixture {
   std::string sweepPath;  // where the fuzzed sweep "lives", beside base.xml
-  Fixture() {
+  SweepFixture() : StudyFixture("sweep") {
     namespace fs = std::filesystem;
-    gaitapp::registerBuiltins(registry);
-    model = gaitapp::loadModel(GAITAPP_FUZZ_PENDULUM, registry);
-    for (const auto& m : model->muscles()) muscleNames.push_back(m.name);
-    fs::path dir = fs::temp_directory_path() / ("gaitapp_fuzz_sweep_" + std::to_string(getpid()));
-    fs::create_directories(dir);
     fs::copy_file(GAITAPP_FUZZ_SWEEP_BASE, dir / "base.xml", fs::copy_options::overwrite_existing);
     sweepPath = (dir / "sweep.xml").string();
   }
@@ -51,21 +35,12 @@ extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size, size_t max
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace gaitapp;
-  static const Fixture f;
+  static const SweepFixture f;
   fuzz::runGuarded([&] {
     const SweepSpec spec = parseSweep(fuzz::text(data, size), f.sweepPath);
     const std::vector<SweepStudy> studies = expandSweep(spec);
     // The first few expanded studies through the study checks (a product can be large).
-    for (size_t i = 0; i < studies.size() && i < 4; ++i) {
-      StudySpec study = parseStudy(studies[i].studyXml, f.sweepPath);
-      auto planner = makeStudyPlanner(study, *f.model, f.registry);
-      Weakness weak = study.hasWeakness ? resolveWeakness(study.weakness, f.muscleNames)
-                                        : noWeakness(f.model->nmuscle());
-      if (!study.objectives.empty())
-        CompositeObjective(f.registry, study.objectives, objectiveContext(*f.model, weak), study.optimizer.loc);
-      if (study.optimize) OuterOptions::fromSpec(study.optimizer);
-      makePipelineSettings(study, weak.soForceScale());
-    }
+    for (size_t i = 0; i < studies.size() && i < 4; ++i) fuzz::checkStudy(f, parseStudy(studies[i].studyXml, f.sweepPath));
   });
   return 0;
 }
