@@ -13,17 +13,12 @@
 #include "core/common/version.h"
 #include "core/io/atomic_file.h"
 #include "core/io/output_folder.h"
+#include "core/io/text_fields.h"
 
 namespace gaitapp {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  size_t b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  size_t e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -39,20 +34,6 @@ std::vector<std::string> splitWhitespace(const std::string& line) {
     size_t b = i;
     while (i < n && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
     if (i > b) out.push_back(line.substr(b, i - b));
-  }
-  return out;
-}
-
-// Splits on single tabs (TSV); a trailing '\r' is dropped.
-std::vector<std::string> splitTabs(std::string line) {
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  std::vector<std::string> out;
-  size_t b = 0;
-  for (;;) {
-    size_t e = line.find('\t', b);
-    out.push_back(trim(line.substr(b, e == std::string::npos ? std::string::npos : e - b)));
-    if (e == std::string::npos) break;
-    b = e + 1;
   }
   return out;
 }
@@ -143,7 +124,7 @@ void parseRows(Table& t, const std::vector<std::string>& lines, size_t first, bo
   std::vector<double> values;
   std::vector<int> rowLines;
   for (size_t i = first; i < lines.size(); ++i) {
-    if (trim(lines[i]).empty()) continue;
+    if (trimBlanks(lines[i]).empty()) continue;
     const int lineNo = static_cast<int>(i) + 1;
     std::vector<std::string> f = tabs ? splitTabs(lines[i]) : splitWhitespace(lines[i]);
     if (f.size() != nfield) {
@@ -193,7 +174,7 @@ std::string fmtG(double v) {
 
 bool Table::inDegrees() const {
   auto it = header.find("inDegrees");
-  return it != header.end() && lower(trim(it->second)) == "yes";
+  return it != header.end() && lower(trimBlanks(it->second)) == "yes";
 }
 
 int Table::findColumn(const std::string& label) const {
@@ -231,22 +212,22 @@ Table parseStorage(const std::string& text, const std::string& path) {
   // Header up to endheader.
   size_t end = lines.size();
   for (size_t i = 0; i < lines.size(); ++i) {
-    if (trim(lines[i]) == "endheader") {
+    if (trimBlanks(lines[i]) == "endheader") {
       end = i;
       break;
     }
   }
-  if (trim(text).empty()) throw InputError(SourceLoc{path, 1, ""}, "the file is empty");
+  if (trimBlanks(text).empty()) throw InputError(SourceLoc{path, 1, ""}, "the file is empty");
   if (end == lines.size()) {
     throw InputError(SourceLoc{path, 1, ""}, "missing 'endheader' line (none in its " + std::to_string(lines.size()) +
                                                  " lines; not an OpenSim .sto/.mot file?)");
   }
   for (size_t i = 0; i < end; ++i) {
-    std::string l = trim(lines[i]);
+    std::string l = trimBlanks(lines[i]);
     if (l.empty()) continue;
     size_t eq = l.find('=');
     if (eq != std::string::npos && l.find(' ') > eq) {
-      t.header[trim(l.substr(0, eq))] = trim(l.substr(eq + 1));
+      t.header[trimBlanks(l.substr(0, eq))] = trimBlanks(l.substr(eq + 1));
     } else if (i == 0) {
       t.name = l;
     } else {
@@ -255,7 +236,7 @@ Table parseStorage(const std::string& text, const std::string& path) {
   }
   // Label row: first non-blank line after endheader.
   size_t li = end + 1;
-  while (li < lines.size() && trim(lines[li]).empty()) ++li;
+  while (li < lines.size() && trimBlanks(lines[li]).empty()) ++li;
   if (li == lines.size()) throw InputError(SourceLoc{path, static_cast<int>(end) + 1, ""}, "no column labels after endheader");
   setLabels(t, splitWhitespace(lines[li]), path, static_cast<int>(li) + 1);
   t.labelLine = static_cast<int>(li) + 1;
@@ -272,10 +253,10 @@ Table parseTsv(const std::string& text, const std::string& path, bool requireInc
   size_t i = 0;
   // Comment lines, then the header row.
   for (; i < lines.size(); ++i) {
-    std::string l = trim(lines[i]);
+    std::string l = trimBlanks(lines[i]);
     if (l.empty()) continue;
     if (l[0] == '#') {
-      t.comments.push_back(trim(l.substr(1)));
+      t.comments.push_back(trimBlanks(l.substr(1)));
       continue;
     }
     break;

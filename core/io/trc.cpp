@@ -6,28 +6,16 @@
 #include <sstream>
 
 #include "core/common/error.h"
+#include "core/io/text_fields.h"
 #include "core/io/xml_util.h"
 
 namespace gaitapp {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  size_t b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-
-// Tab-separated fields, each trimmed (a trailing tab gives a last empty field).
+// Tab-separated fields, each trimmed, without trailing empty ones.
 std::vector<std::string> fields(const std::string& line) {
-  std::vector<std::string> out;
-  size_t b = 0;
-  for (;;) {
-    size_t e = line.find('\t', b);
-    out.push_back(trim(line.substr(b, e == std::string::npos ? std::string::npos : e - b)));
-    if (e == std::string::npos) break;
-    b = e + 1;
-  }
+  std::vector<std::string> out = splitTabs(line);
   while (!out.empty() && out.back().empty()) out.pop_back();
   return out;
 }
@@ -119,11 +107,11 @@ MarkerTrajectories parseTrc(const std::string& text, const std::string& path) {
   std::vector<std::vector<double>> rows;
   std::vector<double> times;
   size_t i = 5;
-  while (i < lines.size() && trim(lines[i]).empty()) ++i;  // blank lines before the data
+  while (i < lines.size() && trimBlanks(lines[i]).empty()) ++i;  // blank lines before the data
   const size_t expected = 2 + 3 * static_cast<size_t>(numMarkers);
   for (; i < lines.size(); ++i) {
     const int ln = static_cast<int>(i) + 1;
-    if (trim(lines[i]).empty()) break;  // a blank line ends the data, as in OpenSim
+    if (trimBlanks(lines[i]).empty()) break;  // a blank line ends the data, as in OpenSim
     std::vector<std::string> f = fields(lines[i]);
     if (f.size() > expected || f.size() < 2)
       throw InputError(SourceLoc{path, ln, ""}, "expected " + std::to_string(expected) + " fields, got " + std::to_string(f.size()));
