@@ -28,8 +28,13 @@ struct JointCache {
 
 class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation {
  public:
-  CustomJointMobilizer(SimTK::SimbodyMatterSubsystem& matter, int nu, const std::array<CustomJointAxis, 6>& axes)
-      : Implementation(matter, nu, nu, 0), nu_(nu), subsystem_(matter.getMySubsystemIndex()), axes_(axes) {
+  CustomJointMobilizer(SimTK::SimbodyMatterSubsystem& matter, int nu, const std::array<CustomJointAxis, 6>& axes,
+                       bool exactHDot)
+      : Implementation(matter, nu, nu, 0),
+        nu_(nu),
+        exactHDot_(exactHDot),
+        subsystem_(matter.getMySubsystemIndex()),
+        axes_(axes) {
     GAITAPP_DEMAND(nu >= 1 && nu <= 6, "a CustomJoint has 1 to 6 coordinates");
     for (int i = 0; i < 6; ++i) {
       GAITAPP_DEMAND(axes_[i].mobility < nu, "TransformAxis coordinate out of range");
@@ -193,10 +198,18 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
       c.d2[i] = a.mobility < 0 ? 0 : a.function->deriv2(c.qKey[a.mobility]);
       if (i < 3) spin[i] = a.mobility < 0 ? Vec3(0) : (c.w[i] * c.d1[i]) * u[a.mobility];
     }
-    // d/dt of the rotation axes in F: axis k turns with the angular velocity of the
-    // rotations before it, w_F1 = spin1 and w_F2 = spin1 + spin2.
-    const Vec3 w1 = spin[0];
-    const Vec3 w2 = w1 + spin[1];
+    // d/dt of the rotation axes in F: axis k turns with the angular velocity w of the frame
+    // it is fixed in. Exact: the rotations before it, w_F1 = spin1 and w_F2 = spin1 + spin2.
+    // OpenSim's (Simbody's MobilizedBody::FunctionBased): w_F1 = mobility 0's column of H
+    // times u_0, w_F2 = every column but mobility 2's; the same when rotation k is driven by
+    // mobility k alone (docs/model_representation.md, "CustomJoint mobilizer").
+    Vec3 w1 = spin[0], w2 = spin[0] + spin[1];
+    if (!exactHDot_) {
+      w1 = c.H[0][0] * u[0];
+      w2 = Vec3(0);
+      for (int j = 0; j < nu_; ++j)
+        if (j != 2) w2 += c.H[j][0] * u[j];
+    }
     const Vec3 wDot[3] = {Vec3(0), SimTK::cross(w1, c.w[1]), SimTK::cross(w2, c.w[2])};
     // Column j of HDot: d/dt (axis * slope) over the axes driven by coordinate j.
     for (int j = 0; j < nu_; ++j) c.HDot[j] = SpatialVec(Vec3(0), Vec3(0));
@@ -219,6 +232,7 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
   }
 
   int nu_;
+  bool exactHDot_;  // exact HDot, or FunctionBased's (see velocityCache)
   SimTK::SubsystemIndex subsystem_;
   std::array<CustomJointAxis, 6> axes_;
   SimTK::UnitVec3 unit_[6];                                   // normalized axes
@@ -232,8 +246,8 @@ class CustomJointMobilizer : public SimTK::MobilizedBody::Custom::Implementation
 
 SimTK::MobilizedBodyIndex addCustomJointMobilizer(SimTK::MobilizedBody& parent, const SimTK::Transform& X_PF,
                                                   const SimTK::Body& body, const SimTK::Transform& X_BM, int nu,
-                                                  const std::array<CustomJointAxis, 6>& axes) {
-  auto* impl = new CustomJointMobilizer(parent.updMatterSubsystem(), nu, axes);
+                                                  const std::array<CustomJointAxis, 6>& axes, bool exactHDot) {
+  auto* impl = new CustomJointMobilizer(parent.updMatterSubsystem(), nu, axes, exactHDot);
   SimTK::MobilizedBody::Custom mb(parent, impl, X_PF, body, X_BM);  // takes ownership of impl
   impl->attach(mb.getMatterSubsystem(), mb.getMobilizedBodyIndex());
   return mb.getMobilizedBodyIndex();

@@ -25,8 +25,10 @@ struct CustomJointAxis {
 /// Adds a body mobilized by a CustomJoint with nu (1..6) coordinates to parent; axes are
 /// rotation1..3 then translation1..3. The two groups of axes must each be linearly
 /// independent (the builder makes them so). Returns the new body's index.
+/// exactHDot: the exact time derivative of H in every layout; otherwise Simbody's
+/// FunctionBased formula (OpenSim's), the same where rotation k is driven by mobility k alone.
 SimTK::MobilizedBodyIndex addCustomJointMobilizer(SimTK::MobilizedBody& parent, const SimTK::Transform& X_PF,
                                                   const SimTK::Body& body, const SimTK::Transform& X_BM, int nu,
-                                                  const std::array<CustomJointAxis, 6>& axes);
+                                                  const std::array<CustomJointAxis, 6>& axes, bool exactHDot);
 
 }  // namespace gaitapp

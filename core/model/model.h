@@ -22,6 +22,11 @@ struct ModelBuildOptions {
   // every evaluation) instead of gaitapp's allocation-free mobilizer with the same kinematics
   // (core/model/custom_joint_mobilizer.h). For comparisons in tests and benchmarks.
   bool simbodyFunctionBased = false;
+  // gaitapp's mobilizer with the exact HDot in every TransformAxis layout, instead of
+  // FunctionBased's (OpenSim's) HDot, which differs where one coordinate drives several
+  // rotation axes (Rajagopal's walker knee: up to 0.85 N on the walk's pelvis residual).
+  // Off by default so that inverse dynamics equals OpenSim's (docs/model_representation.md).
+  bool exactCustomJointHDot = false;
 };
 
 /// One generalized coordinate, in CoordinateSet (file) order.

@@ -300,7 +300,7 @@ class ModelBuilder {
       }
     }
     const int nu = static_cast<int>(j.coordinates.size());
-    if (!options_.simbodyFunctionBased) return addCustomJointMobilizer(parent, X_PF, body, X_BM, nu, axes);
+    if (!options_.simbodyFunctionBased) return addCustomJointMobilizer(parent, X_PF, body, X_BM, nu, axes, options_.exactCustomJointHDot);
     // The same joint as Simbody's FunctionBased mobilizer.
     std::vector<const SimTK::Function*> functions;
     std::vector<std::vector<int>> coordIndices;

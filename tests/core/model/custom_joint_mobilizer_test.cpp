@@ -63,12 +63,12 @@ struct Comparison {
   MaxDiff transform, velocity, acceleration, tau, mass;
 };
 
-// Both mobilizers at 50 seeded random states of the model at path.
-Comparison compareWithFunctionBased(const std::string& path) {
-  auto fast = loadModel(path, test::builtinRegistry());
+// Both mobilizers (gaitapp's with OpenSim's HDot, the default) at 50 seeded random states.
+Comparison compareWithFunctionBased(const ModelSpec& spec) {
+  auto fast = Model::build(spec, test::builtinRegistry());
   ModelBuildOptions opt;
   opt.simbodyFunctionBased = true;
-  auto simbody = loadModel(path, test::builtinRegistry(), opt);
+  auto simbody = Model::build(spec, test::builtinRegistry(), opt);
   EXPECT_EQ(fast->nu(), simbody->nu());
   ModelData df(*fast), ds(*simbody);
   IdData idf(*fast), ids(*simbody);
@@ -125,11 +125,13 @@ void expectSame(const Comparison& c) {
   EXPECT_GT(c.tau.scale, 1.0);  // the states do load the joints
 }
 
-TEST(CustomJointMobilizer, BundledModelMatchesFunctionBased) { expectSame(compareWithFunctionBased(bundledModel())); }
+TEST(CustomJointMobilizer, BundledModelMatchesFunctionBased) {
+  expectSame(compareWithFunctionBased(readOsim(bundledModel())));
+}
 
 TEST(CustomJointMobilizer, Gait2392MatchesFunctionBased) {
   GAITAPP_REQUIRE_REFERENCE(path, "models/gait2392_thelen2003muscle.osim");
-  expectSame(compareWithFunctionBased(path));
+  expectSame(compareWithFunctionBased(readOsim(path)));
 }
 
 // The bundled model with two joints where FunctionBased's H and HDot are not exact: hip_r's
@@ -160,6 +162,29 @@ ModelSpec unusualJoints() {
       t[0].axis = Eigen::Vector3d::UnitX();
       t[2].axis = Eigen::Vector3d::UnitY();
     }
+  }
+  return s;
+}
+
+// The bundled model with knee_r as Rajagopal's walker knee: its one coordinate drives all
+// three rotations (rotation2 about x at 0.1 rad/rad, rotation3 about y at -0.15 rad/rad).
+ModelSpec walkerKnee() {
+  ModelSpec s = readOsim(bundledModel());
+  for (JointSpec& j : s.joints) {
+    if (j.name != "knee_r") continue;
+    std::array<TransformAxisSpec, 6>& t = j.transform;
+    EXPECT_EQ(t[0].coordinates.size(), 1u);
+    const double slope[3] = {0, 0.1, -0.15};
+    for (int i = 1; i < 3; ++i) {
+      t[i].coordinates = t[0].coordinates;
+      t[i].function = FunctionSpec();
+      t[i].function.type = "LinearFunction";
+      t[i].function.coefficients = {slope[i], 0.0};
+      t[i].hasFunction = true;
+    }
+    t[0].axis = Eigen::Vector3d::UnitZ();
+    t[1].axis = Eigen::Vector3d::UnitX();
+    t[2].axis = Eigen::Vector3d::UnitY();
   }
   return s;
 }
@@ -205,12 +230,38 @@ double finiteDifferenceError(const Model& model, const RandomState& r, const std
   return std::isfinite(vel.relative()) && std::isfinite(acc.relative()) ? std::max(vel.relative(), acc.relative()) : std::nan("");
 }
 
+// Where one coordinate drives several rotations, the default mobilizer has OpenSim's
+// (FunctionBased's) dynamics to the last bits, and the exact option does not.
+TEST(CustomJointMobilizer, WalkerKneeMatchesFunctionBasedByDefault) {
+  expectSame(compareWithFunctionBased(walkerKnee()));
+  ModelBuildOptions exact;
+  exact.exactCustomJointHDot = true;
+  auto fast = Model::build(walkerKnee(), test::builtinRegistry(), exact);
+  auto opensim = Model::build(walkerKnee(), test::builtinRegistry());
+  std::mt19937 rng(11);
+  const RandomState r = randomState(*fast, rng);
+  ModelData df(*fast), ds(*opensim);
+  IdData idf(*fast), ids(*opensim);
+  Eigen::VectorXd tauf, taus;
+  setCoordinatesAndSpeeds(*fast, df, r.q, r.u);
+  setCoordinatesAndSpeeds(*opensim, ds, r.q, r.u);
+  inverseDynamics(*fast, df, idf, r.udot, {}, tauf);
+  inverseDynamics(*opensim, ds, ids, r.udot, {}, taus);
+  const double d = (tauf - taus).cwiseAbs().maxCoeff();
+  std::printf("walker knee: exact HDot vs OpenSim's, max |dtau| %.3e N m or N\n", d);
+  EXPECT_GT(d, 1e-6);
+  // ... and the exact one is the derivative of the poses (the default is not).
+  EXPECT_LT(finiteDifferenceError(*fast, r), 1e-7);
+  EXPECT_GT(finiteDifferenceError(*opensim, r), 1e-5);
+}
+
 TEST(CustomJointMobilizer, VelocitiesAndAccelerationsAreDerivativesOfPoses) {
   // Bundled model and the unusual joints, both mobilizers: 10 random states each.
-  ModelBuildOptions simbodyOpt;
+  ModelBuildOptions simbodyOpt, exact;
   simbodyOpt.simbodyFunctionBased = true;
+  exact.exactCustomJointHDot = true;
   auto bundled = loadModel(bundledModel(), test::builtinRegistry());
-  auto unusual = Model::build(unusualJoints(), test::builtinRegistry());
+  auto unusual = Model::build(unusualJoints(), test::builtinRegistry(), exact);
   auto unusualSimbody = Model::build(unusualJoints(), test::builtinRegistry(), simbodyOpt);
   std::mt19937 rng(7);
   double errUnusualSimbody = 0, errHipSimbody = 0, errKneeSimbody = 0;
