@@ -150,7 +150,9 @@ def inverse_dynamics(model, state, coords, defaults, mob, seed, n):
         udot = rng.uniform(-20.0, 20.0, nc)
         q = [0.0] * nc
         for i, c in enumerate(coords):
-            if c["rotational"]:
+            if c.get("locked"):  # OpenSim refuses to set a locked coordinate
+                q[i], u[i], udot[i] = defaults[i], 0.0, 0.0
+            elif c["rotational"]:
                 q[i] = c["min"] + (c["max"] - c["min"]) * draw[i]
             else:
                 q[i] = defaults[i] + (draw[i] - 0.5) * 0.2

@@ -62,5 +62,25 @@ TEST(InverseDynamicsStates, Gait2392MatchesOpenSimReference) {
   EXPECT_TRUE(e.tau.within(1e-9));
 }
 
+// The models of current gait research (../shared/reference/opensim-models/models, skipped
+// when absent): 20 random states each, golden data by tools/model/make_models_id_golden.py.
+// Rajagopal's walker knees need OpenSim's CustomJoint HDot (docs/model_representation.md).
+TEST(InverseDynamicsStates, GaitResearchModelsMatchOpenSimGolden) {
+  GAITAPP_REQUIRE_SHARED(dir, "reference/opensim-models/models");
+  auto run = [&](const std::string& name) {
+    IdErrors e = runStates(dir + "/" + name + ".osim", test::dataPath("models/" + name + "_id_states.tsv"));
+    std::cout << name << ": max |tau - OpenSim| = " << e.tau << " over " << e.states << " states\n";
+    EXPECT_EQ(e.states, 20) << name;
+    return e;
+  };
+  for (const char* name : {"FullBodyModel_Hamner2010_v2_0", "Rajagopal2016", "RajagopalLaiUhlrich2023",
+                           "gait10dof18musc", "gait2354_simbody"})
+    EXPECT_TRUE(run(name).tau.within(1e-9)) << name;
+  // Open (docs/model.md, "Inverse dynamics at random states"): these two differ from OpenSim
+  // in the velocity and acceleration terms (their gravity terms agree to 1e-15), measured
+  // 0.022 N m and 0.019 N m; bounded here so that it cannot grow unnoticed.
+  for (const char* name : {"Falisse_et_al_2022", "Rajagopal2015"}) EXPECT_TRUE(run(name).tau.within(0.05)) << name;
+}
+
 }  // namespace
 }  // namespace gaitapp
