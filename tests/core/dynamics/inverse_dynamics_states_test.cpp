@@ -76,8 +76,9 @@ TEST(InverseDynamicsStates, GaitResearchModelsMatchOpenSimGolden) {
   for (const char* name : {"FullBodyModel_Hamner2010_v2_0", "Rajagopal2016", "RajagopalLaiUhlrich2023",
                            "gait10dof18musc", "gait2354_simbody"})
     EXPECT_TRUE(run(name).tau.within(1e-9)) << name;
-  // Open (docs/model.md, "Inverse dynamics at random states"): these two differ from OpenSim
-  // in the velocity and acceleration terms (their gravity terms agree to 1e-15), measured
+  // Open (docs/model.md, "Inverse dynamics at random states"): these two toes' inertias break
+  // the triangle inequality, which Debian's Simbody refuses and gaitapp makes physical, so
+  // their mass-matrix terms differ from OpenSim's (gravity terms agree to 1e-15): measured
   // 0.022 N m and 0.019 N m; bounded here so that it cannot grow unnoticed.
   for (const char* name : {"Falisse_et_al_2022", "Rajagopal2015"}) EXPECT_TRUE(run(name).tau.within(0.05)) << name;
 }
