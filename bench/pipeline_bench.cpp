@@ -129,8 +129,8 @@ void benchPipeline(const Registry& registry, int reps, bool stages, const std::s
   const double T = planner->plan(p0)->cycleTime(), t1 = settings.cycles * T;
   WholeBodyIkSettings ik = pipeline.settings().ik;
   if (settings.adaptSagittalMomentum) {
-    ik.sagittal_period = 0.5 * T;
-    ik.sagittal_freeze = (settings.cycles - 1) * T;
+    ik.sagittalPeriod = 0.5 * T;
+    ik.sagittalFreeze = (settings.cycles - 1) * T;
   }
   const Timing tPlan = time(reps, 1, [&] {
     auto plan = planner->plan(p0);
@@ -141,7 +141,7 @@ void benchPipeline(const Registry& registry, int reps, bool stages, const std::s
   PlanTargets targets(*model, *plan, settings.foot, 0.0, t1);
   WholeBodyMotion wm;
   const Timing tIk = time(reps, 1, [&] { wm = solveWholeBodyMotion(*model, targets, 0.0, t1, ik); });
-  std::snprintf(label, sizeof label, "  whole-body IK (%ld rhs, %ld steps)", wm.rhs_evals, wm.steps);
+  std::snprintf(label, sizeof label, "  whole-body IK (%ld rhs, %ld steps)", wm.rhsEvals, wm.steps);
   line(label, tIk, 0);
   std::printf("  rest (contact split, ID, SO)             %10.3f ms wall %8.3f ms cpu\n",
               (tEval.wall - tPlan.wall - tIk.wall) * 1e3, (tEval.cpu - tPlan.cpu - tIk.cpu) * 1e3);
@@ -171,7 +171,7 @@ void benchPipeline(const Registry& registry, int reps, bool stages, const std::s
               tRhs.cpu * 1e6, tRealize.cpu * 1e6, (tCentroidal.cpu - tRealize.cpu) * 1e6,
               (tRhs.cpu - tCentroidal.cpu) * 1e6);
   std::printf("  (rhs / realize = %.2f; rhs x rhs count = %.1f ms of the IK's %.1f ms cpu)\n", tRhs.cpu / tRealize.cpu,
-              tRhs.cpu * wm.rhs_evals * 1e3, tIk.cpu * 1e3);
+              tRhs.cpu * wm.rhsEvals * 1e3, tIk.cpu * 1e3);
 }
 
 }  // namespace gaitapp

@@ -45,7 +45,7 @@ GaitPipeline::GaitPipeline(const Model& model, const Planner& planner, PipelineS
                                                                    "' has no body 'pelvis' (the gait pipeline reports its residuals)");
   torso_ = model.bodyIndex("torso");
   if (!settings_.footMeasures) settings_.footMeasures = measureFoot(model);
-  settings_.ik.sample_rate = settings_.sampleRate;
+  settings_.ik.sampleRate = settings_.sampleRate;
   // A p0 whose run-in cannot be followed (e.g. a knee stretched in the second cycle) leaves
   // the evaluations starting from rest, with a warning in every result.
   if (settings_.steadyStart) {
@@ -67,16 +67,16 @@ void GaitPipeline::storeSteadyStart() {
   const double T = plan->cycleTime();
   PlanTargets targets(model_, *plan, settings_.foot, 0.0, kRunIn * T);
   WholeBodyIkSettings ik = settings_.ik;
-  ik.sample_rate = 1.0 / T;  // samples at 0, T, 2T
+  ik.sampleRate = 1.0 / T;  // samples at 0, T, 2T
   if (settings_.adaptSagittalMomentum) {
-    ik.sagittal_period = 0.5 * T;
-    ik.sagittal_freeze = kRunIn * T;
+    ik.sagittalPeriod = 0.5 * T;
+    ik.sagittalFreeze = kRunIn * T;
   }
   const WholeBodyMotion wm = solveWholeBodyMotion(model_, targets, 0.0, kRunIn * T, ik);
   const int last = wm.nframe() - 1;
-  settings_.ik.seed_q = wm.q.row(last).transpose();
-  settings_.ik.seed_u = wm.u.row(last).transpose();
-  settings_.ik.sagittal_offset = wm.sagittal_offset[last];
+  settings_.ik.seedQ = wm.q.row(last).transpose();
+  settings_.ik.seedU = wm.u.row(last).transpose();
+  settings_.ik.sagittalOffset = wm.sagittalOffset[last];
 }
 
 GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& ws) const {
@@ -101,8 +101,8 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
   WholeBodyIkSettings ik = settings_.ik;
   // The run-in cycles estimate the sagittal momentum constant; the reported one keeps it fixed.
   if (settings_.adaptSagittalMomentum) {
-    ik.sagittal_period = 0.5 * T;
-    ik.sagittal_freeze = (settings_.cycles - 1) * T;
+    ik.sagittalPeriod = 0.5 * T;
+    ik.sagittalFreeze = (settings_.cycles - 1) * T;
   }
   WholeBodyMotion wm = solveWholeBodyMotion(model_, targets, 0.0, t1, ik);
 
@@ -179,8 +179,8 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
     for (int s = 0; s < 2; ++s)
       // Slip of the contact body: the heel point, or the toe tip in push-off.
       if (wm.stance[k][s])
-        r.stanceFootMaxSlip = std::max(r.stanceFootMaxSlip, (wm.push_off[k][s] ? te.toes_pos[s] : te.foot_pos[s]).norm());
-    r.angMom.row(i) = (ps.angMom + te.ang_mom).transpose();
+        r.stanceFootMaxSlip = std::max(r.stanceFootMaxSlip, (wm.pushOff[k][s] ? te.toesPos[s] : te.footPos[s]).norm());
+    r.angMom.row(i) = (ps.angMom + te.angMom).transpose();
     r.cog.row(i) = (ps.cog + te.cog).transpose();
     setCoordinatesAndSpeeds(model_, data, q, u);
     if (torso_ >= 0) {

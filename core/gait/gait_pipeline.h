@@ -71,7 +71,7 @@ class GaitPipeline {
   GaitResult evaluate(const Eigen::VectorXd& p, PipelineWorkspace& ws) const;
 
  private:
-  void storeSteadyStart();  // settings_.ik.seed_q, seed_u, sagittal_offset
+  void storeSteadyStart();  // settings_.ik.seedQ, seedU, sagittalOffset
   std::string steadyStartWarning_;  // why there is no steady start ("" if there is)
   friend struct PipelineWorkspace;
   const Model& model_;

@@ -32,10 +32,10 @@ PlanTargets::PlanTargets(const Model& model, const GaitPlan& plan, const FootMot
     std::vector<StancePhase> phases;
     for (const StanceKeyframes& k : plan.stancePhases(s, t0, t1)) {
       StancePhase p;
-      p.t_ic = k.tIc;
-      p.t_ff = k.tFf;
-      p.t_hr = k.tHr;
-      p.t_to = k.tTo;
+      p.tIc = k.tIc;
+      p.tFf = k.tFf;
+      p.tHr = k.tHr;
+      p.tTo = k.tTo;
       // The heel lands where the planned ankle is, offset by the model's heel-from-ankle.
       p.x = k.x + fm.heel;
       p.z = k.z + (s == 0 ? fm.lateral : -fm.lateral);
@@ -49,10 +49,10 @@ void PlanTargets::eval(double t, TaskTargets& out) const {
   PlanSample s;
   plan_.sample(t, s);
   out.cog = s.cog;
-  out.cog_vel = s.cogVel;
-  out.cog_acc = s.cogAcc;
-  out.ang_mom = s.angMom;
-  out.ang_mom_rate = s.angMomRate;
+  out.cogVel = s.cogVel;
+  out.cogAcc = s.cogAcc;
+  out.angMom = s.angMom;
+  out.angMomRate = s.angMomRate;
   feet_[0]->eval(t, out.feet[0]);
   feet_[1]->eval(t, out.feet[1]);
 }

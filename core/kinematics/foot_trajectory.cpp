@@ -101,16 +101,16 @@ void checkFootMotionParams(const FootMotionParams& par) {
   auto check = [](bool ok, const char* name, const std::string& msg) {
     if (!ok) throw InputError(SourceLoc{"", 0, std::string("foot.") + name}, msg);
   };
-  check(par.pitch_ic > 0, "pitch_ic", "pitch_ic must be > 0 (toes up), got " + std::to_string(par.pitch_ic));
-  check(par.pitch_to < 0, "pitch_to", "pitch_to must be < 0 (heel up), got " + std::to_string(par.pitch_to));
-  check(par.mtp_to >= 0 && par.mtp_to <= -par.pitch_to, "mtp_to",
-        "mtp_to must lie in [0, |pitch_to|], got " + std::to_string(par.mtp_to));
-  check(par.tip_roll > 0 && par.tip_roll < 1, "tip_roll", "tip_roll must lie in (0, 1), got " + std::to_string(par.tip_roll));
-  check(par.apex_time > 0 && par.apex_time < 1, "apex_time",
-        "apex_time must lie in (0, 1), got " + std::to_string(par.apex_time));
-  check(par.mtp_return > 0 && par.mtp_return <= 1, "mtp_return",
-        "mtp_return must lie in (0, 1], got " + std::to_string(par.mtp_return));
-  check(par.l_s > 0, "l_s", "l_s must be > 0 m, got " + std::to_string(par.l_s));
+  check(par.pitchIc > 0, "pitch_ic", "pitch_ic must be > 0 (toes up), got " + std::to_string(par.pitchIc));
+  check(par.pitchTo < 0, "pitch_to", "pitch_to must be < 0 (heel up), got " + std::to_string(par.pitchTo));
+  check(par.mtpTo >= 0 && par.mtpTo <= -par.pitchTo, "mtp_to",
+        "mtp_to must lie in [0, |pitch_to|], got " + std::to_string(par.mtpTo));
+  check(par.tipRoll > 0 && par.tipRoll < 1, "tip_roll", "tip_roll must lie in (0, 1), got " + std::to_string(par.tipRoll));
+  check(par.apexTime > 0 && par.apexTime < 1, "apex_time",
+        "apex_time must lie in (0, 1), got " + std::to_string(par.apexTime));
+  check(par.mtpReturn > 0 && par.mtpReturn <= 1, "mtp_return",
+        "mtp_return must lie in (0, 1], got " + std::to_string(par.mtpReturn));
+  check(par.lS > 0, "l_s", "l_s must be > 0 m, got " + std::to_string(par.lS));
 }
 
 FootTrajectory::FootTrajectory(FootGeometry geometry, FootMotionParams params, std::vector<StancePhase> phases)
@@ -118,34 +118,34 @@ FootTrajectory::FootTrajectory(FootGeometry geometry, FootMotionParams params, s
   const SourceLoc loc{"", 0, "foot trajectory"};
   GAITAPP_THROW_UNLESS(!phases_.empty(), loc, "no stance phases");
   checkFootMotionParams(par_);
-  const double qmtp = geom_.mtpSign * par_.mtp_to;
+  const double qmtp = geom_.mtpSign * par_.mtpTo;
   GAITAPP_THROW_UNLESS(qmtp >= geom_.mtpMin && qmtp <= geom_.mtpMax, (SourceLoc{"", 0, "foot.mtp_to"}),
-                       "mtp_to = " + std::to_string(par_.mtp_to) + " rad puts the mtp coordinate outside its range [" +
+                       "mtp_to = " + std::to_string(par_.mtpTo) + " rad puts the mtp coordinate outside its range [" +
                            std::to_string(geom_.mtpMin) + ", " + std::to_string(geom_.mtpMax) + "]");
   heelToBall_ = geom_.R_flat * (geom_.ball - geom_.heel);
   heelToMtp_ = geom_.R_flat * (geom_.mtpCentre - geom_.heel);
   heelToTip_ = geom_.R_flat * (geom_.tipInCalcn - geom_.heel);
   GAITAPP_THROW_UNLESS(heelToBall_.x() > 0 && heelToTip_.x() > heelToBall_.x(), loc,
                        "ball and toe tip must lie in front of the heel, in that order");
-  psi_to_ = -par_.pitch_to - par_.mtp_to;
+  psi_to_ = -par_.pitchTo - par_.mtpTo;
   const bool roll = psi_to_ > 1e-12;
   rate_to_.assign(phases_.size(), 0.0);
   phid_to_.assign(phases_.size(), 0.0);
   psid_to_.assign(phases_.size(), 0.0);
   for (size_t k = 0; k < phases_.size(); ++k) {
     const StancePhase& p = phases_[k];
-    GAITAPP_THROW_UNLESS(p.t_ic < p.t_ff && p.t_ff <= p.t_hr && p.t_hr < p.t_to, loc,
+    GAITAPP_THROW_UNLESS(p.tIc < p.tFf && p.tFf <= p.tHr && p.tHr < p.tTo, loc,
                          phaseName(k) + ": keyframe times must satisfy t_ic < t_ff <= t_hr < t_to");
     if (k + 1 < phases_.size())
-      GAITAPP_THROW_UNLESS(p.t_to < phases_[k + 1].t_ic, loc, phaseName(k) + ": toe off after the next contact");
+      GAITAPP_THROW_UNLESS(p.tTo < phases_[k + 1].tIc, loc, phaseName(k) + ": toe off after the next contact");
     // Rotation rate at TO such that the heel's forward speed is l_s / T_swing. The last
     // rotation acting (the tip roll, or the mtp when there is none) takes it; the other ends at rest.
-    const double Tsw = k + 1 < phases_.size() ? phases_[k + 1].t_ic - p.t_to : 0.4;
-    const double v0 = par_.l_s / Tsw;
+    const double Tsw = k + 1 < phases_.size() ? phases_[k + 1].tIc - p.tTo : 0.4;
+    const double v0 = par_.lS / Tsw;
     FootState unit;
-    pushOff(Eigen::Vector3d::Zero(), par_.mtp_to, roll ? 0.0 : 1.0, 0, psi_to_, roll ? 1.0 : 0.0, 0, unit);
+    pushOff(Eigen::Vector3d::Zero(), par_.mtpTo, roll ? 0.0 : 1.0, 0, psi_to_, roll ? 1.0 : 0.0, 0, unit);
     const double rate = v0 / unit.v.x();
-    const double angle = roll ? psi_to_ : par_.mtp_to, span = (roll ? par_.tip_roll : 1.0) * (p.t_to - p.t_hr);
+    const double angle = roll ? psi_to_ : par_.mtpTo, span = (roll ? par_.tipRoll : 1.0) * (p.tTo - p.tHr);
     GAITAPP_THROW_UNLESS(rate > 0 && rate * span < 3 * angle, (SourceLoc{"", 0, "foot.l_s"}),
                          phaseName(k) + ": lift-off speed l_s/T_swing = " + std::to_string(v0) +
                              " m/s is too fast for the " + (roll ? "toe-tip roll" : "heel rise") +
@@ -156,7 +156,7 @@ FootTrajectory::FootTrajectory(FootGeometry geometry, FootMotionParams params, s
   // Toe-off states and swing apex heights (need the toe-off rates above; the apex search
   // evaluates swing orientations, which do not read apex_).
   toeOff_.resize(phases_.size());
-  for (size_t k = 0; k < phases_.size(); ++k) evalStance(phases_[k], static_cast<int>(k), phases_[k].t_to, toeOff_[k]);
+  for (size_t k = 0; k < phases_.size(); ++k) evalStance(phases_[k], static_cast<int>(k), phases_[k].tTo, toeOff_[k]);
   apex_.assign(phases_.size(), 0.0);
   for (size_t k = 0; k + 1 < phases_.size(); ++k) apex_[k] = swingApex(static_cast<int>(k));
 }
@@ -177,21 +177,21 @@ double FootTrajectory::swingApex(int k) const {
   const StancePhase& a = phases_[k];
   const StancePhase& b = phases_[k + 1];
   const FootState& to = toeOff_[k];
-  if (!par_.toe_clearance) return std::max(to.p.y(), par_.ground) + par_.clearance;
+  if (!par_.toeClearance) return std::max(to.p.y(), par_.ground) + par_.clearance;
   // Minimum foot clearance: the lowest foot point `clearance` above the ground at mid swing,
   // and raised further if some point would go below the ground elsewhere in the swing. The
   // heel height is linear in the apex (Hermite end-value basis), so each sample gives a bound.
   const double tm = swingApexTime(k);
   double apex = par_.ground + par_.clearance - lowestPointAbove(k, tm);
   for (int i = 1; i < 40; ++i) {
-    const double t = a.t_to + (b.t_ic - a.t_to) * i / 40.0;
+    const double t = a.tTo + (b.tIc - a.tTo) * i / 40.0;
     double y0, v, acc, basis, dummy;
     if (t < tm) {
-      hermite(a.t_to, to.p.y(), to.v.y(), tm, 0, 0, t, y0, v, acc);  // apex-free part
-      hermite(a.t_to, 0, 0, tm, 1, 0, t, basis, dummy, dummy);       // d y / d apex
+      hermite(a.tTo, to.p.y(), to.v.y(), tm, 0, 0, t, y0, v, acc);  // apex-free part
+      hermite(a.tTo, 0, 0, tm, 1, 0, t, basis, dummy, dummy);       // d y / d apex
     } else {
-      hermite(tm, 0, 0, b.t_ic, par_.ground, 0, t, y0, v, acc);
-      hermite(tm, 1, 0, b.t_ic, 0, 0, t, basis, dummy, dummy);
+      hermite(tm, 0, 0, b.tIc, par_.ground, 0, t, y0, v, acc);
+      hermite(tm, 1, 0, b.tIc, 0, 0, t, basis, dummy, dummy);
     }
     if (basis > 0.05) apex = std::max(apex, (par_.ground - lowestPointAbove(k, t) - y0) / basis);
   }
@@ -230,8 +230,8 @@ void FootTrajectory::pushOff(const Eigen::Vector3d& heelFlat, double phi, double
           phid * n.cross(s1d);
   out.R = A * B * geom_.R_flat;
   out.mtp = geom_.mtpSign * phi;
-  out.mtp_v = geom_.mtpSign * phid;
-  out.mtp_a = geom_.mtpSign * phidd;
+  out.mtpV = geom_.mtpSign * phid;
+  out.mtpA = geom_.mtpSign * phidd;
   // The toes turn only with the tip roll, about a line through the tip: the tip stays put.
   out.toes = true;
   out.tp = T0;
@@ -244,10 +244,10 @@ void FootTrajectory::pushOff(const Eigen::Vector3d& heelFlat, double phi, double
 
 void FootTrajectory::pushOffAngles(const StancePhase& ph, int k, double t, double* phi, double* psi) const {
   // phi: mtp dorsiflexion over [HR, TO]; psi: toe-tip roll over [t_sw, TO]; cubic Hermite, at rest at the start.
-  hermite(ph.t_hr, 0, 0, ph.t_to, par_.mtp_to, phid_to_[k], t, phi[0], phi[1], phi[2]);
+  hermite(ph.tHr, 0, 0, ph.tTo, par_.mtpTo, phid_to_[k], t, phi[0], phi[1], phi[2]);
   const double tsw = tipRollStart(ph);
   if (psi_to_ > 1e-12 && t > tsw)
-    hermite(tsw, 0, 0, ph.t_to, psi_to_, psid_to_[k], t, psi[0], psi[1], psi[2]);
+    hermite(tsw, 0, 0, ph.tTo, psi_to_, psid_to_[k], t, psi[0], psi[1], psi[2]);
   else
     psi[0] = psi[1] = psi[2] = 0;
 }
@@ -256,13 +256,13 @@ void FootTrajectory::evalStance(const StancePhase& ph, int k, double t, FootStat
   const Eigen::Vector3d heel(ph.x, par_.ground, ph.z);
   out.stance = true;
   out.toes = false;
-  out.mtp = out.mtp_v = out.mtp_a = 0;
+  out.mtp = out.mtpV = out.mtpA = 0;
   double s, sd, sdd;
-  if (t < ph.t_ff) {
+  if (t < ph.tFf) {
     // Heel strike to foot flat: rotate about the heel from pitch_ic to 0.
-    smoothstep(ph.t_ic, ph.t_ff, t, s, sd, sdd);
-    pitchAbout(heel, heel, par_.pitch_ic * (1 - s), -par_.pitch_ic * sd, -par_.pitch_ic * sdd, out);
-  } else if (t < ph.t_hr) {
+    smoothstep(ph.tIc, ph.tFf, t, s, sd, sdd);
+    pitchAbout(heel, heel, par_.pitchIc * (1 - s), -par_.pitchIc * sd, -par_.pitchIc * sdd, out);
+  } else if (t < ph.tHr) {
     pitchAbout(heel, heel, 0, 0, 0, out);
   } else {
     // Heel rise to toe off: calcn about the mtp axis (toes flat), then the foot about the toe tip.
@@ -279,18 +279,18 @@ void FootTrajectory::evalSwing(int k, double t, FootState& out) const {
   const FootState& to = toeOff_[k];
   const double tm = swingApexTime(k);
   const double yApex = apex_[k];
-  hermite(a.t_to, to.p.x(), to.v.x(), b.t_ic, b.x, 0, t, out.p.x(), out.v.x(), out.a.x());
-  hermite(a.t_to, to.p.z(), to.v.z(), b.t_ic, b.z, 0, t, out.p.z(), out.v.z(), out.a.z());
+  hermite(a.tTo, to.p.x(), to.v.x(), b.tIc, b.x, 0, t, out.p.x(), out.v.x(), out.a.x());
+  hermite(a.tTo, to.p.z(), to.v.z(), b.tIc, b.z, 0, t, out.p.z(), out.v.z(), out.a.z());
   if (t < tm)
-    hermite(a.t_to, to.p.y(), to.v.y(), tm, yApex, 0, t, out.p.y(), out.v.y(), out.a.y());
+    hermite(a.tTo, to.p.y(), to.v.y(), tm, yApex, 0, t, out.p.y(), out.v.y(), out.a.y());
   else
-    hermite(tm, yApex, 0, b.t_ic, par_.ground, 0, t, out.p.y(), out.v.y(), out.a.y());
+    hermite(tm, yApex, 0, b.tIc, par_.ground, 0, t, out.p.y(), out.v.y(), out.a.y());
   // Orientation R = Rz(th) Rn(be) R_flat, continuing the push-off's A B R_flat: the mtp part
   // be about the axis n unwinds while the pitch th about ground z goes from -psi_to to pitch_ic.
   const Eigen::Vector3d& n = geom_.axis;
   double th, thd, thdd, be, bed, bedd;
-  hermite(a.t_to, -psi_to_, -psid_to_[k], b.t_ic, par_.pitch_ic, 0, t, th, thd, thdd);
-  hermite(a.t_to, par_.mtp_to, phid_to_[k], b.t_ic, 0, 0, t, be, bed, bedd);
+  hermite(a.tTo, -psi_to_, -psid_to_[k], b.tIc, par_.pitchIc, 0, t, th, thd, thdd);
+  hermite(a.tTo, par_.mtpTo, phid_to_[k], b.tIc, 0, 0, t, be, bed, bedd);
   const Eigen::Matrix3d Rz = rotZ(th);
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ(), wn = Rz * n;
   out.R = Rz * rotAbout(n, be) * geom_.R_flat;
@@ -299,22 +299,22 @@ void FootTrajectory::evalSwing(int k, double t, FootState& out) const {
   // The mtp returns from its toe-off angle to 0 in the first mtp_return of the swing.
   const double tr = swingMtpReturnTime(k);
   double ph = 0, phd = 0, phdd = 0;
-  if (t < tr) hermite(a.t_to, par_.mtp_to, phid_to_[k], tr, 0, 0, t, ph, phd, phdd);
+  if (t < tr) hermite(a.tTo, par_.mtpTo, phid_to_[k], tr, 0, 0, t, ph, phd, phdd);
   out.mtp = geom_.mtpSign * ph;
-  out.mtp_v = geom_.mtpSign * phd;
-  out.mtp_a = geom_.mtpSign * phdd;
+  out.mtpV = geom_.mtpSign * phd;
+  out.mtpA = geom_.mtpSign * phdd;
   out.stance = false;
   out.toes = false;
 }
 
 void FootTrajectory::eval(double t, FootState& out) const {
-  if (!(t >= phases_.front().t_ic && t <= phases_.back().t_to))
+  if (!(t >= phases_.front().tIc && t <= phases_.back().tTo))
     throw InputError(SourceLoc{"", 0, "foot trajectory"},
                      "time " + std::to_string(t) + " s outside the footstep data [" +
-                         std::to_string(phases_.front().t_ic) + ", " + std::to_string(phases_.back().t_to) + "]");
+                         std::to_string(phases_.front().tIc) + ", " + std::to_string(phases_.back().tTo) + "]");
   for (size_t k = 0; k < phases_.size(); ++k) {
-    if (t <= phases_[k].t_to) {
-      if (t >= phases_[k].t_ic) evalStance(phases_[k], static_cast<int>(k), t, out);
+    if (t <= phases_[k].tTo) {
+      if (t >= phases_[k].tIc) evalStance(phases_[k], static_cast<int>(k), t, out);
       else evalSwing(static_cast<int>(k) - 1, t, out);
       return;
     }

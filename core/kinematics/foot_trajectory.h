@@ -51,25 +51,25 @@ FootGeometry footGeometryFromModel(const Model& model, const std::string& side, 
 
 /// One stance phase of one foot: keyframe times and where the heel lands.
 struct StancePhase {
-  double t_ic = 0, t_ff = 0, t_hr = 0, t_to = 0;  // initial contact, foot flat, heel rise, toe off, s
-  double x = 0, z = 0;                            // heel position on the ground when flat, m
+  double tIc = 0, tFf = 0, tHr = 0, tTo = 0;  // initial contact, foot flat, heel rise, toe off, s
+  double x = 0, z = 0;                        // heel position on the ground when flat, m
 };
 
 /// Shape parameters of the foot motion.
 struct FootMotionParams {
   double ground = 0.0;      // ground height (ground y), m
-  double pitch_ic = 0.25;   // foot pitched up (toes up) at initial contact, rad (> 0)
-  double pitch_to = -0.6;   // -(mtp dorsiflexion + toe-tip pitch) at toe off (heel up), rad (< 0)
-  double mtp_to = 0.1;      // mtp dorsiflexion at toe off, rad, 0..|pitch_to|; the rest is pitched about the toe tip
-  double tip_roll = 0.5;    // fraction of HR->TO at its end in which the foot rolls about the toe tip, (0, 1)
-  double mtp_return = 0.5;  // fraction of the swing in which the mtp returns to 0, (0, 1]
+  double pitchIc = 0.25;    // foot pitched up (toes up) at initial contact, rad (> 0)
+  double pitchTo = -0.6;    // -(mtp dorsiflexion + toe-tip pitch) at toe off (heel up), rad (< 0)
+  double mtpTo = 0.1;       // mtp dorsiflexion at toe off, rad, 0..|pitch_to|; the rest is pitched about the toe tip
+  double tipRoll = 0.5;     // fraction of HR->TO at its end in which the foot rolls about the toe tip, (0, 1)
+  double mtpReturn = 0.5;   // fraction of the swing in which the mtp returns to 0, (0, 1]
   double clearance = 0.06;  // minimum foot clearance: the lowest of heel point, ball and toe tip
                             // above the ground at the heel's apex (and nothing below the ground
                             // in the swing), m (toe_clearance = false: the heel above the higher
                             // end point, the session-2 rule)
-  bool toe_clearance = true;
-  double apex_time = 0.2;   // when the heel passes its apex, fraction of the swing, (0, 1)
-  double l_s = 0.20;        // lift-off length: forward heel speed at TO = l_s / T_swing, m
+  bool toeClearance = true;
+  double apexTime = 0.2;    // when the heel passes its apex, fraction of the swing, (0, 1)
+  double lS = 0.20;         // lift-off length: forward heel speed at TO = l_s / T_swing, m
 };
 
 /// The kinematic state of one foot at one time (ground frame): the calcn frame, the mtp
@@ -78,7 +78,7 @@ struct FootState {
   Eigen::Vector3d p, v, a;       // heel point position m, velocity m/s, acceleration m/s^2
   Eigen::Matrix3d R;             // orientation of the calcn frame (R_G_calcn)
   Eigen::Vector3d w, alpha;      // angular velocity rad/s, angular acceleration rad/s^2
-  double mtp = 0, mtp_v = 0, mtp_a = 0;  // mtp coordinate, rad, rad/s, rad/s^2
+  double mtp = 0, mtpV = 0, mtpA = 0;  // mtp coordinate, rad, rad/s, rad/s^2
   bool stance = false;           // true between IC and TO
   bool toes = false;             // true in push-off (HR..TO): the toes carry the contact
   Eigen::Vector3d tp, tv, ta;    // toe tip position m, velocity m/s, acceleration m/s^2 (push-off)
@@ -108,14 +108,14 @@ class FootTrajectory {
   double pitchRateAtToeOff(int phase) const { return rate_to_[phase]; }
   /// Time of the heel's apex in the swing after phase k (t_to + apex_time (next t_ic - t_to)), s.
   double swingApexTime(int k) const {
-    return phases_[k].t_to + par_.apex_time * (phases_[k + 1].t_ic - phases_[k].t_to);
+    return phases_[k].tTo + par_.apexTime * (phases_[k + 1].tIc - phases_[k].tTo);
   }
   /// Time at which the mtp is back at 0 in the swing after phase k, s.
   double swingMtpReturnTime(int k) const {
-    return phases_[k].t_to + par_.mtp_return * (phases_[k + 1].t_ic - phases_[k].t_to);
+    return phases_[k].tTo + par_.mtpReturn * (phases_[k + 1].tIc - phases_[k].tTo);
   }
   /// Start of the toe-tip roll of a phase (t_to - tip_roll (t_to - t_hr)), s.
-  double tipRollStart(const StancePhase& ph) const { return ph.t_to - par_.tip_roll * (ph.t_to - ph.t_hr); }
+  double tipRollStart(const StancePhase& ph) const { return ph.tTo - par_.tipRoll * (ph.tTo - ph.tHr); }
 
  private:
   void evalStance(const StancePhase& ph, int k, double t, FootState& out) const;

@@ -22,11 +22,11 @@ Eigen::Vector3d rotationError(const Eigen::Matrix3d& R_ref, const Eigen::Matrix3
 }
 
 // Row of the vertical angular momentum (ground y) in the hard task set, or -1.
-int verticalRow(const WholeBodyIkData& w) { return w.settings.vertical_momentum_hard ? 5 : -1; }
+int verticalRow(const WholeBodyIkData& w) { return w.settings.verticalMomentumHard ? 5 : -1; }
 // Rows per foot: 6-D contact-body frame (calcn heel point, or the toe tip in push-off), mtp.
 constexpr int kFootRows = 7;
 // First row of foot s.
-int footRow(const WholeBodyIkData& w, int s) { return (w.settings.vertical_momentum_hard ? 6 : 5) + kFootRows * s; }
+int footRow(const WholeBodyIkData& w, int s) { return (w.settings.verticalMomentumHard ? 6 : 5) + kFootRows * s; }
 
 // Names the task whose rows dominate the near-null direction of the scaled Schur complement.
 std::string dominantTask(const WholeBodyIkData& w, const Eigen::MatrixXd& Ss) {
@@ -65,21 +65,21 @@ WholeBodyIkData::WholeBodyIkData(const Model& model, const WholeBodyIkSettings& 
     posture.push_back(i);
   }
   q0 = model.defaultCoordinates();
-  weight = Eigen::VectorXd::Constant(n, s.reg_weight);
-  kStiff = Eigen::VectorXd::Constant(n, s.reg_k);
-  dDamp = Eigen::VectorXd::Constant(n, s.reg_d);
+  weight = Eigen::VectorXd::Constant(n, s.regWeight);
+  kStiff = Eigen::VectorXd::Constant(n, s.regK);
+  dDamp = Eigen::VectorXd::Constant(n, s.regD);
   for (int i : posture) {
     q0[i] = 0;
     weight[i] = 1;
-    kStiff[i] = s.posture_k;
-    dDamp[i] = s.posture_d;
+    kStiff[i] = s.postureK;
+    dDamp[i] = s.postureD;
   }
   // Pelvis translations are fully set by the tasks: no spring towards the default.
   for (const char* name : {"pelvis_tx", "pelvis_ty", "pelvis_tz"}) {
     const int i = model.coordinateIndex(name);
     if (i >= 0) kStiff[i] = dDamp[i] = 0;
   }
-  m = (s.vertical_momentum_hard ? 6 : 5) + 2 * kFootRows;
+  m = (s.verticalMomentumHard ? 6 : 5) + 2 * kFootRows;
   J.setZero(m, n);
   r.setZero(m);
   Jf.setZero(6, n);
@@ -97,13 +97,13 @@ WholeBodyIkData::WholeBodyIkData(const Model& model, const WholeBodyIkSettings& 
   // reads its uninitialized info field, which UBSan reports).
   ldltS.compute(Eigen::MatrixXd::Identity(m, m));
   udot.setZero(n);
-  sagC0 = sagC1 = s.sagittal_offset;
+  sagC0 = sagC1 = s.sagittalOffset;
   pitchRow.setZero(n);
   for (const char* name : {"pelvis_tilt", "lumbar_extension"}) pitchRow[model.coordinateIndex(name)] = 1;
 }
 
 void sagittalOffset(const WholeBodyIkData& w, double t, double& c, double& cdot) {
-  const double tau = w.settings.sagittal_blend, x = (t - w.sagBlendStart) / tau;
+  const double tau = w.settings.sagittalBlend, x = (t - w.sagBlendStart) / tau;
   if (!(x > 0) || !(tau > 0)) {
     c = x > 0 ? w.sagC1 : w.sagC0;
     cdot = 0;
@@ -137,16 +137,16 @@ void assemble(const Model& model, WholeBodyIkData& w, const WholeBodyTargets& ta
   // COG (eq. 17).
   w.J.topRows<3>() = c.Jcog;
   if (acc)
-    w.r.head<3>() = tg.cog_acc + s.kd * (tg.cog_vel - c.cogVel) + s.kp * (tg.cog - c.cog) - c.cogBias;
+    w.r.head<3>() = tg.cogAcc + s.kd * (tg.cogVel - c.cogVel) + s.kp * (tg.cog - c.cog) - c.cogBias;
   else
-    w.r.head<3>() = tg.cog_vel;
+    w.r.head<3>() = tg.cogVel;
   // Angular momentum about the COG (eq. 18): frontal (x), sagittal (z), vertical (y) if hard.
   double sc = 0, scdot = 0;
   sagittalOffset(w, t, sc, scdot);
-  const Eigen::Vector3d hRef = tg.ang_mom + Eigen::Vector3d(0, 0, sc);
-  const Eigen::Vector3d hdot = tg.ang_mom_rate + Eigen::Vector3d(0, 0, scdot) + s.kh * (hRef - c.angMom) - c.angBias;
+  const Eigen::Vector3d hRef = tg.angMom + Eigen::Vector3d(0, 0, sc);
+  const Eigen::Vector3d hdot = tg.angMomRate + Eigen::Vector3d(0, 0, scdot) + s.kh * (hRef - c.angMom) - c.angBias;
   const int comp[3] = {0, 2, 1};
-  const int nh = s.vertical_momentum_hard ? 3 : 2;
+  const int nh = s.verticalMomentumHard ? 3 : 2;
   for (int k = 0; k < nh; ++k) {
     w.J.row(3 + k) = c.A.row(comp[k]);
     w.r[3 + k] = acc ? hdot[comp[k]] : hRef[comp[k]];
@@ -179,11 +179,11 @@ void assemble(const Model& model, WholeBodyIkData& w, const WholeBodyTargets& ta
       twist.noalias() = w.Jf * u;
       w.r.segment<3>(r0) = alRef + s.kd * (wRef - twist.head<3>()) + s.kp * rotationError(RRef, R) - bias.head<3>();
       w.r.segment<3>(r0 + 3) = aRef + s.kd * (vRef - twist.tail<3>()) + s.kp * (pRef - p) - bias.tail<3>();
-      w.r[r0 + 6] = ft.mtp_a + s.kd * (ft.mtp_v - u[g.mtp]) + s.kp * (ft.mtp - q[g.mtp]);
+      w.r[r0 + 6] = ft.mtpA + s.kd * (ft.mtpV - u[g.mtp]) + s.kp * (ft.mtp - q[g.mtp]);
     } else {
       w.r.segment<3>(r0) = wRef;
       w.r.segment<3>(r0 + 3) = vRef;
-      w.r[r0 + 6] = ft.mtp_v;
+      w.r[r0 + 6] = ft.mtpV;
     }
   }
   // Objective: weighted distance to the posture springs (eq. 21) / minimum norm speeds (eq. 22).
@@ -193,8 +193,8 @@ void assemble(const Model& model, WholeBodyIkData& w, const WholeBodyTargets& ta
     w.f = w.weight.cwiseProduct(-w.kStiff.cwiseProduct(q - w.q0) - w.dDamp.cwiseProduct(u));
   else
     w.f.setZero();
-  if (!s.vertical_momentum_hard) {
-    const double wv = s.vertical_momentum_weight;
+  if (!s.verticalMomentumHard) {
+    const double wv = s.verticalMomentumWeight;
     const double target = acc ? hdot[1] : hRef[1];
     w.Hw = wv;
     w.Ha = c.A.row(1).transpose();
@@ -230,7 +230,7 @@ void solveKkt(const Model& model, WholeBodyIkData& w, double t, Eigen::VectorXd&
   w.ldltS.compute(w.S);
   const double minPivot = w.ldltS.vectorD().minCoeff();
   w.minPivot = minPivot;
-  if (!(minPivot > w.settings.rank_tol)) throw NumericalError(kStage, t, "task Jacobian", dominantTask(w, w.S));
+  if (!(minPivot > w.settings.rankTol)) throw NumericalError(kStage, t, "task Jacobian", dominantTask(w, w.S));
   w.rs = w.rs.cwiseProduct(w.lambda);
   w.ldltS.solveInPlace(w.rs);
   w.rs = w.rs.cwiseProduct(w.lambda);
@@ -271,22 +271,22 @@ TaskErrors wholeBodyTaskErrors(const Model& model, WholeBodyIkData& w, const Who
 TaskErrors wholeBodyTaskErrors(const Model& model, WholeBodyIkData& w) {
   TaskErrors e;
   e.cog = w.cd.cog - w.targets.cog;
-  e.cog_vel = w.cd.cogVel - w.targets.cog_vel;
-  e.ang_mom = w.cd.angMom - w.targets.ang_mom;
+  e.cogVel = w.cd.cogVel - w.targets.cogVel;
+  e.angMom = w.cd.angMom - w.targets.angMom;
   for (int side = 0; side < 2; ++side) {
     Eigen::Vector3d p;
     Eigen::Matrix3d R;
     pointFramePose(model, w.md, w.feet[side].body, w.feet[side].heel, p, R);
     const FootState& ft = w.targets.feet[side];
-    e.foot_pos[side] = p - ft.p;
-    e.foot_rot[side] = -rotationError(ft.R, R);
+    e.footPos[side] = p - ft.p;
+    e.footRot[side] = -rotationError(ft.R, R);
     e.mtp[side] = w.md.state.getQ()[model.coordinates()[w.feet[side].mtp].qIndex] - ft.mtp;
-    e.toes_pos[side].setZero();
-    e.toes_rot[side].setZero();
+    e.toesPos[side].setZero();
+    e.toesRot[side].setZero();
     if (ft.toes) {
       pointFramePose(model, w.md, w.feet[side].toes, w.feet[side].tip, p, R);
-      e.toes_pos[side] = p - ft.tp;
-      e.toes_rot[side] = -rotationError(ft.tR, R);
+      e.toesPos[side] = p - ft.tp;
+      e.toesRot[side] = -rotationError(ft.tR, R);
     }
   }
   return e;
@@ -299,8 +299,8 @@ void wholeBodyInitialState(const Model& model, WholeBodyIkData& w, const WholeBo
   targets.eval(t0, tg);
   // Start from the seed, or from a slight squat under the COG target (keeps the knees off the
   // straight-leg singularity).
-  const bool seeded = w.settings.seed_q.size() == n && w.settings.seed_u.size() == n;
-  q = seeded ? w.settings.seed_q : model.defaultCoordinates();
+  const bool seeded = w.settings.seedQ.size() == n && w.settings.seedU.size() == n;
+  q = seeded ? w.settings.seedQ : model.defaultCoordinates();
   u = Eigen::VectorXd::Zero(n);
   auto set = [&](const char* name, double v) {
     const int i = model.coordinateIndex(name);
@@ -335,7 +335,7 @@ void wholeBodyInitialState(const Model& model, WholeBodyIkData& w, const WholeBo
   for (int i : w.posture) W[i] = 1e3;
   double worst = 0;
   int worstRow = 0;
-  for (int it = 0; it <= w.settings.newton_iterations; ++it) {
+  for (int it = 0; it <= w.settings.newtonIterations; ++it) {
     setCoordinatesAndSpeeds(model, w.md, q, u);
     computeCentroidal(model, w.md, w.cd);
     Jp.topRows<3>() = w.cd.Jcog;
@@ -358,7 +358,7 @@ void wholeBodyInitialState(const Model& model, WholeBodyIkData& w, const WholeBo
     Eigen::Index row;
     worst = e.cwiseAbs().maxCoeff(&row);
     worstRow = static_cast<int>(row);
-    if (worst < w.settings.newton_tol) break;
+    if (worst < w.settings.newtonTol) break;
     // dq = W^-1 J' (J W^-1 J')^-1 e, limited to 0.2 per step.
     Y = W.cwiseInverse().asDiagonal() * Jp.transpose();
     S = Jp * Y;
@@ -369,7 +369,7 @@ void wholeBodyInitialState(const Model& model, WholeBodyIkData& w, const WholeBo
     if (big > 0.2) dq *= 0.2 / big;
     q += dq;
   }
-  if (!(worst < 1e3 * w.settings.newton_tol)) {
+  if (!(worst < 1e3 * w.settings.newtonTol)) {
     static const char* const names[6] = {"cog",           "foot_r.angular", "foot_r.linear",
                                          "foot_l.angular", "foot_l.linear", "mtp"};
     std::ostringstream os;
@@ -378,9 +378,9 @@ void wholeBodyInitialState(const Model& model, WholeBodyIkData& w, const WholeBo
     throw NumericalError(kStage, t0, names[worstRow / 3], os.str());
   }
   // Initial speeds (eq. 22): minimum weighted norm u with J_all u = lambda_0; with a seed, the
-  // u nearest seed_u in that norm (min 1/2 |u - seed_u|_W^2 + soft rows: f += W seed_u).
+  // u nearest seedU in that norm (min 1/2 |u - seedU|_W^2 + soft rows: f += W seedU).
   assemble(model, w, targets, t0, q, u, Level::kVelocity);
-  if (seeded) w.f += w.Hd.cwiseProduct(w.settings.seed_u);
+  if (seeded) w.f += w.Hd.cwiseProduct(w.settings.seedU);
   solveKkt(model, w, t0, u);
 }
 

@@ -30,13 +30,13 @@ namespace gaitapp {
 
 /// Task targets at one time, ground frame.
 struct TaskTargets {
-  Eigen::Vector3d cog = Eigen::Vector3d::Zero();           // COG position, m
-  Eigen::Vector3d cog_vel = Eigen::Vector3d::Zero();       // m/s
-  Eigen::Vector3d cog_acc = Eigen::Vector3d::Zero();       // m/s^2
-  Eigen::Vector3d ang_mom = Eigen::Vector3d::Zero();       // angular momentum about the COG, kg m^2/s
-  Eigen::Vector3d ang_mom_rate = Eigen::Vector3d::Zero();  // its rate, N m
-  std::array<FootState, 2> feet;                           // 0 = right, 1 = left: heel-point pose, twist, acc,
-                                                           // mtp, and the toes frame in push-off
+  Eigen::Vector3d cog = Eigen::Vector3d::Zero();         // COG position, m
+  Eigen::Vector3d cogVel = Eigen::Vector3d::Zero();      // m/s
+  Eigen::Vector3d cogAcc = Eigen::Vector3d::Zero();      // m/s^2
+  Eigen::Vector3d angMom = Eigen::Vector3d::Zero();      // angular momentum about the COG, kg m^2/s
+  Eigen::Vector3d angMomRate = Eigen::Vector3d::Zero();  // its rate, N m
+  std::array<FootState, 2> feet;                         // 0 = right, 1 = left: heel-point pose, twist, acc,
+                                                         // mtp, and the toes frame in push-off
 };
 
 /// Source of the targets (the EIPM planner plus the foot trajectories, or a synthetic plan).
@@ -54,65 +54,65 @@ struct WholeBodyIkSettings {
   double kh = 40.0;    // angular momentum gain: hdot_des = hdot_ref + kh (h_ref - h), 1/s
   // Upright posture (pelvis tilt/list/rotation, lumbar extension/bending/rotation), eq. 21:
   // udot_des = -k (q - q0) - d u with q0 = 0, weight 1.
-  double posture_k = 100.0, posture_d = 20.0;  // 1/s^2, 1/s
+  double postureK = 100.0, postureD = 20.0;  // 1/s^2, 1/s
   // Every other coordinate: udot_des = -k (q - q_default) - d u, with a small weight.
-  double reg_k = 25.0, reg_d = 10.0, reg_weight = 0.2;
+  double regK = 25.0, regD = 10.0, regWeight = 0.2;
   // Vertical (ground y) angular momentum: a hard task when true, otherwise a soft task of
   // this weight in the objective (the EIPM plans only the sagittal and frontal components).
-  bool vertical_momentum_hard = false;
-  double vertical_momentum_weight = 0.15;  // (rad/s^2)^2 per (N m)^2
+  bool verticalMomentumHard = false;
+  double verticalMomentumWeight = 0.15;  // (rad/s^2)^2 per (N m)^2
   // Sagittal (ground z) angular momentum constant (docs/whole_body_ik.md, "Periodic motion"):
   // only its rate enters the dynamics, so the target is L_ref + c with c free. c starts at
-  // sagittal_offset; when sagittal_period > 0 it is re-estimated at t0 + k period so that the
+  // sagittalOffset; when sagittalPeriod > 0 it is re-estimated at t0 + k period so that the
   // trunk pitch (pelvis_tilt + lumbar_extension) does not drift from one period to the next,
-  // blended in over sagittal_blend seconds (quintic). sagittal_period = 0 keeps c fixed.
-  double sagittal_offset = 0;    // initial c, kg m^2/s
-  double sagittal_period = 0;    // s: the sagittal period of the plan (half the gait cycle)
-  double sagittal_gain = 1.0;    // relaxation of the update, 0..1 (1: one-step estimate)
-  double sagittal_blend = 0.1;   // s
-  double sagittal_freeze = HUGE_VAL;  // s: no update whose blend would end after this time
+  // blended in over sagittalBlend seconds (quintic). sagittalPeriod = 0 keeps c fixed.
+  double sagittalOffset = 0;     // initial c, kg m^2/s
+  double sagittalPeriod = 0;     // s: the sagittal period of the plan (half the gait cycle)
+  double sagittalGain = 1.0;     // relaxation of the update, 0..1 (1: one-step estimate)
+  double sagittalBlend = 0.1;    // s
+  double sagittalFreeze = HUGE_VAL;  // s: no update whose blend would end after this time
   // Singularity: the task Jacobian is rank deficient when the smallest pivot of the
-  // (scaled) Schur complement J H^-1 J^T falls below rank_tol times the largest.
-  double rank_tol = 1e-10;
+  // (scaled) Schur complement J H^-1 J^T falls below rankTol times the largest.
+  double rankTol = 1e-10;
   // Failure: a task error above these (at an output sample) stops with NumericalError.
-  double max_position_error = 0.01;     // m
-  double max_orientation_error = 0.05;  // rad
-  bool check_ranges = true;             // stop when a coordinate leaves its range
+  double maxPositionError = 0.01;     // m
+  double maxOrientationError = 0.05;  // rad
+  bool checkRanges = true;            // stop when a coordinate leaves its range
   // CVODE (Adams, fixed-point iteration) and output.
   double rtol = 1e-5, atol = 1e-5;
-  double sample_rate = 100.0;  // Hz
-  double max_step = 0.01;      // s
+  double sampleRate = 100.0;  // Hz
+  double maxStep = 0.01;      // s
   // Initial posture (position-level IK). With a seed (docs/whole_body_ik.md, "Steady start"),
-  // Gauss-Newton starts from seed_q (pelvis translated onto the COG target) instead of the
-  // squat at rest, and the initial speeds are the ones nearest seed_u that meet the tasks
+  // Gauss-Newton starts from seedQ (pelvis translated onto the COG target) instead of the
+  // squat at rest, and the initial speeds are the ones nearest seedU that meet the tasks
   // (instead of the minimum-norm ones): a run-in from a stored steady state. Empty: at rest.
-  Eigen::VectorXd seed_q, seed_u;  // ncoord each, or empty
-  int newton_iterations = 50;
-  double newton_tol = 1e-10;  // m (and rad)
+  Eigen::VectorXd seedQ, seedU;  // ncoord each, or empty
+  int newtonIterations = 50;
+  double newtonTol = 1e-10;  // m (and rad)
 };
 
 /// Task errors at one state (actual minus target), for monitoring and tests.
 struct TaskErrors {
-  Eigen::Vector3d cog = Eigen::Vector3d::Zero();      // m
-  Eigen::Vector3d cog_vel = Eigen::Vector3d::Zero();  // m/s
-  Eigen::Vector3d ang_mom = Eigen::Vector3d::Zero();  // kg m^2/s
-  std::array<Eigen::Vector3d, 2> foot_pos;            // m
-  std::array<Eigen::Vector3d, 2> foot_rot;            // rotation vector, rad
-  std::array<double, 2> mtp = {0, 0};                 // mtp coordinate, rad
+  Eigen::Vector3d cog = Eigen::Vector3d::Zero();     // m
+  Eigen::Vector3d cogVel = Eigen::Vector3d::Zero();  // m/s
+  Eigen::Vector3d angMom = Eigen::Vector3d::Zero();  // kg m^2/s
+  std::array<Eigen::Vector3d, 2> footPos;            // m
+  std::array<Eigen::Vector3d, 2> footRot;            // rotation vector, rad
+  std::array<double, 2> mtp = {0, 0};                // mtp coordinate, rad
   // Toes frame at the toe tip, in push-off (FootState::toes); zero otherwise.
-  std::array<Eigen::Vector3d, 2> toes_pos;            // m
-  std::array<Eigen::Vector3d, 2> toes_rot;            // rotation vector, rad
+  std::array<Eigen::Vector3d, 2> toesPos;            // m
+  std::array<Eigen::Vector3d, 2> toesRot;            // rotation vector, rad
 };
 
 /// The kinematic result (a Motion in coordinate order) with the stance flags and the
 /// integrator's statistics.
 struct WholeBodyMotion : Motion {
   std::vector<std::array<bool, 2>> stance;  // nsample: right, left foot in stance
-  std::vector<double> sagittal_offset;      // nsample: sagittal momentum constant c (ground z), kg m^2/s
+  std::vector<double> sagittalOffset;       // nsample: sagittal momentum constant c (ground z), kg m^2/s
   std::vector<TaskErrors> errors;           // nsample: task errors at the sample (wholeBodyTaskErrors)
-  std::vector<std::array<bool, 2>> push_off;  // nsample: right, left toes carry the contact (FootState::toes)
-  long rhs_evals = 0, steps = 0;            // CVODE statistics over [t0, t1] (all restarts)
-  double wall_seconds = 0;                  // time spent in solveWholeBodyMotion, s
+  std::vector<std::array<bool, 2>> pushOff;  // nsample: right, left toes carry the contact (FootState::toes)
+  long rhsEvals = 0, steps = 0;             // CVODE statistics over [t0, t1] (all restarts)
+  double wallSeconds = 0;                   // time spent in solveWholeBodyMotion, s
 };
 
 /// Per-evaluation workspace: sized once, reused by every step (no allocation per step).
@@ -178,7 +178,7 @@ TaskErrors wholeBodyTaskErrors(const Model& model, WholeBodyIkData& w, const Who
 void wholeBodyInitialState(const Model& model, WholeBodyIkData& w, const WholeBodyTargets& targets, double t0,
                            Eigen::VectorXd& q, Eigen::VectorXd& u);
 
-/// The whole motion on [t0, t1], sampled at settings.sample_rate. Throws NumericalError
+/// The whole motion on [t0, t1], sampled at settings.sampleRate. Throws NumericalError
 /// naming time and coordinate when a coordinate leaves its range, or time and task when a
 /// task cannot be followed.
 WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets& targets, double t0, double t1,

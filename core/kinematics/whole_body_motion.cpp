@@ -75,18 +75,18 @@ void checkTasks(const TaskErrors& e, const WholeBodyIkSettings& s, double t) {
     os << "task error " << err << " exceeds its bound: the plan cannot be followed";
     throw NumericalError(kStage, t, task, os.str());
   };
-  if (e.cog.norm() > s.max_position_error) fail("cog", e.cog.norm());
+  if (e.cog.norm() > s.maxPositionError) fail("cog", e.cog.norm());
   const char* pos[2] = {"foot_r.position", "foot_l.position"};
   const char* rot[2] = {"foot_r.orientation", "foot_l.orientation"};
   const char* tpos[2] = {"toes_r.position", "toes_l.position"};
   const char* trot[2] = {"toes_r.orientation", "toes_l.orientation"};
   const char* mtp[2] = {"mtp_r", "mtp_l"};
   for (int k = 0; k < 2; ++k) {
-    if (e.foot_pos[k].norm() > s.max_position_error) fail(pos[k], e.foot_pos[k].norm());
-    if (e.foot_rot[k].norm() > s.max_orientation_error) fail(rot[k], e.foot_rot[k].norm());
-    if (e.toes_pos[k].norm() > s.max_position_error) fail(tpos[k], e.toes_pos[k].norm());
-    if (e.toes_rot[k].norm() > s.max_orientation_error) fail(trot[k], e.toes_rot[k].norm());
-    if (std::abs(e.mtp[k]) > s.max_orientation_error) fail(mtp[k], std::abs(e.mtp[k]));
+    if (e.footPos[k].norm() > s.maxPositionError) fail(pos[k], e.footPos[k].norm());
+    if (e.footRot[k].norm() > s.maxOrientationError) fail(rot[k], e.footRot[k].norm());
+    if (e.toesPos[k].norm() > s.maxPositionError) fail(tpos[k], e.toesPos[k].norm());
+    if (e.toesRot[k].norm() > s.maxOrientationError) fail(trot[k], e.toesRot[k].norm());
+    if (std::abs(e.mtp[k]) > s.maxOrientationError) fail(mtp[k], std::abs(e.mtp[k]));
   }
 }
 
@@ -114,7 +114,7 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
                             const WholeBodyIkSettings& settings) {
   const auto wall0 = std::chrono::steady_clock::now();
   if (!(t1 > t0)) throw InputError(SourceLoc{"", 0, "whole-body IK"}, "end time must be after start time");
-  if (!(settings.sample_rate > 0)) throw InputError(SourceLoc{"", 0, "whole-body IK"}, "sample_rate must be > 0");
+  if (!(settings.sampleRate > 0)) throw InputError(SourceLoc{"", 0, "whole-body IK"}, "sample_rate must be > 0");
   const int n = model.ncoord();
   WholeBodyIkData w(model, settings);
   RhsContext ctx{&model, &w, &targets, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n),
@@ -123,7 +123,7 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
   wholeBodyInitialState(model, w, targets, t0, q, u);
 
   // Output grid.
-  const double dt = 1.0 / settings.sample_rate;
+  const double dt = 1.0 / settings.sampleRate;
   const int ns = static_cast<int>(std::floor((t1 - t0) / dt + 1e-9)) + 1;
   WholeBodyMotion mo;
   for (const CoordinateInfo& ci : model.coordinates()) mo.coordinates.push_back(ci.name);
@@ -148,21 +148,21 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
   check(CVodeSetUserData(cv.mem, &ctx), "CVodeSetUserData", t0);
   cv.nls = SUNNonlinSol_FixedPoint(cv.y, 0, cv.ctx);
   check(CVodeSetNonlinearSolver(cv.mem, cv.nls), "CVodeSetNonlinearSolver", t0);
-  check(CVodeSetMaxStep(cv.mem, settings.max_step), "CVodeSetMaxStep", t0);
+  check(CVodeSetMaxStep(cv.mem, settings.maxStep), "CVodeSetMaxStep", t0);
   check(CVodeSetMaxNumSteps(cv.mem, 200000), "CVodeSetMaxNumSteps", t0);
   check(CVodeSetStopTime(cv.mem, t1), "CVodeSetStopTime", t0);
 
-  // Sagittal momentum constant: re-estimated every sagittal_period (docs/whole_body_ik.md,
+  // Sagittal momentum constant: re-estimated every sagittalPeriod (docs/whole_body_ik.md,
   // "Periodic motion"); the integration stops at each update and restarts from it.
-  const double P = settings.sagittal_period;
-  if (P > 0 && !(settings.sagittal_blend < P))
+  const double P = settings.sagittalPeriod;
+  if (P > 0 && !(settings.sagittalBlend < P))
     throw InputError(SourceLoc{"", 0, "whole-body IK"}, "sagittal_blend must be shorter than sagittal_period");
   double nextUpdate = P > 0 ? t0 + P : HUGE_VAL, pitchStart = w.pitchRow.dot(q), gainSum = 0;
   int gainCount = 0;
   double t = t0;
   // An update is pending at nextUpdate; CVODE must not step past it (stop time).
   auto pending = [&]() {
-    return nextUpdate < t1 - 1e-9 && nextUpdate + settings.sagittal_blend <= settings.sagittal_freeze + 1e-9;
+    return nextUpdate < t1 - 1e-9 && nextUpdate + settings.sagittalBlend <= settings.sagittalFreeze + 1e-9;
   };
   // Where the integration must stop next: a pending update or the end.
   auto nextStop = [&]() { return pending() ? std::min(nextUpdate, t1) : t1; };
@@ -172,7 +172,7 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
     CVodeGetNumSteps(cv.mem, &nst);
     CVodeGetNumRhsEvals(cv.mem, &nfe);
     mo.steps += nst;
-    mo.rhs_evals += nfe;
+    mo.rhsEvals += nfe;
     check(CVodeReInit(cv.mem, t, cv.y), "CVodeReInit", t);
     check(CVodeSetStopTime(cv.mem, nextStop()), "CVodeSetStopTime", t);
   };
@@ -183,13 +183,13 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
     sagittalOffset(w, t, cNow, cdot);
     // Mean of c over the window that ends now (a blend started at its beginning, if any).
     const bool inWindow = w.sagBlendStart >= t - P - 1e-9;
-    const double cMean = w.sagC1 - (inWindow ? (w.sagC1 - w.sagC0) * settings.sagittal_blend / (2 * P) : 0.0);
+    const double cMean = w.sagC1 - (inWindow ? (w.sagC1 - w.sagC0) * settings.sagittalBlend / (2 * P) : 0.0);
     const double G = gainCount > 0 ? gainSum / gainCount : 0;
     if (std::abs(G) > 1e-6) {
       // The pitch drifts by G P (c - c*) per period: estimate c*, relax towards it.
       const double cStar = cMean - (pitch - pitchStart) / (G * P);
       w.sagC0 = cNow;
-      w.sagC1 = cNow + settings.sagittal_gain * (cStar - cNow);
+      w.sagC1 = cNow + settings.sagittalGain * (cStar - cNow);
       w.sagBlendStart = t;
     }
     pitchStart = pitch;
@@ -203,9 +203,9 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
     if (ctx.error) std::rethrow_exception(ctx.error);
     check(flag, "CVode", t);
   };
-  mo.sagittal_offset.resize(ns);
+  mo.sagittalOffset.resize(ns);
   mo.errors.resize(ns);
-  mo.push_off.resize(ns);
+  mo.pushOff.resize(ns);
   for (int k = 0; k < ns; ++k) {
     const double tout = std::min(t0 + k * dt, t1);
     if (k > 0) {
@@ -223,24 +223,24 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
     wholeBodyAcceleration(model, w, targets, tout, q, u, ctx.udot);
     gainSum += trunkPitchGain(w);
     ++gainCount;
-    if (settings.check_ranges) checkRanges(model, tout, q);
+    if (settings.checkRanges) checkRanges(model, tout, q);
     mo.time[k] = tout;
     mo.q.row(k) = q.transpose();
     mo.u.row(k) = u.transpose();
     mo.udot.row(k) = ctx.udot.transpose();
     mo.stance[k] = {w.targets.feet[0].stance, w.targets.feet[1].stance};
     double cdot = 0;
-    sagittalOffset(w, tout, mo.sagittal_offset[k], cdot);
+    sagittalOffset(w, tout, mo.sagittalOffset[k], cdot);
     mo.errors[k] = wholeBodyTaskErrors(model, w);
-    mo.push_off[k] = {w.targets.feet[0].toes, w.targets.feet[1].toes};
+    mo.pushOff[k] = {w.targets.feet[0].toes, w.targets.feet[1].toes};
     checkTasks(mo.errors[k], settings, tout);
   }
   long nst = 0, nfe = 0;
   CVodeGetNumSteps(cv.mem, &nst);
   CVodeGetNumRhsEvals(cv.mem, &nfe);
   mo.steps += nst;
-  mo.rhs_evals += nfe;
-  mo.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  mo.rhsEvals += nfe;
+  mo.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return mo;
 }
 

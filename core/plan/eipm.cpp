@@ -32,42 +32,42 @@ std::string num(double v) {
 // The half cycle's periodicity (exact in closed form) lost to rounding: settings of absurd scale.
 [[noreturn]] void failScale(const EipmParams& p, const std::string& what) {
   fail("height", "no periodic gait to 1e-9 (sagittal " + what + ") at this scale: H = " + num(p.height) +
-                     " m, step_length = " + num(p.step_length) + " m, pivot_height = " + num(p.pivot_height) + " m");
+                     " m, step_length = " + num(p.stepLength) + " m, pivot_height = " + num(p.pivotHeight) + " m");
 }
 
 // Every setting finite, positive where it must be, foot points in order.
 void checkSettings(const EipmParams& p) {
   const std::pair<const char*, double> all[] = {
       {"mass", p.mass},   {"gravity", p.gravity}, {"height", p.height},
-      {"step_length", p.step_length}, {"heel", p.heel}, {"metatarsal", p.metatarsal},
-      {"toe", p.toe},     {"pivot_height", p.pivot_height}, {"x_oto", p.x_oto},
-      {"x_hr", p.x_hr},   {"x_oic", p.x_oic},     {"v_oto", p.v_oto},
-      {"s", p.s},         {"c_y", p.c_y}};
+      {"step_length", p.stepLength}, {"heel", p.heel}, {"metatarsal", p.metatarsal},
+      {"toe", p.toe},     {"pivot_height", p.pivotHeight}, {"x_oto", p.xOto},
+      {"x_hr", p.xHr},   {"x_oic", p.xOic},     {"v_oto", p.vOto},
+      {"s", p.s},         {"c_y", p.cY}};
   for (const auto& [name, v] : all)
     if (!std::isfinite(v)) fail(name, "must be a finite number, got " + num(v));
   if (p.mass <= 0) fail("mass", "must be > 0 kg, got " + num(p.mass));
   if (p.gravity <= 0) fail("gravity", "must be > 0 m/s^2, got " + num(p.gravity));
   if (p.height <= 0) fail("height", "COG height H must be > 0 m, got " + num(p.height));
-  if (p.step_length <= 0) fail("step_length", "must be > 0 m, got " + num(p.step_length));
+  if (p.stepLength <= 0) fail("step_length", "must be > 0 m, got " + num(p.stepLength));
   // Legs of about the COG height cannot reach a step of more than twice it (and far longer
   // steps lose the closed forms' periodicity to rounding).
-  if (p.step_length > 2 * p.height)
-    fail("step_length", "must be at most twice the COG height H = " + num(p.height) + " m, got " + num(p.step_length));
+  if (p.stepLength > 2 * p.height)
+    fail("step_length", "must be at most twice the COG height H = " + num(p.height) + " m, got " + num(p.stepLength));
   if (!(p.heel < p.metatarsal && p.metatarsal < p.toe))
     fail("metatarsal", "foot points must satisfy heel < metatarsal < toe, got " + num(p.heel) +
                            ", " + num(p.metatarsal) + ", " + num(p.toe));
-  if (p.height + p.pivot_height <= 0)
+  if (p.height + p.pivotHeight <= 0)
     fail("pivot_height", "the pivot must stay above the ground (H + r > 0), got r = " +
-                             num(p.pivot_height));
-  if (!(p.x_oto < p.x_hr)) fail("x_hr", "COG at HR (" + num(p.x_hr) + ") must lie ahead of the COG at OTO (" + num(p.x_oto) + ")");
-  if (!(p.x_hr < p.x_oic)) fail("x_oic", "COG at OIC (" + num(p.x_oic) + ") must lie ahead of the COG at HR (" + num(p.x_hr) + ")");
-  if (!(p.x_oic < p.x_oto + p.step_length))
-    fail("x_oic", "COG at OIC (" + num(p.x_oic) + ") must lie behind the COG at TO, x_oto + step_length = " +
-                      num(p.x_oto + p.step_length));
-  if (p.v_oto <= 0) fail("v_oto", "forward COG velocity at OTO must be > 0 m/s, got " + num(p.v_oto));
+                             num(p.pivotHeight));
+  if (!(p.xOto < p.xHr)) fail("x_hr", "COG at HR (" + num(p.xHr) + ") must lie ahead of the COG at OTO (" + num(p.xOto) + ")");
+  if (!(p.xHr < p.xOic)) fail("x_oic", "COG at OIC (" + num(p.xOic) + ") must lie ahead of the COG at HR (" + num(p.xHr) + ")");
+  if (!(p.xOic < p.xOto + p.stepLength))
+    fail("x_oic", "COG at OIC (" + num(p.xOic) + ") must lie behind the COG at TO, x_oto + step_length = " +
+                      num(p.xOto + p.stepLength));
+  if (p.vOto <= 0) fail("v_oto", "forward COG velocity at OTO must be > 0 m/s, got " + num(p.vOto));
   if (p.s <= 0) fail("s", "lateral COG-to-ZMP distance must be > 0 m, got " + num(p.s));
-  if (p.c_y <= 0)
-    fail("c_y", "must be > 0 so that the COG approaches the stance foot and returns, got " + num(p.c_y));
+  if (p.cY <= 0)
+    fail("c_y", "must be > 0 so that the COG approaches the stance foot and returns, got " + num(p.cY));
 }
 
 // The boundary postures of docs/eipm.md 3.1-3.2 (x_MS = zmp_MS = 0 still unknown, a_MS = 0)
@@ -80,11 +80,11 @@ struct Postures {
 };
 
 Postures boundaryPostures(const EipmParams& p) {
-  const double L = p.step_length;
+  const double L = p.stepLength;
   Postures b;
-  b.kv = p.gravity / (p.height + p.pivot_height);
+  b.kv = p.gravity / (p.height + p.pivotHeight);
   // Known postures: ZMP under heel, metatarsals, toe; TO is OTO one step ahead.
-  b.x = {p.x_oto, p.x_hr, p.x_oic, 0.0, p.x_oto + L};
+  b.x = {p.xOto, p.xHr, p.xOic, 0.0, p.xOto + L};
   b.z = {p.heel, p.metatarsal, p.toe, 0.0, L + p.heel};
   for (int i : {0, 1, 2, 4}) b.a[i] = b.kv * (b.x[i] - b.z[i]);
   b.known = (b.x[1] - b.x[0]) * (b.a[0] + b.a[1]) + (b.x[2] - b.x[1]) * (b.a[1] + b.a[2]);
@@ -95,9 +95,9 @@ Postures boundaryPostures(const EipmParams& p) {
 void planSagittal(const EipmParams& p, EipmPlan& plan) {
   const double H = p.height, g = p.gravity;
   const Postures b = boundaryPostures(p);
-  auto& x = plan.x_events;
-  auto& z = plan.zmp_events;
-  auto& a = plan.a_events;
+  auto& x = plan.xEvents;
+  auto& z = plan.zmpEvents;
+  auto& a = plan.aEvents;
   x = b.x;
   z = b.z;
   a = b.a;
@@ -112,8 +112,8 @@ void planSagittal(const EipmParams& p, EipmPlan& plan) {
     fail("x_oic", "no periodic solution: the COG at MS (" + num(x[3]) + " m) would lie outside the double support [" +
                       num(x[2]) + ", " + num(x[4]) + "]; the single support gains or loses too much speed");
   // Stages: coefficients (paper eqs. 11-13 corrected), end velocity, duration.
-  auto& v = plan.v_events;
-  v[0] = p.v_oto;
+  auto& v = plan.vEvents;
+  v[0] = p.vOto;
   double t = 0.0;
   plan.events[0] = 0.0;
   for (int i = 0; i < 4; ++i) {
@@ -126,8 +126,8 @@ void planSagittal(const EipmParams& p, EipmPlan& plan) {
     st.k = (a[i + 1] - a[i]) / dx;
     st.c = H * st.k / g;
     st.d = H * (a[i] * x[i + 1] - a[i + 1] * x[i]) / (g * dx);
-    st.zmp_slope = (z[i + 1] - z[i]) / dx;
-    st.zmp_offset = (x[i + 1] * z[i] - x[i] * z[i + 1]) / dx;
+    st.zmpSlope = (z[i + 1] - z[i]) / dx;
+    st.zmpOffset = (x[i + 1] * z[i] - x[i] * z[i + 1]) / dx;
     st.sigma = 1.0;
     const std::string where = std::string("stage ") + kStageNames[i];
     if (stageMinSquaredVelocity(dx, v[i] * v[i], a[i], a[i + 1]) <= kStopFractionSq * v[0] * v[0])
@@ -153,7 +153,7 @@ void planSagittal(const EipmParams& p, EipmPlan& plan) {
   const double mean = area / t;
   for (auto& st : plan.sagittal) st.L0 -= mean;
   if (!(std::fabs(Lrun) <= 1e-9 * p.mass * v[0] * H + 1e-12)) failScale(p, "angular momentum");
-  plan.half_cycle = t;
+  plan.halfCycle = t;
 }
 
 // theta in (0, pi/2) with theta tan(theta) = q > 0 (monotone; bisection).
@@ -169,49 +169,49 @@ double solveThetaTanTheta(double q) {
 // Frontal half cycle (docs/eipm.md section 4) for right stance, world lateral coordinate.
 void planFrontal(const EipmParams& p, EipmPlan& plan) {
   const double H = p.height, g = p.gravity, s = p.s;
-  const double t_ss = plan.events[2];
-  const double tau = 0.5 * (plan.half_cycle - t_ss);
-  const double ky = g * p.c_y / H;
+  const double tSs = plan.events[2];
+  const double tau = 0.5 * (plan.halfCycle - tSs);
+  const double ky = g * p.cY / H;
   // Single support symmetric about its middle: v_ex = s k_y tanh_g(T_ss / 2).
   double c[5];
-  stumpff(ky * 0.25 * t_ss * t_ss, c);
-  const double htan = 0.5 * t_ss * c[1] / c[0];
-  plan.v_ex = s * ky * htan;
+  stumpff(ky * 0.25 * tSs * tSs, c);
+  const double htan = 0.5 * tSs * c[1] / c[0];
+  plan.vEx = s * ky * htan;
   // Double support y = -beta sin(theta t'/tau)/sin(theta): C^2 joins give theta tan theta = tau/htan.
   const double theta = solveThetaTanTheta(tau / htan);
   plan.beta = s * ky * tau * tau / (theta * theta);
-  plan.step_width = 2.0 * (s + plan.beta);
+  plan.stepWidth = 2.0 * (s + plan.beta);
   const double k3 = -theta * theta / (tau * tau);
-  plan.c_3 = -k3 * H * plan.beta / (g * s);
+  plan.c3 = -k3 * H * plan.beta / (g * s);
   // Stage 0: single support on the right foot at y = -(s + beta).
   EipmStage& ss = plan.frontal[0];
   ss.t0 = 0.0;
-  ss.duration = t_ss;
+  ss.duration = tSs;
   ss.x0 = -plan.beta;
-  ss.v0 = -plan.v_ex;
+  ss.v0 = -plan.vEx;
   ss.a0 = ky * s;
   ss.k = ky;
-  ss.c = p.c_y;
-  ss.d = p.c_y * (s + plan.beta);
-  ss.zmp_slope = 0.0;
-  ss.zmp_offset = -(s + plan.beta);
+  ss.c = p.cY;
+  ss.d = p.cY * (s + plan.beta);
+  ss.zmpSlope = 0.0;
+  ss.zmpOffset = -(s + plan.beta);
   ss.sigma = -1.0;
   // Stage 1: double support, ZMP linear from the right foot to the left foot.
   EipmStage& ds = plan.frontal[1];
-  ds.t0 = t_ss;
+  ds.t0 = tSs;
   ds.duration = 2.0 * tau;
   ds.x0 = -plan.beta;
-  ds.v0 = plan.v_ex;
+  ds.v0 = plan.vEx;
   ds.a0 = -k3 * plan.beta;
   ds.k = k3;
   ds.c = H * k3 / g;
   ds.d = 0.0;
-  ds.zmp_slope = (s + plan.beta) / plan.beta;
-  ds.zmp_offset = 0.0;
+  ds.zmpSlope = (s + plan.beta) / plan.beta;
+  ds.zmpOffset = 0.0;
   ds.sigma = -1.0;
   // Angular momentum odd about mid single support; the double support returns it (even).
   ss.L0 = 0.0;
-  const double dl = stageAngularMomentum(ss, evalStage(ss, t_ss), t_ss, p.mass, g, H);
+  const double dl = stageAngularMomentum(ss, evalStage(ss, tSs), tSs, p.mass, g, H);
   ss.L0 = -0.5 * dl;
   ds.L0 = 0.5 * dl;
 }
@@ -225,37 +225,37 @@ EipmPlan planEipm(const EipmParams& p) {
   planSagittal(p, plan);
   planFrontal(p, plan);
   // Derived timing: stance = one half cycle plus the preceding double support.
-  const double t_ds = plan.half_cycle - plan.events[2];
-  plan.cycle = 2.0 * plan.half_cycle;
-  plan.speed = p.step_length / plan.half_cycle;
-  plan.double_support_fraction = t_ds / plan.cycle;
-  plan.stance_fraction = (plan.half_cycle + t_ds) / plan.cycle;
+  const double tDs = plan.halfCycle - plan.events[2];
+  plan.cycle = 2.0 * plan.halfCycle;
+  plan.speed = p.stepLength / plan.halfCycle;
+  plan.doubleSupportFraction = tDs / plan.cycle;
+  plan.stanceFraction = (plan.halfCycle + tDs) / plan.cycle;
   return plan;
 }
 
-EipmMargins eipmMargins(const EipmParams& p, double drop_floor) {
+EipmMargins eipmMargins(const EipmParams& p, double dropFloor) {
   const Postures b = boundaryPostures(p);
   const auto& x = b.x;
   const auto& a = b.a;
   EipmMargins m;
-  m.hr_after_oto = x[1] - x[0];
-  m.oic_after_hr = x[2] - x[1];
-  m.accel_drop = (a[2] - a[4]) / b.kv;
+  m.hrAfterOto = x[1] - x[0];
+  m.oicAfterHr = x[2] - x[1];
+  m.accelDrop = (a[2] - a[4]) / b.kv;
   // x_MS - x_OIC = ((x_OIC - x_TO) a_TO - K) / (a_OIC - a_TO), x_TO - x_MS = ((x_TO - x_OIC) a_OIC + K) / (...),
   // with the denominator floored so that both stay finite and keep their sign through a_OIC = a_TO.
-  const double den = b.kv * std::max(m.accel_drop, drop_floor);
-  m.ms_after_oic = ((x[2] - x[4]) * a[4] - b.known) / den;
-  m.ms_before_to = ((x[4] - x[2]) * a[2] + b.known) / den;
+  const double den = b.kv * std::max(m.accelDrop, dropFloor);
+  m.msAfterOic = ((x[2] - x[4]) * a[4] - b.known) / den;
+  m.msBeforeTo = ((x[4] - x[2]) * a[2] + b.known) / den;
   // v^2 along the four stages (trapezoid rule on a linear in x), from v_oto^2, any sign.
-  const double xs[5] = {x[0], x[1], x[2], x[2] + m.ms_after_oic, x[4]};
-  double w = p.v_oto * p.v_oto;
-  m.min_speed_sq = w;
+  const double xs[5] = {x[0], x[1], x[2], x[2] + m.msAfterOic, x[4]};
+  double w = p.vOto * p.vOto;
+  m.minSpeedSq = w;
   for (int i = 0; i < 4; ++i) {
     const double dx = xs[i + 1] - xs[i];
-    m.min_speed_sq = std::min(m.min_speed_sq, stageMinSquaredVelocity(dx, w, a[i], a[i + 1]));
+    m.minSpeedSq = std::min(m.minSpeedSq, stageMinSquaredVelocity(dx, w, a[i], a[i + 1]));
     w += dx * (a[i] + a[i + 1]);
   }
-  m.min_speed_sq -= kStopFractionSq * p.v_oto * p.v_oto;
+  m.minSpeedSq -= kStopFractionSq * p.vOto * p.vOto;
   return m;
 }
 
@@ -264,17 +264,17 @@ EipmSample sampleEipm(const EipmPlan& plan, double t) {
   // Cycle n, half h, time tau within the half cycle.
   const double n = std::floor(t / plan.cycle);
   double tm = t - n * plan.cycle;
-  const int h = tm >= plan.half_cycle ? 1 : 0;
-  double tau = tm - h * plan.half_cycle;
+  const int h = tm >= plan.halfCycle ? 1 : 0;
+  double tau = tm - h * plan.halfCycle;
   if (tau < 0.0) tau = 0.0;
-  if (tau > plan.half_cycle) tau = plan.half_cycle;
+  if (tau > plan.halfCycle) tau = plan.halfCycle;
   // Sagittal stage and the stance ankle position.
   int i = 0;
   while (i < 3 && tau >= plan.events[i + 1]) ++i;
   const EipmStage& sg = plan.sagittal[i];
   const double ts = tau - sg.t0;
   const StageEval e = evalStage(sg, ts);
-  const double ankle = (2.0 * n + h) * p.step_length;
+  const double ankle = (2.0 * n + h) * p.stepLength;
   // Frontal stage, mirrored for the left stance half.
   const EipmStage& fr = plan.frontal[i < 2 ? 0 : 1];
   const double tf = tau - fr.t0;
@@ -288,19 +288,19 @@ EipmSample sampleEipm(const EipmPlan& plan, double t) {
   out.stage = i;
   out.support = i >= 2 ? EipmSupport::kDouble : (h ? EipmSupport::kLeft : EipmSupport::kRight);
   out.cog = {ankle + e.x, m * f.x, p.height};
-  out.cog_vel = {e.v, m * f.v, 0.0};
-  out.cog_acc = {e.a, m * f.a, 0.0};
+  out.cogVel = {e.v, m * f.v, 0.0};
+  out.cogAcc = {e.a, m * f.a, 0.0};
   out.zmp = {ankle + stageZmp(sg, e.x), m * stageZmp(fr, f.x)};
   out.force = p.mass * Eigen::Vector3d(e.a, m * f.a, p.gravity);
-  out.ang_mom = {m * stageAngularMomentum(fr, f, tf, p.mass, p.gravity, p.height),
+  out.angMom = {m * stageAngularMomentum(fr, f, tf, p.mass, p.gravity, p.height),
                  stageAngularMomentum(sg, e, ts, p.mass, p.gravity, p.height), 0.0};
-  out.ang_mom_rate = {m * stageMoment(fr, f, p.mass, p.gravity, p.height),
+  out.angMomRate = {m * stageMoment(fr, f, p.mass, p.gravity, p.height),
                       stageMoment(sg, e, p.mass, p.gravity, p.height), 0.0};
   return out;
 }
 
 double eipmEventTime(const EipmPlan& plan, int half, EipmEvent event) {
-  return half * plan.half_cycle + plan.events[static_cast<int>(event)];
+  return half * plan.halfCycle + plan.events[static_cast<int>(event)];
 }
 
 }  // namespace gaitapp

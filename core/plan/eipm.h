@@ -21,22 +21,22 @@ namespace gaitapp {
 /// (docs/eipm.md, section 5).
 struct EipmParams {
   // Fixed settings.
-  double mass = 75.0;          // body mass, kg
-  double gravity = 9.81;       // gravitational acceleration, m/s^2
-  double height = 0.97;        // COG height H (constant), m
-  double step_length = 0.68;   // ankle-to-ankle distance of one step, m
-  double heel = -0.07;         // heel position relative to the ankle (forward), m
-  double metatarsal = 0.13;    // metatarsal heads relative to the ankle, m
-  double toe = 0.19;           // tip of the toes relative to the ankle, m
-  double pivot_height = 0.15;  // r: sagittal ground force passes r above the COG, m
+  double mass = 75.0;         // body mass, kg
+  double gravity = 9.81;      // gravitational acceleration, m/s^2
+  double height = 0.97;       // COG height H (constant), m
+  double stepLength = 0.68;   // ankle-to-ankle distance of one step, m
+  double heel = -0.07;        // heel position relative to the ankle (forward), m
+  double metatarsal = 0.13;   // metatarsal heads relative to the ankle, m
+  double toe = 0.19;          // tip of the toes relative to the ankle, m
+  double pivotHeight = 0.15;  // r: sagittal ground force passes r above the COG, m
   // Sagittal parameters (paper A1).
-  double x_oto = -0.20;        // COG at other-toe-off, rel. stance ankle, m
-  double x_hr = 0.15;          // COG at heel rise, rel. stance ankle, m
-  double x_oic = 0.34;         // COG at opposite initial contact, rel. stance ankle, m
-  double v_oto = 1.38;         // forward COG velocity at other-toe-off, m/s
+  double xOto = -0.20;        // COG at other-toe-off, rel. stance ankle, m
+  double xHr = 0.15;          // COG at heel rise, rel. stance ankle, m
+  double xOic = 0.34;         // COG at opposite initial contact, rel. stance ankle, m
+  double vOto = 1.38;         // forward COG velocity at other-toe-off, m/s
   // Frontal parameters (paper A2).
-  double s = 0.065;            // lateral COG-to-stance-ZMP distance at OTO and OIC, m
-  double c_y = 1.0;            // frontal force-direction coefficient (1: no frontal moment), -
+  double s = 0.065;           // lateral COG-to-stance-ZMP distance at OTO and OIC, m
+  double cY = 1.0;            // frontal force-direction coefficient (1: no frontal moment), -
 };
 
 /// Gait events of a half cycle, in time order.
@@ -53,19 +53,19 @@ struct EipmPlan {
   // Frontal stages single support (OTO->OIC), double support (OIC->TO); world y.
   std::array<EipmStage, 2> frontal;
   std::array<double, 5> events{};        // OTO, HR, OIC, MS, TO within the half cycle, s
-  std::array<double, 5> x_events{};      // COG x at those events, rel. stance ankle, m
-  std::array<double, 5> v_events{};      // COG forward velocity at those events, m/s
-  std::array<double, 5> a_events{};      // COG forward acceleration at those events, m/s^2
-  std::array<double, 5> zmp_events{};    // ZMP x at those events, rel. stance ankle, m
-  double half_cycle = 0;                 // one step, s
+  std::array<double, 5> xEvents{};       // COG x at those events, rel. stance ankle, m
+  std::array<double, 5> vEvents{};       // COG forward velocity at those events, m/s
+  std::array<double, 5> aEvents{};       // COG forward acceleration at those events, m/s^2
+  std::array<double, 5> zmpEvents{};     // ZMP x at those events, rel. stance ankle, m
+  double halfCycle = 0;                  // one step, s
   double cycle = 0;                      // gait cycle (two steps), s
   double speed = 0;                      // mean forward speed, m/s
-  double stance_fraction = 0;            // stance time / cycle, -
-  double double_support_fraction = 0;    // one double-support period / cycle, -
+  double stanceFraction = 0;             // stance time / cycle, -
+  double doubleSupportFraction = 0;      // one double-support period / cycle, -
   double beta = 0;                       // frontal: COG travel 2 beta in double support, m
-  double step_width = 0;                 // lateral ankle distance 2 s + 2 beta, m
-  double v_ex = 0;                       // lateral COG speed at OTO and OIC, m/s
-  double c_3 = 0;                        // frontal double-support EIPM coefficient, -
+  double stepWidth = 0;                  // lateral ankle distance 2 s + 2 beta, m
+  double vEx = 0;                        // lateral COG speed at OTO and OIC, m/s
+  double c3 = 0;                         // frontal double-support EIPM coefficient, -
 };
 
 /// The planned state at one instant. Angular momentum is about the COG: x component in the
@@ -74,12 +74,12 @@ struct EipmPlan {
 struct EipmSample {
   double t = 0;                   // time, s
   Eigen::Vector3d cog;            // COG position (z = H), m
-  Eigen::Vector3d cog_vel;        // COG velocity, m/s
-  Eigen::Vector3d cog_acc;        // COG acceleration, m/s^2
+  Eigen::Vector3d cogVel;         // COG velocity, m/s
+  Eigen::Vector3d cogAcc;         // COG acceleration, m/s^2
   Eigen::Vector2d zmp;            // ZMP on the ground (x, y), m
   Eigen::Vector3d force;          // total ground reaction force m (x'', y'', g), N
-  Eigen::Vector3d ang_mom;        // angular momentum about the COG, kg m^2/s
-  Eigen::Vector3d ang_mom_rate;   // its rate = moment of the ground force about the COG, N m
+  Eigen::Vector3d angMom;         // angular momentum about the COG, kg m^2/s
+  Eigen::Vector3d angMomRate;     // its rate = moment of the ground force about the COG, N m
   EipmSupport support = EipmSupport::kRight;
   int half = 0;                   // 0: right stance half cycle, 1: left stance
   double tau = 0;                 // time within the half cycle, s
@@ -93,19 +93,19 @@ EipmPlan planEipm(const EipmParams& p);
 /// The closed-form feasibility margins of the sagittal half cycle (docs/eipm.md, section 3.6):
 /// finite and continuous for every finite p, never throws. For settings that planEipm accepts
 /// and v_oto, s, c_y > 0, planEipm(p) succeeds exactly when every margin is > 0 (the accel
-/// margin > 1e-12 / k_v). The two MS margins divide by k_v max(accel_drop, drop_floor): they are
-/// the plan's x_MS - x_OIC and x_TO - x_MS wherever accel_drop >= drop_floor, with the same
+/// margin > 1e-12 / k_v). The two MS margins divide by k_v max(accelDrop, dropFloor): they are
+/// the plan's x_MS - x_OIC and x_TO - x_MS wherever accelDrop >= dropFloor, with the same
 /// sign everywhere.
 struct EipmMargins {
-  double hr_after_oto = 0;  // x_hr - x_oto, m
-  double oic_after_hr = 0;  // x_oic - x_hr, m
-  double accel_drop = 0;    // (a_OIC - a_TO) / k_v = (x_oic - toe) - (x_oto - heel), m
-  double ms_after_oic = 0;  // x_MS - x_OIC, m
-  double ms_before_to = 0;  // x_TO - x_MS = x_oto + L - x_MS, m
-  double min_speed_sq = 0;  // smallest squared forward COG velocity over the half cycle less
-                            // (1e-3 v_oto)^2 (slower counts as stopped), m^2/s^2
+  double hrAfterOto = 0;  // x_hr - x_oto, m
+  double oicAfterHr = 0;  // x_oic - x_hr, m
+  double accelDrop = 0;   // (a_OIC - a_TO) / k_v = (x_oic - toe) - (x_oto - heel), m
+  double msAfterOic = 0;  // x_MS - x_OIC, m
+  double msBeforeTo = 0;  // x_TO - x_MS = x_oto + L - x_MS, m
+  double minSpeedSq = 0;  // smallest squared forward COG velocity over the half cycle less
+                          // (1e-3 v_oto)^2 (slower counts as stopped), m^2/s^2
 };
-EipmMargins eipmMargins(const EipmParams& p, double drop_floor);
+EipmMargins eipmMargins(const EipmParams& p, double dropFloor);
 
 /// Samples the plan at any time t (periodic, advancing one stride 2 L per cycle). No allocation.
 EipmSample sampleEipm(const EipmPlan& plan, double t);

@@ -90,14 +90,14 @@ double stageMoment(const EipmStage& s, const StageEval& e, double mass, double g
 double stageAngularMomentum(const EipmStage& s, const StageEval& e, double tau, double mass,
                             double gravity, double height) {
   // int (x - zmp) = (1 - slope) X - offset tau; int x'' = v - v0.
-  const double gx = gravity * ((1.0 - s.zmp_slope) * e.X - s.zmp_offset * tau);
+  const double gx = gravity * ((1.0 - s.zmpSlope) * e.X - s.zmpOffset * tau);
   return s.L0 + s.sigma * mass * (gx - height * (e.v - s.v0));
 }
 
 double stageAngularMomentumIntegral(const EipmStage& s, const StageEval& e, double tau,
                                     double mass, double gravity, double height) {
   // int int (x - zmp) = (1 - slope) XX - offset tau^2 / 2; int (v - v0) = x - x0 - v0 tau.
-  const double gx = gravity * ((1.0 - s.zmp_slope) * e.XX - 0.5 * s.zmp_offset * tau * tau);
+  const double gx = gravity * ((1.0 - s.zmpSlope) * e.XX - 0.5 * s.zmpOffset * tau * tau);
   return s.L0 * tau + s.sigma * mass * (gx - height * (e.x - s.x0 - s.v0 * tau));
 }
 

@@ -11,18 +11,18 @@ namespace gaitapp {
 /// A stage of one plane, in that plane's frame. All closed forms take the stage-local time
 /// tau = t - t0 in [0, duration].
 struct EipmStage {
-  double t0 = 0;          // start time within the half cycle, s
-  double duration = 0;    // stage length, s
-  double x0 = 0;          // COG position at the start, m
-  double v0 = 0;          // COG velocity at the start, m/s
-  double a0 = 0;          // COG acceleration at the start, m/s^2
-  double k = 0;           // x'' = k x + e with e = a0 - k x0; k = g c / H, 1/s^2
-  double c = 0;           // EIPM coefficient of paper eq. 10 (x'' = g/H (c x + d)), -
-  double d = 0;           // EIPM coefficient of paper eq. 10, m
-  double zmp_slope = 0;   // zmp = zmp_slope * x + zmp_offset (paper eq. 13, a_i), -
-  double zmp_offset = 0;  // (paper eq. 13, b_i), m
-  double sigma = 1;       // +1: sagittal moment about +y; -1: frontal moment about +x
-  double L0 = 0;          // angular momentum about the COG at the start, kg m^2/s
+  double t0 = 0;         // start time within the half cycle, s
+  double duration = 0;   // stage length, s
+  double x0 = 0;         // COG position at the start, m
+  double v0 = 0;         // COG velocity at the start, m/s
+  double a0 = 0;         // COG acceleration at the start, m/s^2
+  double k = 0;          // x'' = k x + e with e = a0 - k x0; k = g c / H, 1/s^2
+  double c = 0;          // EIPM coefficient of paper eq. 10 (x'' = g/H (c x + d)), -
+  double d = 0;          // EIPM coefficient of paper eq. 10, m
+  double zmpSlope = 0;   // zmp = zmpSlope * x + zmpOffset (paper eq. 13, a_i), -
+  double zmpOffset = 0;  // (paper eq. 13, b_i), m
+  double sigma = 1;      // +1: sagittal moment about +y; -1: frontal moment about +x
+  double L0 = 0;         // angular momentum about the COG at the start, kg m^2/s
 };
 
 /// Closed-form state of a stage at local time tau.
@@ -53,7 +53,7 @@ double stageTimeToReach(double k, double dx, double v0, double v1);
 double stageMinSquaredVelocity(double dx, double v0sq, double a0, double a1);
 
 /// ZMP when the COG is at x, m.
-inline double stageZmp(const EipmStage& s, double x) { return s.zmp_slope * x + s.zmp_offset; }
+inline double stageZmp(const EipmStage& s, double x) { return s.zmpSlope * x + s.zmpOffset; }
 
 /// Moment about the COG of the ground force m (x'', g) applied at the ZMP, N m:
 /// sigma * m (g (x - zmp) - H x'').

@@ -93,13 +93,13 @@ VerticalMotion::VerticalMotion(const EipmPlan& plan, const VerticalProfile& prof
   const EipmParams& p = plan.params;
   if (prof_.kind == VerticalProfile::Kind::kArc) {
     // The arc must reach every COG position of single support and the next OTO.
-    const double reach = std::max(std::abs(plan.x_events[0] - prof_.apex), std::abs(plan.x_events[2] - prof_.apex));
+    const double reach = std::max(std::abs(plan.xEvents[0] - prof_.apex), std::abs(plan.xEvents[2] - prof_.apex));
     if (!(prof_.radius > reach))
       throw InputError(SourceLoc{"", 0, "eipm.vertical_radius"},
                        "vertical_radius " + std::to_string(prof_.radius) +
                            " m is shorter than the COG's distance from the arc's apex (" + std::to_string(reach) + " m)");
-    oic_ = arcAt(plan.x_events[2], plan.v_events[2], plan.a_events[2]);
-    to_ = arcAt(plan.x_events[4] - p.step_length, plan.v_events[4], plan.a_events[4]);
+    oic_ = arcAt(plan.xEvents[2], plan.vEvents[2], plan.aEvents[2]);
+    to_ = arcAt(plan.xEvents[4] - p.stepLength, plan.vEvents[4], plan.aEvents[4]);
   }
   // Nodes: each of the four sagittal stages uniformly, so that every event where the moment
   // has a kink or (frontal) a jump is a node. Each node keeps the rate leaving it to the right
@@ -120,15 +120,15 @@ VerticalMotion::VerticalMotion(const EipmPlan& plan, const VerticalProfile& prof
   // Moments of the ground force at the planned ZMP about the COG (right-stance half, EIPM world).
   auto moment = [&](double tau, double& my, double& mx) {
     const EipmSample s = sampleEipm(plan, std::clamp(tau, 0.0, half_ * (1 - 1e-12)));
-    const HeightSample h = height(tau, s.cog.x(), s.cog_vel.x(), s.cog_acc.x());
-    my = p.mass * ((p.gravity + h.zdd) * (s.cog.x() - s.zmp.x()) - h.z * s.cog_acc.x());
+    const HeightSample h = height(tau, s.cog.x(), s.cogVel.x(), s.cogAcc.x());
+    my = p.mass * ((p.gravity + h.zdd) * (s.cog.x() - s.zmp.x()) - h.z * s.cogAcc.x());
     // Frontal: the EIPM's rate, unless under this height it would put the ZMP farther than
     // the limit from the stance foot's line in single support; then the ZMP sits at the limit.
-    mx = s.ang_mom_rate.x();
+    mx = s.angMomRate.x();
     if (s.support != EipmSupport::kDouble) {
-      const double zmp = s.cog.y() + (mx / p.mass - h.z * s.cog_acc.y()) / (p.gravity + h.zdd);
-      const double lim = prof_.zmp_lateral_limit, c = std::clamp(zmp, s.zmp.y() - lim, s.zmp.y() + lim);
-      if (c != zmp) mx = p.mass * ((p.gravity + h.zdd) * (c - s.cog.y()) + h.z * s.cog_acc.y());
+      const double zmp = s.cog.y() + (mx / p.mass - h.z * s.cogAcc.y()) / (p.gravity + h.zdd);
+      const double lim = prof_.zmpLateralLimit, c = std::clamp(zmp, s.zmp.y() - lim, s.zmp.y() + lim);
+      if (c != zmp) mx = p.mass * ((p.gravity + h.zdd) * (c - s.cog.y()) + h.z * s.cogAcc.y());
     }
   };
   Ly_.assign(nodes, 0.0);

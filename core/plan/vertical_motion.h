@@ -36,7 +36,7 @@ struct VerticalProfile {
   double apex = 0;       // COG x over the stance ankle at the top of the arc (kArc), m
   // Frontal: the largest lateral distance of the ZMP from the stance foot's line in single
   // support (0: the ZMP stays on the line; +inf: the EIPM's frontal momentum unchanged), m.
-  double zmp_lateral_limit = 0.03;
+  double zmpLateralLimit = 0.03;
 };
 
 /// The planned height and its rates at one time.

@@ -441,7 +441,7 @@ const QpStatus& BoxEqualityQp::solve(const Eigen::Ref<const Eigen::VectorXd>& w,
                                      const Eigen::Ref<const Eigen::VectorXd>& b,
                                      const Eigen::Ref<const Eigen::VectorXd>& lb,
                                      const Eigen::Ref<const Eigen::VectorXd>& ub,
-                                     Eigen::VectorXd& x_inout) {
+                                     Eigen::VectorXd& xInout) {
   // Sizes and the invariants the caller must have validated.
   GAITAPP_DEMAND(w.size() == n_, sizeMsg("w", n_, w.size()));
   GAITAPP_DEMAND(c.size() == n_ || c.size() == 0, sizeMsg("c", n_, c.size()));
@@ -449,7 +449,7 @@ const QpStatus& BoxEqualityQp::solve(const Eigen::Ref<const Eigen::VectorXd>& w,
                  sizeMsg("A rows", m_, A.rows()) + "; " + sizeMsg("A cols", n_, A.cols()));
   GAITAPP_DEMAND(b.size() == m_, sizeMsg("b", m_, b.size()));
   GAITAPP_DEMAND(lb.size() == n_ && ub.size() == n_, sizeMsg("lb/ub", n_, lb.size()));
-  GAITAPP_DEMAND(x_inout.size() == n_, sizeMsg("x_inout", n_, x_inout.size()));
+  GAITAPP_DEMAND(xInout.size() == n_, sizeMsg("x_inout", n_, xInout.size()));
   GAITAPP_DEMAND((w.array() > 0.0).all(), "BoxEqualityQp: weights must be > 0");
   GAITAPP_DEMAND((lb.array() <= ub.array()).all(), "BoxEqualityQp: needs lb <= ub");
   const Problem p{w, c, A, b, lb, ub, c.size() == n_};
@@ -463,7 +463,7 @@ const QpStatus& BoxEqualityQp::solve(const Eigen::Ref<const Eigen::VectorXd>& w,
   scaleM_ = tm_.maxCoeff() > 0.0 ? tm_.maxCoeff() : 1.0;
 
   // Phase A: Newton on the dual of A x = b from the warm start.
-  if (!haveDual_) fitMultipliers(p, x_inout);
+  if (!haveDual_) fitMultipliers(p, xInout);
   int iterations = 0;
   const Step a = runNewton(p, 0.0, opt_.maxIterations, iterations);
   QpStatus::Code code = QpStatus::Code::Converged;
@@ -495,7 +495,7 @@ const QpStatus& BoxEqualityQp::solve(const Eigen::Ref<const Eigen::VectorXd>& w,
   }
   status_.iterations = iterations;
   finish(p, code);
-  x_inout = x_;
+  xInout = x_;
   return status_;
 }
 

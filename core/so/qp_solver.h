@@ -48,7 +48,7 @@ class BoxEqualityQp {
   explicit BoxEqualityQp(int n, int m, QpOptions options = {});
 
   /// Solves the QP. w, lb, ub: (n); c: (n) or empty (no linear term); A: (m x n); b: (m).
-  /// Bounds may be +-infinity; lb == ub fixes a variable. x_inout: (n) on return the
+  /// Bounds may be +-infinity; lb == ub fixes a variable. xInout: (n) on return the
   /// solution, always within bounds. On entry it seeds the multipliers when there is no
   /// warm start from a previous solve (first call, after resetWarmStart() or after an
   /// infeasible frame). Inputs must be finite (the caller reports NaNs with frame context).
@@ -58,9 +58,9 @@ class BoxEqualityQp {
                         const Eigen::Ref<const Eigen::MatrixXd>& A,
                         const Eigen::Ref<const Eigen::VectorXd>& b,
                         const Eigen::Ref<const Eigen::VectorXd>& lb,
-                        const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::VectorXd& x_inout);
+                        const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::VectorXd& xInout);
 
-  /// Forget the multipliers of the previous solve (next solve starts from x_inout).
+  /// Forget the multipliers of the previous solve (next solve starts from xInout).
   void resetWarmStart() { haveDual_ = false; }
 
   /// Multipliers lambda of A x = b at the last solution: w.*x + c - A'lambda is the bound

@@ -74,15 +74,15 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
   const PropertyMap& p = study.pipeline;
   // Every <pipeline> setting, once: its key and the field it sets (defaults: PipelineSettings).
   const std::pair<const char*, double*> numbers[] = {
-      {"foot.clearance", &s.foot.clearance}, {"foot.pitch_ic", &s.foot.pitch_ic},     {"foot.pitch_to", &s.foot.pitch_to},
-      {"foot.mtp_to", &s.foot.mtp_to},       {"foot.tip_roll", &s.foot.tip_roll},     {"foot.mtp_return", &s.foot.mtp_return},
-      {"foot.l_s", &s.foot.l_s},             {"foot.apex_time", &s.foot.apex_time},   {"foot.half_width", &s.footHalfWidth},
-      {"ik.kp", &s.ik.kp},                   {"ik.kd", &s.ik.kd},                     {"ik.posture_k", &s.ik.posture_k},
-      {"ik.posture_d", &s.ik.posture_d},     {"ik.reg_weight", &s.ik.reg_weight},
-      {"ik.vertical_momentum_weight", &s.ik.vertical_momentum_weight}};
-  const std::pair<const char*, bool*> flags[] = {{"foot.toe_clearance", &s.foot.toe_clearance},
+      {"foot.clearance", &s.foot.clearance}, {"foot.pitch_ic", &s.foot.pitchIc},     {"foot.pitch_to", &s.foot.pitchTo},
+      {"foot.mtp_to", &s.foot.mtpTo},       {"foot.tip_roll", &s.foot.tipRoll},     {"foot.mtp_return", &s.foot.mtpReturn},
+      {"foot.l_s", &s.foot.lS},             {"foot.apex_time", &s.foot.apexTime},   {"foot.half_width", &s.footHalfWidth},
+      {"ik.kp", &s.ik.kp},                   {"ik.kd", &s.ik.kd},                     {"ik.posture_k", &s.ik.postureK},
+      {"ik.posture_d", &s.ik.postureD},     {"ik.reg_weight", &s.ik.regWeight},
+      {"ik.vertical_momentum_weight", &s.ik.verticalMomentumWeight}};
+  const std::pair<const char*, bool*> flags[] = {{"foot.toe_clearance", &s.foot.toeClearance},
                                                  {"include_passive", &s.includePassive},
-                                                 {"ik.vertical_momentum_hard", &s.ik.vertical_momentum_hard},
+                                                 {"ik.vertical_momentum_hard", &s.ik.verticalMomentumHard},
                                                  {"ik.adapt_sagittal_momentum", &s.adaptSagittalMomentum}};
   std::vector<std::string> known;
   for (const auto& [key, field] : numbers) known.push_back(key);

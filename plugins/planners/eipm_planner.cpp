@@ -28,34 +28,34 @@ class EipmGaitPlan : public GaitPlan {
   EipmGaitPlan& operator=(const EipmGaitPlan&) = delete;
   double cycleTime() const override { return plan_.cycle; }
   double speed() const override { return plan_.speed; }
-  double stepLength() const override { return plan_.params.step_length; }
-  double stepWidth() const override { return plan_.step_width; }
-  double stanceFraction() const override { return plan_.stance_fraction; }
+  double stepLength() const override { return plan_.params.stepLength; }
+  double stepWidth() const override { return plan_.stepWidth; }
+  double stanceFraction() const override { return plan_.stanceFraction; }
 
   void sample(double t, PlanSample& out) const override {
     EipmSample s = sampleEipm(plan_, t);
     if (varying_) {
-      const HeightSample h = vertical_.height(s.tau, s.cog.x() - s.ankle, s.cog_vel.x(), s.cog_acc.x());
+      const HeightSample h = vertical_.height(s.tau, s.cog.x() - s.ankle, s.cogVel.x(), s.cogAcc.x());
       s.cog.z() = h.z;
-      s.cog_vel.z() = h.zd;
-      s.cog_acc.z() = h.zdd;
+      s.cogVel.z() = h.zd;
+      s.cogAcc.z() = h.zdd;
       s.force.z() = plan_.params.mass * (plan_.params.gravity + h.zdd);
-      vertical_.momentum(s.tau, s.half, s.ang_mom, s.ang_mom_rate);
+      vertical_.momentum(s.tau, s.half, s.angMom, s.angMomRate);
     }
     out.cog = toGround(s.cog);
-    out.cogVel = toGround(s.cog_vel);
-    out.cogAcc = toGround(s.cog_acc);
+    out.cogVel = toGround(s.cogVel);
+    out.cogAcc = toGround(s.cogAcc);
     out.zmp = toGround(Eigen::Vector3d(s.zmp.x(), s.zmp.y(), 0));
     out.force = toGround(s.force);
-    out.angMom = toGround(s.ang_mom);
-    out.angMomRate = toGround(s.ang_mom_rate);
+    out.angMom = toGround(s.angMom);
+    out.angMomRate = toGround(s.angMomRate);
     out.stance = {s.support != EipmSupport::kLeft, s.support != EipmSupport::kRight};
   }
 
   // Right foot: stance in half cycle 0 (from OIC of the previous half 1 to TO); left: half 1.
   std::vector<StanceKeyframes> stancePhases(int side, double t0, double t1) const override {
-    const double T = plan_.cycle, h = plan_.half_cycle, L = plan_.params.step_length;
-    const double lateral = 0.5 * plan_.step_width;
+    const double T = plan_.cycle, h = plan_.halfCycle, L = plan_.params.stepLength;
+    const double lateral = 0.5 * plan_.stepWidth;
     std::vector<StanceKeyframes> out;
     for (int n = static_cast<int>(std::floor(t0 / T)) - 1; n <= static_cast<int>(std::ceil(t1 / T)) + 1; ++n) {
       const double start = n * T + side * h;  // OTO of the stance half cycle
@@ -81,8 +81,8 @@ class EipmGaitPlan : public GaitPlan {
   // stance half cycle (the left one is its mirror image), ground frame. Nothing allocated.
   double supportMargin(double halfWidth) const {
     const EipmParams& e = plan_.params;
-    const double lateral = 0.5 * plan_.step_width;
-    const double back = e.toe, front = e.step_length + e.heel;  // rel. the right ankle at x = 0
+    const double lateral = 0.5 * plan_.stepWidth;
+    const double back = e.toe, front = e.stepLength + e.heel;  // rel. the right ankle at x = 0
     // 24 samples in each double-support stage (OIC->MS, MS->TO: the second can be very short
     // and carries the ZMP's jump to the leading heel), and TO itself.
     constexpr int kPerStage = 24;
@@ -134,8 +134,8 @@ VerticalProfile readVerticalProfile(const PropertyMap& props) {
     throw InputError(props.locOf("vertical_profile"),
                      "vertical_profile must be constant, cosine or arc, got '" + kind + "'");
   }
-  v.zmp_lateral_limit = props.getDouble("zmp_lateral_limit", v.zmp_lateral_limit);
-  if (!(v.zmp_lateral_limit >= 0))
+  v.zmpLateralLimit = props.getDouble("zmp_lateral_limit", v.zmpLateralLimit);
+  if (!(v.zmpLateralLimit >= 0))
     throw InputError(props.locOf("zmp_lateral_limit"), "zmp_lateral_limit must be >= 0 m");
   if (v.kind != VerticalProfile::Kind::kCosine && props.has("vertical_amplitude"))
     throw InputError(props.locOf("vertical_amplitude"), "vertical_amplitude applies to vertical_profile cosine only");
@@ -155,12 +155,12 @@ struct ParamDef {
 
 // The six parameters p of the paper (A1, A2) with default bounds.
 const ParamDef kParams[] = {
-    {"x_oto", "COG x at other-toe-off, from the stance ankle", "m", &EipmParams::x_oto, -0.40, 0.0},
-    {"x_hr", "COG x at heel rise, from the stance ankle", "m", &EipmParams::x_hr, 0.0, 0.40},
-    {"x_oic", "COG x at opposite initial contact, from the stance ankle", "m", &EipmParams::x_oic, 0.10, 0.60},
-    {"v_oto", "forward COG velocity at other-toe-off", "m/s", &EipmParams::v_oto, 0.5, 2.5},
+    {"x_oto", "COG x at other-toe-off, from the stance ankle", "m", &EipmParams::xOto, -0.40, 0.0},
+    {"x_hr", "COG x at heel rise, from the stance ankle", "m", &EipmParams::xHr, 0.0, 0.40},
+    {"x_oic", "COG x at opposite initial contact, from the stance ankle", "m", &EipmParams::xOic, 0.10, 0.60},
+    {"v_oto", "forward COG velocity at other-toe-off", "m/s", &EipmParams::vOto, 0.5, 2.5},
     {"s", "lateral COG-to-stance-ZMP distance at OTO and OIC (feet 2s+2beta apart)", "m", &EipmParams::s, 0.01, 0.20},
-    {"c_y", "frontal ground-force direction coefficient (1: force through the COG)", "-", &EipmParams::c_y, 0.2, 4.0},
+    {"c_y", "frontal ground-force direction coefficient (1: force through the COG)", "-", &EipmParams::cY, 0.2, 4.0},
 };
 
 // Fixed settings read from the study (mass, gravity and foot geometry come from the model).
@@ -174,12 +174,12 @@ const SettingDef kSettings[] = {
     {"mass", "body mass (default: the model's)", "kg", &EipmParams::mass},
     {"gravity", "gravitational acceleration (default: the model's)", "m/s^2", &EipmParams::gravity},
     {"height", "COG height H", "m", &EipmParams::height},
-    {"step_length", "ankle-to-ankle distance of one step", "m", &EipmParams::step_length},
+    {"step_length", "ankle-to-ankle distance of one step", "m", &EipmParams::stepLength},
     {"heel", "heel relative to the ankle, forward (default: the model's foot)", "m", &EipmParams::heel},
     {"metatarsal", "metatarsal heads relative to the ankle (default: the model's foot)", "m", &EipmParams::metatarsal},
     {"toe", "toe tip relative to the ankle (default: the model's foot)", "m", &EipmParams::toe},
     {"pivot_height", "sagittal ground force passes this far above the COG (docs/eipm.md)", "m",
-     &EipmParams::pivot_height},
+     &EipmParams::pivotHeight},
 };
 
 // The constraints g(p) >= 0 (docs/eipm.md 3.6-3.7); g = margin - clearance. Clearances: 1 cm
@@ -251,10 +251,10 @@ class EipmPlanner : public Planner {
   void constraintValues(const Eigen::VectorXd& p, Eigen::VectorXd& g) const override {
     const EipmParams e = paramsOf(p);
     const EipmMargins m = eipmMargins(e, kDropFloor);
-    double margin[8] = {m.hr_after_oto, m.oic_after_hr, m.accel_drop, m.ms_after_oic,
-                        m.ms_before_to, m.min_speed_sq, -halfWidth_, 0.0};
+    double margin[8] = {m.hrAfterOto, m.oicAfterHr, m.accelDrop, m.msAfterOic,
+                        m.msBeforeTo, m.minSpeedSq, -halfWidth_, 0.0};
     // The arc reaches the COG at OTO and OIC (core/plan/vertical_motion.cpp).
-    margin[kArcReach] = vertical_.radius - std::max(std::abs(e.x_oto - vertical_.apex), std::abs(e.x_oic - vertical_.apex));
+    margin[kArcReach] = vertical_.radius - std::max(std::abs(e.xOto - vertical_.apex), std::abs(e.xOic - vertical_.apex));
     // The ZMP margin needs the plan; where there is none it is -foot_half_width (sign only).
     bool plannable = true;
     for (size_t j = 0; j < constraints_.size(); ++j)

@@ -28,13 +28,13 @@ struct PeriodicMotionTest : ::testing::Test {
     const double T = plan->cycleTime();
     PlanTargets tg(*model, *plan, ps.foot, 0, 3 * T);
     WholeBodyIkSettings s = ps.ik;
-    s.check_ranges = checkRanges;
+    s.checkRanges = checkRanges;
     if (adapt) {
-      s.sagittal_period = T / 2;
-      s.sagittal_freeze = 2 * T;
+      s.sagittalPeriod = T / 2;
+      s.sagittalFreeze = 2 * T;
     } else {
-      s.max_position_error = 1;
-      s.max_orientation_error = 10;
+      s.maxPositionError = 1;
+      s.maxOrientationError = 10;
     }
     return solveWholeBodyMotion(*model, tg, 0, 3 * T, s);
   }
@@ -73,10 +73,10 @@ TEST_F(PeriodicMotionTest, AdaptedConstantGivesAPeriodicThirdCycle) {
   }
   EXPECT_TRUE(worst.within(0.03));  // rad or m; measured 0.019 (arm flexion, the slowest mode)
   // The constant is fixed in the reported cycle, nonzero (the legs' loops about the COG).
-  const double cLast = mo.sagittal_offset.back();
+  const double cLast = mo.sagittalOffset.back();
   for (int k = 0; k < static_cast<int>(mo.time.size()); ++k)
     if (mo.time[k] >= 2 * T - 1e-9) {
-      EXPECT_DOUBLE_EQ(mo.sagittal_offset[k], cLast);
+      EXPECT_DOUBLE_EQ(mo.sagittalOffset[k], cLast);
     }
   EXPECT_LT(cLast, -0.1);
   EXPECT_GT(cLast, -1.0);

@@ -49,9 +49,9 @@ TEST_F(PlanTargetsTest, CentroidalTargetsAreThePlansAndFeetFollowTheSupport) {
     tg.eval(t, out);
     plan->sample(t, s);
     EXPECT_EQ(out.cog, s.cog);
-    EXPECT_EQ(out.cog_acc, s.cogAcc);
-    EXPECT_EQ(out.ang_mom, s.angMom);
-    EXPECT_EQ(out.ang_mom_rate, s.angMomRate);
+    EXPECT_EQ(out.cogAcc, s.cogAcc);
+    EXPECT_EQ(out.angMom, s.angMom);
+    EXPECT_EQ(out.angMomRate, s.angMomRate);
     EXPECT_EQ(out.feet[0].stance, s.stance[0]) << t;
     EXPECT_EQ(out.feet[1].stance, s.stance[1]) << t;
   }
@@ -79,14 +79,14 @@ TEST_F(PlanTargetsTest, WholeBodyIkFollowsAnEipmCycle) {
     const TaskErrors e =
         wholeBodyTaskErrors(*model, w, tg, mo.time[k], mo.q.row(k).transpose(), mo.u.row(k).transpose());
     cog.add(e.cog.norm());
-    foot.add(e.foot_pos[0].norm());
-    foot.add(e.foot_pos[1].norm());
-    h.add(std::abs(e.ang_mom.x()));
-    h.add(std::abs(e.ang_mom.z()));
-    hPeak = std::max({hPeak, std::abs(w.targets.ang_mom.x()), std::abs(w.targets.ang_mom.z())});
+    foot.add(e.footPos[0].norm());
+    foot.add(e.footPos[1].norm());
+    h.add(std::abs(e.angMom.x()));
+    h.add(std::abs(e.angMom.z()));
+    hPeak = std::max({hPeak, std::abs(w.targets.angMom.x()), std::abs(w.targets.angMom.z())});
   }
   std::printf("EIPM cycle %.3f s (%.2f m/s): cog %.3g m, feet %.3g m, h %.3g of peak %.3g; %.1f ms\n",
-              plan->cycleTime(), plan->speed(), cog, foot, h, hPeak, 1e3 * mo.wall_seconds);
+              plan->cycleTime(), plan->speed(), cog, foot, h, hPeak, 1e3 * mo.wallSeconds);
   EXPECT_TRUE(cog.within(1e-3));
   EXPECT_TRUE(foot.within(1e-3));
   EXPECT_TRUE(h.within(0.01 * hPeak));

@@ -31,7 +31,7 @@ Mismatch cycleMismatch(const test::ExampleStudy& e, bool steady) {
   const double T = plan->cycleTime();
   PlanTargets targets(*e.model, *plan, pipeline.settings().foot, 0.0, T);
   WholeBodyIkSettings ik = pipeline.settings().ik;
-  ik.sample_rate = 1.0 / T;
+  ik.sampleRate = 1.0 / T;
   const WholeBodyMotion wm = solveWholeBodyMotion(*e.model, targets, 0.0, T, ik);
   PlanSample a, b;
   plan->sample(0.0, a);

@@ -27,9 +27,9 @@ struct FootTrajectoryTest : ::testing::Test {
   // Push-off with a visible mtp part and toe-tip roll.
   static FootMotionParams params() {
     FootMotionParams p;
-    p.pitch_to = -0.7;
-    p.mtp_to = 0.4;
-    p.tip_roll = 0.4;
+    p.pitchTo = -0.7;
+    p.mtpTo = 0.4;
+    p.tipRoll = 0.4;
     return p;
   }
   FootTrajectory make(const std::string& side = "r") const {
@@ -85,8 +85,8 @@ TEST_F(FootTrajectoryTest, DerivativesEqualFiniteDifferences) {
     worstA.add(((sp.v - sm.v) / (2 * h) - s.a).norm());
     worstW.add((rotVec(sp.R * sm.R.transpose()) / (2 * h) - s.w).norm());
     worstAl.add(((sp.w - sm.w) / (2 * h) - s.alpha).norm());
-    worstV.add(std::abs((sp.mtp - sm.mtp) / (2 * h) - s.mtp_v));
-    worstA.add(std::abs((sp.mtp_v - sm.mtp_v) / (2 * h) - s.mtp_a));
+    worstV.add(std::abs((sp.mtp - sm.mtp) / (2 * h) - s.mtpV));
+    worstA.add(std::abs((sp.mtpV - sm.mtpV) / (2 * h) - s.mtpA));
     if (s.toes && sp.toes && sm.toes) {
       worstW.add((rotVec(sp.tR * sm.tR.transpose()) / (2 * h) - s.tw).norm());
       worstAl.add(((sp.tw - sm.tw) / (2 * h) - s.talpha).norm());
@@ -103,7 +103,7 @@ TEST_F(FootTrajectoryTest, PoseAndVelocityAreContinuousAtKeyframes) {
   const double e = 1e-9;
   int n = 0;
   for (const StancePhase& p : phases())
-    for (double tk : {p.t_ic, p.t_ff, p.t_hr, ft.tipRollStart(p), p.t_to, p.t_to + 0.5 * (1.1 - 0.66)}) {
+    for (double tk : {p.tIc, p.tFf, p.tHr, ft.tipRollStart(p), p.tTo, p.tTo + 0.5 * (1.1 - 0.66)}) {
       if (tk > 1.76) continue;
       FootState a, b;
       ft.eval(std::max(tk - e, 0.0), a);
@@ -113,7 +113,7 @@ TEST_F(FootTrajectoryTest, PoseAndVelocityAreContinuousAtKeyframes) {
       EXPECT_LT((a.R - b.R).norm(), 1e-7) << "t = " << tk;
       EXPECT_LT((a.w - b.w).norm(), 1e-6) << "t = " << tk;
       EXPECT_LT(std::abs(a.mtp - b.mtp), 1e-7) << "t = " << tk;
-      EXPECT_LT(std::abs(a.mtp_v - b.mtp_v), 1e-6) << "t = " << tk;
+      EXPECT_LT(std::abs(a.mtpV - b.mtpV), 1e-6) << "t = " << tk;
       ++n;
     }
   EXPECT_EQ(n, 11);
@@ -125,7 +125,7 @@ TEST_F(FootTrajectoryTest, FiniteDifferenceVelocitiesContinuousAcrossPushOffSwit
   const FootTrajectory ft = make();
   const double h = 1e-4;
   for (const StancePhase& p : phases())
-    for (double tk : {p.t_hr, ft.tipRollStart(p), p.t_to}) {
+    for (double tk : {p.tHr, ft.tipRollStart(p), p.tTo}) {
       if (tk + 2 * h > 1.76) continue;
       FootState m2, m1, c, p1, p2;
       ft.eval(tk - 2 * h, m2);
@@ -155,11 +155,11 @@ TEST_F(FootTrajectoryTest, StanceRotatesAboutHeelThenToesThenTipAndSwingArrivesA
   test::MaxError toesTurn;
   test::MaxError ballLift;
   test::MaxError slip;
-  for (double t = p.t_ic; t <= p.t_to; t += 0.005) {
+  for (double t = p.tIc; t <= p.tTo; t += 0.005) {
     ft.eval(t, s);
     EXPECT_TRUE(s.stance);
-    EXPECT_EQ(s.toes, t >= p.t_hr);
-    if (t < p.t_hr) {
+    EXPECT_EQ(s.toes, t >= p.tHr);
+    if (t < p.tHr) {
       slip.add((s.p - heel).norm());
       continue;
     }
@@ -177,9 +177,9 @@ TEST_F(FootTrajectoryTest, StanceRotatesAboutHeelThenToesThenTipAndSwingArrivesA
   EXPECT_TRUE(toesTurn.within(1e-12));
   EXPECT_TRUE(ballLift.within(1e-12));
   // Pitched up at contact; at toe off the toes pitched by |pitch_to| - mtp_to, the mtp at mtp_to.
-  ft.eval(p.t_ic, s);
+  ft.eval(p.tIc, s);
   EXPECT_NEAR(std::atan2(s.R(1, 0), s.R(0, 0)) - std::atan2(g.R_flat(1, 0), g.R_flat(0, 0)), 0.25, 1e-12);
-  ft.eval(p.t_to, s);
+  ft.eval(p.tTo, s);
   EXPECT_NEAR(rotVec(s.tR * g.R_toes_flat.transpose()).z(), -(0.7 - 0.4), 1e-12);
   EXPECT_NEAR(s.mtp, 0.4, 1e-12);
   // Lift-off forward speed l_s / T_swing, contact at rest.
@@ -188,7 +188,7 @@ TEST_F(FootTrajectoryTest, StanceRotatesAboutHeelThenToesThenTipAndSwingArrivesA
   EXPECT_FALSE(s.stance);
   EXPECT_GT(s.p.y(), 0.05);
   ft.eval(1.1, s);
-  EXPECT_LT(s.v.norm() + s.w.norm() + std::abs(s.mtp) + std::abs(s.mtp_v), 1e-12);
+  EXPECT_LT(s.v.norm() + s.w.norm() + std::abs(s.mtp) + std::abs(s.mtpV), 1e-12);
 }
 
 // Minimum foot clearance: at the heel's apex the lowest of heel point, ball and toe tip is at
@@ -209,23 +209,23 @@ TEST_F(FootTrajectoryTest, MinimumFootClearanceAtMidSwingAndNothingBelowTheGroun
   };
   FootState s;
   const double tm = ft.swingApexTime(0);
-  EXPECT_NEAR(tm, phases()[0].t_to + par.apex_time * (phases()[1].t_ic - phases()[0].t_to), 1e-15);
+  EXPECT_NEAR(tm, phases()[0].tTo + par.apexTime * (phases()[1].tIc - phases()[0].tTo), 1e-15);
   ft.eval(tm, s);
   EXPECT_NEAR(s.v.y(), 0.0, 1e-12);  // the heel's apex
   const double atMid = lowest(s);
   EXPECT_GE(atMid, 0.015 - 1e-12);
   double worst = 1;
-  for (double t = phases()[0].t_to + 0.005; t < phases()[1].t_ic; t += 0.005) {
+  for (double t = phases()[0].tTo + 0.005; t < phases()[1].tIc; t += 0.005) {
     ft.eval(t, s);
     worst = std::min(worst, lowest(s));
   }
   EXPECT_GT(worst, -1e-3);  // the apex bound is taken at 40 samples of the swing
   EXPECT_LT(std::min(atMid - 0.015, worst), 1e-3);
   // The session-2 rule: the heel `clearance` above the higher end point.
-  par.toe_clearance = false;
+  par.toeClearance = false;
   const FootTrajectory old(footGeometryFromModel(*model, "r"), par, phases());
   FootState to;
-  old.eval(phases()[0].t_to, to);
+  old.eval(phases()[0].tTo, to);
   old.eval(tm, s);
   EXPECT_NEAR(s.p.y(), to.p.y() + 0.015, 1e-12);
 }
@@ -266,19 +266,19 @@ TEST_F(FootTrajectoryTest, PushOffTargetsAgreeWithTheMtpJoint) {
 TEST_F(FootTrajectoryTest, RejectsBadKeyframesAndTimes) {
   const FootGeometry g = footGeometryFromModel(*model, "r");
   std::vector<StancePhase> bad = phases();
-  bad[0].t_hr = 0.01;  // heel rise before foot flat
+  bad[0].tHr = 0.01;  // heel rise before foot flat
   EXPECT_THROW(FootTrajectory(g, {}, bad), InputError);
   FootMotionParams mtp;
-  mtp.mtp_to = 0.7;  // more than |pitch_to|
+  mtp.mtpTo = 0.7;  // more than |pitch_to|
   EXPECT_THROW(FootTrajectory(g, mtp, phases()), InputError);
-  mtp.pitch_to = -2.0;
-  mtp.mtp_to = 1.8;  // past the model's mtp range (+-90 deg)
+  mtp.pitchTo = -2.0;
+  mtp.mtpTo = 1.8;  // past the model's mtp range (+-90 deg)
   EXPECT_THROW(FootTrajectory(g, mtp, phases()), InputError);
   mtp = FootMotionParams{};
-  mtp.tip_roll = 1.0;
+  mtp.tipRoll = 1.0;
   EXPECT_THROW(FootTrajectory(g, mtp, phases()), InputError);
   FootMotionParams fast;
-  fast.l_s = 5.0;  // lift-off speed the toe rotation cannot reach
+  fast.lS = 5.0;  // lift-off speed the toe rotation cannot reach
   EXPECT_THROW(FootTrajectory(g, fast, phases()), InputError);
   const FootTrajectory ft = make();
   FootState s;

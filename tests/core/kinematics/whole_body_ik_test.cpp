@@ -43,10 +43,10 @@ struct SyntheticTargets : WholeBodyTargets {
   void eval(double t, TaskTargets& out) const override {
     const double v = L / Ts, w = 2 * kPi / (2 * Ts), tc = 0.5 * (Ts - Td);
     out.cog = {v * t, H + rise * t, sway * std::cos(w * (t - tc))};
-    out.cog_vel = {v, rise, -sway * w * std::sin(w * (t - tc))};
-    out.cog_acc = {0, 0, -sway * w * w * std::cos(w * (t - tc))};
-    out.ang_mom = {hx * std::sin(w * t), 0, hz * std::sin(2 * w * t)};
-    out.ang_mom_rate = {hx * w * std::cos(w * t), 0, 2 * w * hz * std::cos(2 * w * t)};
+    out.cogVel = {v, rise, -sway * w * std::sin(w * (t - tc))};
+    out.cogAcc = {0, 0, -sway * w * w * std::cos(w * (t - tc))};
+    out.angMom = {hx * std::sin(w * t), 0, hz * std::sin(2 * w * t)};
+    out.angMomRate = {hx * w * std::cos(w * t), 0, 2 * w * hz * std::cos(2 * w * t)};
     feet[0]->eval(t, out.feet[0]);
     feet[1]->eval(t, out.feet[1]);
   }
@@ -85,24 +85,24 @@ TEST_F(WholeBodyIkTest, FollowsSyntheticWalkingTargets) {
     }
     const TaskErrors e = wholeBodyTaskErrors(*model, w, tg, mo.time[k], q, u);
     cogErr.add(e.cog.norm());
-    hErr.add(std::abs(e.ang_mom.x()));
-    hErr.add(std::abs(e.ang_mom.z()));
-    hPeak = std::max({hPeak, std::abs(w.targets.ang_mom.x()), std::abs(w.targets.ang_mom.z())});
+    hErr.add(std::abs(e.angMom.x()));
+    hErr.add(std::abs(e.angMom.z()));
+    hPeak = std::max({hPeak, std::abs(w.targets.angMom.x()), std::abs(w.targets.angMom.z())});
     for (int s = 0; s < 2; ++s) {
-      rotErr.add(e.foot_rot[s].norm());
+      rotErr.add(e.footRot[s].norm());
       if (w.targets.feet[s].stance) {
-        stanceErr.add(e.foot_pos[s].norm());
+        stanceErr.add(e.footPos[s].norm());
         ++nStance;
       } else {
-        swingErr.add(e.foot_pos[s].norm());
+        swingErr.add(e.footPos[s].norm());
         ++nSwing;
       }
     }
   }
   std::printf("whole-body IK, %.2f s: cog %.3g m, h %.3g (peak %.3g), stance foot %.3g m, swing foot %.3g m, "
               "foot rotation %.3g rad; %ld steps, %ld rhs, %.1f ms (%.1f ms per simulated s)\n",
-              t1, cogErr, hErr, hPeak, stanceErr, swingErr, rotErr, mo.steps, mo.rhs_evals,
-              1e3 * mo.wall_seconds, 1e3 * mo.wall_seconds / t1);
+              t1, cogErr, hErr, hPeak, stanceErr, swingErr, rotErr, mo.steps, mo.rhsEvals,
+              1e3 * mo.wallSeconds, 1e3 * mo.wallSeconds / t1);
   EXPECT_GT(nStance, 0);
   EXPECT_GT(nSwing, 0);
   EXPECT_TRUE(cogErr.within(1e-3));
@@ -117,9 +117,9 @@ TEST_F(WholeBodyIkTest, FollowsSyntheticWalkingTargets) {
 // still on the ground; during the roll its tip stays put; the mtp reaches its toe-off angle.
 TEST_F(WholeBodyIkTest, ToesStayFlatAndStillInPushOff) {
   FootMotionParams fp;
-  fp.pitch_to = -0.7;
-  fp.mtp_to = 0.4;
-  fp.tip_roll = 0.35;
+  fp.pitchTo = -0.7;
+  fp.mtpTo = 0.4;
+  fp.tipRoll = 0.35;
   const SyntheticTargets tg(*model, 0.91, fp);
   const WholeBodyMotion mo = solveWholeBodyMotion(*model, tg, 0.0, 0.6);
   const FootTrajectory& ft = *tg.feet[0];
@@ -127,7 +127,7 @@ TEST_F(WholeBodyIkTest, ToesStayFlatAndStillInPushOff) {
   const StancePhase& ph = ft.phases()[0];  // right stance: heel rise 0.24 s, toe off 0.55 s
   const double tsw = ft.tipRollStart(ph);
   FootState flat;
-  ft.eval(ph.t_hr, flat);  // toes pose at heel rise
+  ft.eval(ph.tHr, flat);  // toes pose at heel rise
   ModelData d(*model);
   const auto& toes = model->matter().getMobilizedBody(model->bodies()[g.toes].mobod);
   double mtpAtTo = 0;
@@ -137,7 +137,7 @@ TEST_F(WholeBodyIkTest, ToesStayFlatAndStillInPushOff) {
   int nFlat = 0, nRoll = 0;
   for (int k = 0; k < mo.time.size(); ++k) {
     const double t = mo.time[k];
-    if (t < ph.t_hr || t > ph.t_to + 1e-9) continue;
+    if (t < ph.tHr || t > ph.tTo + 1e-9) continue;
     setCoordinates(*model, d, mo.q.row(k).transpose());
     Eigen::Matrix3d R;
     for (int i = 0; i < 3; ++i)
@@ -152,7 +152,7 @@ TEST_F(WholeBodyIkTest, ToesStayFlatAndStillInPushOff) {
       rollPos.add(pos);
       ++nRoll;
     }
-    if (std::abs(t - ph.t_to) < 1e-9) mtpAtTo = mo.q(k, g.mtp);
+    if (std::abs(t - ph.tTo) < 1e-9) mtpAtTo = mo.q(k, g.mtp);
   }
   std::printf("push-off: toes flat phase %d samples, rotation %.3g rad, tip %.3g m; toe-tip roll %d samples, tip %.3g m; "
               "mtp at toe off %.4f rad\n", nFlat, flatRot, flatPos, nRoll, rollPos, mtpAtTo);
@@ -161,7 +161,7 @@ TEST_F(WholeBodyIkTest, ToesStayFlatAndStillInPushOff) {
   EXPECT_TRUE(flatRot.within(1e-3));
   EXPECT_TRUE(flatPos.within(1e-3));
   EXPECT_TRUE(rollPos.within(1e-3));
-  EXPECT_NEAR(mtpAtTo, g.mtpSign * fp.mtp_to, 1e-3);
+  EXPECT_NEAR(mtpAtTo, g.mtpSign * fp.mtpTo, 1e-3);
 }
 
 TEST_F(WholeBodyIkTest, UnreachableInitialCogIsANamedError) {
@@ -196,14 +196,14 @@ TEST_F(WholeBodyIkTest, CogRisingAboveLegLengthStopsWithTimeAndCause) {
 TEST_F(WholeBodyIkTest, SampledSpeedsAndAccelerationsAreDerivatives) {
   const SyntheticTargets tg(*model, 0.91);
   WholeBodyIkSettings s;
-  s.sample_rate = 1000;
+  s.sampleRate = 1000;
   const WholeBodyMotion mo = solveWholeBodyMotion(*model, tg, 0.0, 0.3, s);
   // Foot keyframes, toe-tip roll starts, swing apexes and mtp returns: target accelerations jump.
   std::vector<double> jumps;
   for (const auto& f : tg.feet) {
     const std::vector<StancePhase>& ph = f->phases();
     for (size_t i = 0; i < ph.size(); ++i) {
-      jumps.insert(jumps.end(), {ph[i].t_ic, ph[i].t_ff, ph[i].t_hr, ph[i].t_to, f->tipRollStart(ph[i])});
+      jumps.insert(jumps.end(), {ph[i].tIc, ph[i].tFf, ph[i].tHr, ph[i].tTo, f->tipRollStart(ph[i])});
       if (i + 1 < ph.size()) jumps.insert(jumps.end(), {f->swingApexTime(static_cast<int>(i)), f->swingMtpReturnTime(static_cast<int>(i))});
     }
   }
@@ -236,7 +236,7 @@ TEST_F(WholeBodyIkTest, RankLossNamesTimeAndTask) {
   wholeBodyInitialState(*model, w, tg, 0.0, q, u);
   wholeBodyAcceleration(*model, w, tg, 0.0, q, u, udot);
   EXPECT_GT(w.minPivot, 1e-6);
-  w.settings.rank_tol = 2.0;  // pivots of the scaled Schur complement are <= 1 < 2
+  w.settings.rankTol = 2.0;  // pivots of the scaled Schur complement are <= 1 < 2
   try {
     wholeBodyAcceleration(*model, w, tg, 0.25, q, u, udot);
     FAIL() << "expected NumericalError";
@@ -257,11 +257,11 @@ TEST_F(WholeBodyIkTest, InitialStateMeetsPositionAndVelocityTasks) {
   wholeBodyInitialState(*model, w, tg, 0.0, q, u);
   const TaskErrors e = wholeBodyTaskErrors(*model, w, tg, 0.0, q, u);
   EXPECT_LT(e.cog.norm(), 1e-9);
-  EXPECT_LT(e.cog_vel.norm(), 1e-9);
-  EXPECT_LT(std::abs(e.ang_mom.x()) + std::abs(e.ang_mom.z()), 1e-9);
+  EXPECT_LT(e.cogVel.norm(), 1e-9);
+  EXPECT_LT(std::abs(e.angMom.x()) + std::abs(e.angMom.z()), 1e-9);
   for (int s = 0; s < 2; ++s) {
-    EXPECT_LT(e.foot_pos[s].norm(), 1e-9);
-    EXPECT_LT(e.foot_rot[s].norm(), 1e-9);
+    EXPECT_LT(e.footPos[s].norm(), 1e-9);
+    EXPECT_LT(e.footRot[s].norm(), 1e-9);
   }
   // The foot twists: J_foot u equals the target twist.
   Eigen::MatrixXd Jf(6, model->ncoord());

@@ -18,7 +18,7 @@ namespace {
 constexpr double kFloor = 0.01;  // the eipm plugin's drop floor
 
 double minMargin(const EipmMargins& m) {
-  return std::min({m.hr_after_oto, m.oic_after_hr, m.accel_drop, m.ms_after_oic, m.ms_before_to, m.min_speed_sq});
+  return std::min({m.hrAfterOto, m.oicAfterHr, m.accelDrop, m.msAfterOic, m.msBeforeTo, m.minSpeedSq});
 }
 
 bool plans(const EipmParams& p) {
@@ -34,10 +34,10 @@ bool plans(const EipmParams& p) {
 EipmParams randomParams(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   EipmParams p;
-  p.x_oto = -0.3 + 0.2 * u(rng);
-  p.x_hr = 0.05 + 0.2 * u(rng);
-  p.x_oic = 0.2 + 0.3 * u(rng);
-  p.v_oto = 0.4 + 1.4 * u(rng);
+  p.xOto = -0.3 + 0.2 * u(rng);
+  p.xHr = 0.05 + 0.2 * u(rng);
+  p.xOic = 0.2 + 0.3 * u(rng);
+  p.vOto = 0.4 + 1.4 * u(rng);
   return p;
 }
 
@@ -49,24 +49,24 @@ TEST(EipmMargins, EqualThePlansNumbersWhereItSucceeds) {
   for (int n = 0; n < 1500; ++n) {
     const EipmParams p = randomParams(rng);
     const EipmMargins m = eipmMargins(p, kFloor);
-    if (!plans(p) || m.accel_drop < kFloor) continue;
+    if (!plans(p) || m.accelDrop < kFloor) continue;
     ++planned;
     const EipmPlan plan = planEipm(p);
-    const auto& x = plan.x_events;
-    EXPECT_NEAR(m.hr_after_oto, x[1] - x[0], 1e-15);
-    EXPECT_NEAR(m.oic_after_hr, x[2] - x[1], 1e-15);
-    EXPECT_NEAR(m.accel_drop, (plan.a_events[2] - plan.a_events[4]) * (p.height + p.pivot_height) / p.gravity, 1e-12);
-    worstMs.add(m.ms_after_oic - (x[3] - x[2]));
-    worstMs.add(m.ms_before_to - (x[4] - x[3]));
+    const auto& x = plan.xEvents;
+    EXPECT_NEAR(m.hrAfterOto, x[1] - x[0], 1e-15);
+    EXPECT_NEAR(m.oicAfterHr, x[2] - x[1], 1e-15);
+    EXPECT_NEAR(m.accelDrop, (plan.aEvents[2] - plan.aEvents[4]) * (p.height + p.pivotHeight) / p.gravity, 1e-12);
+    worstMs.add(m.msAfterOic - (x[3] - x[2]));
+    worstMs.add(m.msBeforeTo - (x[4] - x[3]));
     // Smallest v^2 against the plan sampled densely (an upper bound that converges to it).
     double vmin2 = 1e300;
     for (int k = 0; k <= 4000; ++k) {
-      const double v = sampleEipm(plan, plan.half_cycle * k / 4000.0).cog_vel.x();
+      const double v = sampleEipm(plan, plan.halfCycle * k / 4000.0).cogVel.x();
       vmin2 = std::min(vmin2, v * v);
     }
-    const double stopped = 1e-6 * p.v_oto * p.v_oto;  // the plan's standstill threshold
-    EXPECT_LE(m.min_speed_sq + stopped, vmin2 + 1e-12);
-    worstSpeed.add(vmin2 - m.min_speed_sq - stopped);
+    const double stopped = 1e-6 * p.vOto * p.vOto;  // the plan's standstill threshold
+    EXPECT_LE(m.minSpeedSq + stopped, vmin2 + 1e-12);
+    worstSpeed.add(vmin2 - m.minSpeedSq - stopped);
   }
   EXPECT_GT(planned, 100);
   EXPECT_TRUE(worstMs.within(1e-12));
@@ -81,11 +81,11 @@ TEST(EipmMargins, AreFiniteAndPositiveExactlyWherePlanEipmSucceeds) {
   for (int n = 0; n < 2000; ++n) {
     const EipmParams p = randomParams(rng);
     const EipmMargins m = eipmMargins(p, kFloor);
-    for (double v : {m.hr_after_oto, m.oic_after_hr, m.accel_drop, m.ms_after_oic, m.ms_before_to, m.min_speed_sq})
+    for (double v : {m.hrAfterOto, m.oicAfterHr, m.accelDrop, m.msAfterOic, m.msBeforeTo, m.minSpeedSq})
       ASSERT_TRUE(std::isfinite(v));
     const bool ok = plans(p);
-    EXPECT_EQ(ok, minMargin(m) > 0) << "x_oto " << p.x_oto << " x_hr " << p.x_hr << " x_oic " << p.x_oic << " v_oto "
-                                    << p.v_oto << " margin " << minMargin(m);
+    EXPECT_EQ(ok, minMargin(m) > 0) << "x_oto " << p.xOto << " x_hr " << p.xHr << " x_oic " << p.xOic << " v_oto "
+                                    << p.vOto << " margin " << minMargin(m);
     agree += ok == (minMargin(m) > 0);
     fail += !ok;
   }
@@ -121,21 +121,21 @@ void expectSameBoundary(EipmParams p0, double EipmParams::*field, double from, d
 // The GMED study's failure: x_oic lowered until x_MS passes the COG at TO.
 TEST(EipmMargins, MsBeforeToVanishesWherePlanEipmStartsToThrow) {
   EipmParams p;
-  p.step_length = 0.55;
-  p.x_oto = -0.15;
-  p.x_hr = 0.12;
-  p.v_oto = 1.2;
-  expectSameBoundary(p, &EipmParams::x_oic, 0.30, 0.16, &EipmMargins::ms_before_to);
+  p.stepLength = 0.55;
+  p.xOto = -0.15;
+  p.xHr = 0.12;
+  p.vOto = 1.2;
+  expectSameBoundary(p, &EipmParams::xOic, 0.30, 0.16, &EipmMargins::msBeforeTo);
 }
 
 TEST(EipmMargins, MsAfterOicVanishesWherePlanEipmStartsToThrow) {
   EipmParams p;
-  expectSameBoundary(p, &EipmParams::x_oic, 0.34, 0.47, &EipmMargins::ms_after_oic);
+  expectSameBoundary(p, &EipmParams::xOic, 0.34, 0.47, &EipmMargins::msAfterOic);
 }
 
 TEST(EipmMargins, MinSpeedVanishesWherePlanEipmStartsToThrow) {
   EipmParams p;
-  expectSameBoundary(p, &EipmParams::v_oto, 1.38, 0.05, &EipmMargins::min_speed_sq);
+  expectSameBoundary(p, &EipmParams::vOto, 1.38, 0.05, &EipmMargins::minSpeedSq);
 }
 
 TEST(EipmMargins, AreContinuousAcrossTheAccelerationDrop) {
@@ -143,23 +143,23 @@ TEST(EipmMargins, AreContinuousAcrossTheAccelerationDrop) {
   // are continuous there: the largest change between neighbouring samples shrinks with the
   // step like the step itself (a jump would keep it), and stays below a Lipschitz bound.
   EipmParams p;
-  p.x_oto = 0.0;
-  p.x_hr = 0.02;
-  p.step_length = 0.6;
-  const double wall = p.toe + p.x_oto - p.heel;
+  p.xOto = 0.0;
+  p.xHr = 0.02;
+  p.stepLength = 0.6;
+  const double wall = p.toe + p.xOto - p.heel;
   // Largest |change| of each margin between neighbouring x_oic, n steps over +-2 cm.
   auto largestSteps = [&](int n) {
     Eigen::Vector3d worst = Eigen::Vector3d::Zero();
-    p.x_oic = wall - 0.02;
+    p.xOic = wall - 0.02;
     EipmMargins prev = eipmMargins(p, kFloor);
     for (int k = 1; k <= n; ++k) {
-      p.x_oic = wall - 0.02 + 0.04 * k / n;
+      p.xOic = wall - 0.02 + 0.04 * k / n;
       const EipmMargins m = eipmMargins(p, kFloor);
-      const Eigen::Vector3d d(m.ms_after_oic - prev.ms_after_oic, m.ms_before_to - prev.ms_before_to,
-                              m.min_speed_sq - prev.min_speed_sq);
-      EXPECT_TRUE(d.allFinite()) << p.x_oic;
+      const Eigen::Vector3d d(m.msAfterOic - prev.msAfterOic, m.msBeforeTo - prev.msBeforeTo,
+                              m.minSpeedSq - prev.minSpeedSq);
+      EXPECT_TRUE(d.allFinite()) << p.xOic;
       worst = worst.cwiseMax(d.cwiseAbs());
-      if (m.accel_drop <= 0) EXPECT_FALSE(plans(p)) << p.x_oic;
+      if (m.accelDrop <= 0) EXPECT_FALSE(plans(p)) << p.xOic;
       prev = m;
     }
     return worst;

@@ -37,7 +37,7 @@ double secondDerivative(const std::function<double(double)>& f, double t, double
 
 EipmParams asymmetricFrontal() {
   EipmParams p;
-  p.c_y = 1.3;  // frontal moment present
+  p.cY = 1.3;  // frontal moment present
   return p;
 }
 
@@ -76,35 +76,35 @@ TEST(Eipm, PositionAndVelocityContinuousAtBoundaries) {
       const double t = eipmEventTime(plan, h, static_cast<EipmEvent>(ev));
       const EipmSample lo = sampleEipm(plan, t - 1e-10), hi = sampleEipm(plan, t + 1e-10);
       EXPECT_LT((lo.cog - hi.cog).norm(), 1e-9) << "h=" << h << " ev=" << ev;
-      EXPECT_LT((lo.cog_vel - hi.cog_vel).norm(), 1e-8);
+      EXPECT_LT((lo.cogVel - hi.cogVel).norm(), 1e-8);
       EXPECT_LT((lo.zmp - hi.zmp).norm(), 1e-8);
-      EXPECT_LT((lo.ang_mom - hi.ang_mom).norm(), 1e-8);
-      EXPECT_LT((lo.ang_mom_rate - hi.ang_mom_rate).norm(), 1e-6);
+      EXPECT_LT((lo.angMom - hi.angMom).norm(), 1e-8);
+      EXPECT_LT((lo.angMomRate - hi.angMomRate).norm(), 1e-6);
     }
 }
 
 TEST(Eipm, HalfCycleIsPeriodic) {
   const EipmPlan plan = planEipm(asymmetricFrontal());
-  const double L = plan.params.step_length;
-  const EipmSample oto = sampleEipm(plan, 0.0), to = sampleEipm(plan, plan.half_cycle);
+  const double L = plan.params.stepLength;
+  const EipmSample oto = sampleEipm(plan, 0.0), to = sampleEipm(plan, plan.halfCycle);
   // Sagittal shifted by one step, frontal mirrored about the midline.
   EXPECT_NEAR(to.cog.x(), oto.cog.x() + L, 1e-9);
-  EXPECT_NEAR(to.cog_vel.x(), oto.cog_vel.x(), 1e-9);
-  EXPECT_NEAR(to.cog_acc.x(), oto.cog_acc.x(), 1e-9);
+  EXPECT_NEAR(to.cogVel.x(), oto.cogVel.x(), 1e-9);
+  EXPECT_NEAR(to.cogAcc.x(), oto.cogAcc.x(), 1e-9);
   EXPECT_NEAR(to.cog.y(), -oto.cog.y(), 1e-9);
-  EXPECT_NEAR(to.cog_vel.y(), -oto.cog_vel.y(), 1e-9);
-  EXPECT_NEAR(to.ang_mom.y(), oto.ang_mom.y(), 1e-9);
-  EXPECT_NEAR(to.ang_mom.x(), -oto.ang_mom.x(), 1e-9);
+  EXPECT_NEAR(to.cogVel.y(), -oto.cogVel.y(), 1e-9);
+  EXPECT_NEAR(to.angMom.y(), oto.angMom.y(), 1e-9);
+  EXPECT_NEAR(to.angMom.x(), -oto.angMom.x(), 1e-9);
   // Right-stance end state (stage functions) equals the start shifted by L.
   const EipmStage& last = plan.sagittal[3];
   const StageEval e = evalStage(last, last.duration);
-  EXPECT_NEAR(e.x, plan.params.x_oto + L, 1e-12);
-  EXPECT_NEAR(e.v, plan.params.v_oto, 1e-12);
+  EXPECT_NEAR(e.x, plan.params.xOto + L, 1e-12);
+  EXPECT_NEAR(e.v, plan.params.vOto, 1e-12);
   // The whole cycle repeats one stride ahead.
   const EipmSample next = sampleEipm(plan, plan.cycle + 0.123), first = sampleEipm(plan, 0.123);
   EXPECT_NEAR(next.cog.x(), first.cog.x() + 2 * L, 1e-9);
   EXPECT_NEAR(next.cog.y(), first.cog.y(), 1e-9);
-  EXPECT_NEAR(next.ang_mom.x(), first.ang_mom.x(), 1e-9);
+  EXPECT_NEAR(next.angMom.x(), first.angMom.x(), 1e-9);
 }
 
 TEST(Eipm, FrontalSingleSupportSymmetricInTime) {
@@ -114,17 +114,17 @@ TEST(Eipm, FrontalSingleSupportSymmetricInTime) {
   for (double u : {0.0, 0.05, 0.1, 0.2, mid}) {
     const EipmSample a = sampleEipm(plan, mid - u), b = sampleEipm(plan, mid + u);
     EXPECT_NEAR(a.cog.y(), b.cog.y(), 1e-12) << u;
-    EXPECT_NEAR(a.cog_vel.y(), -b.cog_vel.y(), 1e-12) << u;
+    EXPECT_NEAR(a.cogVel.y(), -b.cogVel.y(), 1e-12) << u;
     EXPECT_NEAR(a.zmp.y(), zmp, 1e-15);
   }
   // The COG is s from the stance ZMP at OTO and OIC and moves 2 beta across double support.
   EXPECT_NEAR(sampleEipm(plan, 0.0).cog.y() - zmp, plan.params.s, 1e-12);
-  EXPECT_NEAR(sampleEipm(plan, plan.half_cycle).cog.y(), plan.beta, 1e-12);
-  EXPECT_NEAR(plan.step_width, 2 * (plan.params.s + plan.beta), 1e-15);
+  EXPECT_NEAR(sampleEipm(plan, plan.halfCycle).cog.y(), plan.beta, 1e-12);
+  EXPECT_NEAR(plan.stepWidth, 2 * (plan.params.s + plan.beta), 1e-15);
   // Double support odd about its middle; its EIPM coefficient equals c_y (docs/eipm.md 4.3).
-  const double dmid = 0.5 * (plan.events[2] + plan.half_cycle);
+  const double dmid = 0.5 * (plan.events[2] + plan.halfCycle);
   EXPECT_NEAR(sampleEipm(plan, dmid - 0.02).cog.y(), -sampleEipm(plan, dmid + 0.02).cog.y(), 1e-12);
-  EXPECT_NEAR(plan.c_3, plan.params.c_y, 1e-9);
+  EXPECT_NEAR(plan.c3, plan.params.cY, 1e-9);
 }
 
 TEST(Eipm, AngularMomentumMatchesNumericalIntegralOfMoment) {
@@ -150,13 +150,13 @@ TEST(Eipm, MomentIsGroundForceAtZmpAboutCog) {
     const EipmSample s = sampleEipm(plan, t);
     const Eigen::Vector3d r(s.zmp.x() - s.cog.x(), s.zmp.y() - s.cog.y(), -s.cog.z());
     const Eigen::Vector3d M = r.cross(s.force);
-    EXPECT_NEAR(M.x(), s.ang_mom_rate.x(), 1e-9) << t;
-    EXPECT_NEAR(M.y(), s.ang_mom_rate.y(), 1e-9) << t;
+    EXPECT_NEAR(M.x(), s.angMomRate.x(), 1e-9) << t;
+    EXPECT_NEAR(M.y(), s.angMomRate.y(), 1e-9) << t;
     // And the rate is the time derivative of the sampled angular momentum.
     const double h = 1e-6;
-    const Eigen::Vector3d dL = (sampleEipm(plan, t + h).ang_mom - sampleEipm(plan, t - h).ang_mom) / (2 * h);
-    EXPECT_NEAR(dL.x(), s.ang_mom_rate.x(), 1e-5) << t;
-    EXPECT_NEAR(dL.y(), s.ang_mom_rate.y(), 1e-5) << t;
+    const Eigen::Vector3d dL = (sampleEipm(plan, t + h).angMom - sampleEipm(plan, t - h).angMom) / (2 * h);
+    EXPECT_NEAR(dL.x(), s.angMomRate.x(), 1e-5) << t;
+    EXPECT_NEAR(dL.y(), s.angMomRate.y(), 1e-5) << t;
   }
 }
 
@@ -168,8 +168,8 @@ TEST(Eipm, SagittalAngularMomentumIsPivotTimesMomentumWithZeroMean) {
   const int n = 2000;
   for (int j = 0; j < n; ++j) {
     const EipmSample s = sampleEipm(plan, (j + 0.5) * plan.cycle / n);
-    EXPECT_NEAR(s.ang_mom.y(), p.mass * p.pivot_height * (s.cog_vel.x() - plan.speed), 1e-9);
-    mean += s.ang_mom.y() / n;
+    EXPECT_NEAR(s.angMom.y(), p.mass * p.pivotHeight * (s.cogVel.x() - plan.speed), 1e-9);
+    mean += s.angMom.y() / n;
   }
   EXPECT_NEAR(mean, 0.0, 1e-5);
 }
@@ -181,32 +181,32 @@ TEST(Eipm, ZmpAndForceAtBoundaryPostures) {
   EXPECT_NEAR(at(EipmEvent::kOTO).zmp.x(), p.heel, 1e-9);
   EXPECT_NEAR(at(EipmEvent::kHR).zmp.x(), p.metatarsal, 1e-9);
   EXPECT_NEAR(at(EipmEvent::kOIC).zmp.x(), p.toe, 1e-9);
-  EXPECT_NEAR(sampleEipm(plan, plan.half_cycle - 1e-13).zmp.x(), p.step_length + p.heel, 1e-9);
+  EXPECT_NEAR(sampleEipm(plan, plan.halfCycle - 1e-13).zmp.x(), p.stepLength + p.heel, 1e-9);
   // MS: vertical ground force, ZMP under the COG, peak forward speed of the double support.
   const EipmSample ms = at(EipmEvent::kMS);
   EXPECT_NEAR(ms.force.x(), 0.0, 1e-9);
   EXPECT_NEAR(ms.zmp.x(), ms.cog.x(), 1e-9);
   EXPECT_NEAR(ms.force.z(), p.mass * p.gravity, 1e-12);
-  EXPECT_GT(ms.cog_vel.x(), at(EipmEvent::kOIC).cog_vel.x());
-  EXPECT_GT(ms.cog_vel.x(), sampleEipm(plan, plan.half_cycle).cog_vel.x());
+  EXPECT_GT(ms.cogVel.x(), at(EipmEvent::kOIC).cogVel.x());
+  EXPECT_GT(ms.cogVel.x(), sampleEipm(plan, plan.halfCycle).cogVel.x());
   // Supports.
   EXPECT_EQ(sampleEipm(plan, 0.1).support, EipmSupport::kRight);
-  EXPECT_EQ(sampleEipm(plan, 0.5 * (plan.events[2] + plan.half_cycle)).support, EipmSupport::kDouble);
-  EXPECT_EQ(sampleEipm(plan, plan.half_cycle + 0.1).support, EipmSupport::kLeft);
+  EXPECT_EQ(sampleEipm(plan, 0.5 * (plan.events[2] + plan.halfCycle)).support, EipmSupport::kDouble);
+  EXPECT_EQ(sampleEipm(plan, plan.halfCycle + 0.1).support, EipmSupport::kLeft);
 }
 
 TEST(Eipm, DefaultsGiveNormalAdultGait) {
   const EipmPlan plan = planEipm(EipmParams{});
   EXPECT_GE(plan.speed, 1.1);
   EXPECT_LE(plan.speed, 1.5);
-  EXPECT_GE(plan.stance_fraction, 0.58);
-  EXPECT_LE(plan.stance_fraction, 0.65);
+  EXPECT_GE(plan.stanceFraction, 0.58);
+  EXPECT_LE(plan.stanceFraction, 0.65);
   EXPECT_GE(plan.cycle, 0.95);
   EXPECT_LE(plan.cycle, 1.15);
-  EXPECT_GE(plan.double_support_fraction, 0.08);
-  EXPECT_LE(plan.double_support_fraction, 0.12);
-  EXPECT_GT(plan.step_width, 0.05);
-  EXPECT_LT(plan.step_width, 0.25);
+  EXPECT_GE(plan.doubleSupportFraction, 0.08);
+  EXPECT_LE(plan.doubleSupportFraction, 0.12);
+  EXPECT_GT(plan.stepWidth, 0.05);
+  EXPECT_LT(plan.stepWidth, 0.25);
   // Mean speed from the sampled trajectory (independent of the bookkeeping).
   const double dx = sampleEipm(plan, plan.cycle).cog.x() - sampleEipm(plan, 0.0).cog.x();
   EXPECT_NEAR(dx / plan.cycle, plan.speed, 1e-9);
@@ -227,22 +227,22 @@ TEST(Eipm, BadParametersThrowInputError) {
   p.height = 0.0;
   expectInputError(p, "height");
   p = {};
-  p.step_length = -0.6;
+  p.stepLength = -0.6;
   expectInputError(p, "step_length");
   p = {};
-  p.x_hr = p.x_oto - 0.01;  // COG positions not increasing
+  p.xHr = p.xOto - 0.01;  // COG positions not increasing
   expectInputError(p, "x_hr");
   p = {};
-  p.x_oic = p.x_oto + p.step_length + 0.01;
+  p.xOic = p.xOto + p.stepLength + 0.01;
   expectInputError(p, "x_oic");
   p = {};
-  p.v_oto = 0.3;  // the COG stops before HR
+  p.vOto = 0.3;  // the COG stops before HR
   expectInputError(p, "v_oto");
   p = {};
-  p.x_oic = 0.45;  // too much speed gained in single support: no periodic MS
+  p.xOic = 0.45;  // too much speed gained in single support: no periodic MS
   expectInputError(p, "x_oic");
   p = {};
-  p.c_y = 0.0;
+  p.cY = 0.0;
   expectInputError(p, "c_y");
   p = {};
   p.s = -0.01;

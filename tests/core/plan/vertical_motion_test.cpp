@@ -18,14 +18,14 @@ EipmParams walk() {
   EipmParams p;
   p.mass = 75.16;
   p.height = 0.93;
-  p.step_length = 0.55;
+  p.stepLength = 0.55;
   p.heel = -0.039;
   p.metatarsal = 0.094;
   p.toe = 0.124;
-  p.x_oto = -0.12;
-  p.x_hr = 0.12;
-  p.x_oic = 0.26;
-  p.v_oto = 1.2;
+  p.xOto = -0.12;
+  p.xHr = 0.12;
+  p.xOic = 0.26;
+  p.vOto = 1.2;
   return p;
 }
 
@@ -33,7 +33,7 @@ VerticalProfile cosine(double A, double lateral = 0.03) {
   VerticalProfile v;
   v.kind = VerticalProfile::Kind::kCosine;
   v.amplitude = A;
-  v.zmp_lateral_limit = lateral;
+  v.zmpLateralLimit = lateral;
   return v;
 }
 
@@ -42,19 +42,19 @@ VerticalProfile arc(double R, double apex, double lateral = 0.03) {
   v.kind = VerticalProfile::Kind::kArc;
   v.radius = R;
   v.apex = apex;
-  v.zmp_lateral_limit = lateral;
+  v.zmpLateralLimit = lateral;
   return v;
 }
 
 // The lateral ZMP (EIPM world) that the frontal rate Mx implies under the planned height.
 double frontalZmp(const EipmParams& p, const EipmSample& s, const HeightSample& h, double Mx) {
-  return s.cog.y() + (Mx / p.mass - h.z * s.cog_acc.y()) / (p.gravity + h.zdd);
+  return s.cog.y() + (Mx / p.mass - h.z * s.cogAcc.y()) / (p.gravity + h.zdd);
 }
 
 // Height at world time t (COG x taken relative to the stance ankle of t's half cycle).
 HeightSample heightAt(const EipmPlan& plan, const VerticalMotion& vm, double t) {
   const EipmSample s = sampleEipm(plan, t);
-  return vm.height(s.tau, s.cog.x() - s.ankle, s.cog_vel.x(), s.cog_acc.x());
+  return vm.height(s.tau, s.cog.x() - s.ankle, s.cogVel.x(), s.cogAcc.x());
 }
 
 TEST(VerticalMotion, QuinticJoinMatchesBothEnds) {
@@ -85,10 +85,10 @@ TEST(VerticalMotion, ConstantHeightReproducesTheEipmMomentum) {
     const EipmSample s = sampleEipm(plan, t);
     Eigen::Vector3d L, Ld;
     vm.momentum(s.tau, s.half, L, Ld);
-    peak = std::max(peak, s.ang_mom.norm());
-    worst.add((L - s.ang_mom).norm());
-    EXPECT_NEAR(Ld.y(), s.ang_mom_rate.y(), 1e-3) << t;
-    EXPECT_NEAR(Ld.x(), s.ang_mom_rate.x(), 1e-3) << t;
+    peak = std::max(peak, s.angMom.norm());
+    worst.add((L - s.angMom).norm());
+    EXPECT_NEAR(Ld.y(), s.angMomRate.y(), 1e-3) << t;
+    EXPECT_NEAR(Ld.x(), s.angMomRate.x(), 1e-3) << t;
   }
   EXPECT_TRUE(worst.within(1e-6 * peak));
   EXPECT_LT(std::abs(vm.sagittalImbalance()), 1e-8);
@@ -108,12 +108,12 @@ TEST(VerticalMotion, MomentIsGroundForceAtPlannedZmpUnderTheHeight) {
       if (s.support == EipmSupport::kDouble) continue;
       const HeightSample h = heightAt(plan, vm, t);
       const Eigen::Vector3d cog(s.cog.x(), s.cog.y(), h.z), zmp(s.zmp.x(), s.zmp.y(), 0);
-      const Eigen::Vector3d F = p.mass * Eigen::Vector3d(s.cog_acc.x(), s.cog_acc.y(), p.gravity + h.zdd);
+      const Eigen::Vector3d F = p.mass * Eigen::Vector3d(s.cogAcc.x(), s.cogAcc.y(), p.gravity + h.zdd);
       const Eigen::Vector3d M = (zmp - cog).cross(F);
       Eigen::Vector3d L, Ld;
       vm.momentum(s.tau, s.half, L, Ld);
       EXPECT_NEAR(Ld.y(), M.y(), 0.02 + 1e-3 * std::abs(M.y())) << t;
-      if (prof.zmp_lateral_limit == 0) {
+      if (prof.zmpLateralLimit == 0) {
         EXPECT_NEAR(Ld.x(), M.x(), 0.02 + 1e-3 * std::abs(M.x())) << t;
       }
     }
@@ -145,13 +145,13 @@ TEST(VerticalMotion, PeriodicityCorrectionIsSmallAndInDoubleSupport) {
   const VerticalMotion vm(plan, arc(1.1, 0.03));
   const EipmParams& p = plan.params;
   test::MaxError worstShift;
-  for (double t = plan.events[2] + 1e-4; t < plan.half_cycle; t += 0.002) {
+  for (double t = plan.events[2] + 1e-4; t < plan.halfCycle; t += 0.002) {
     const EipmSample s = sampleEipm(plan, t);
     const HeightSample h = heightAt(plan, vm, t);
     Eigen::Vector3d L, Ld;
     vm.momentum(s.tau, s.half, L, Ld);
     // zmp_x the sagittal rate implies: M_y = m [(g + z'')(x - zmp) - z x''].
-    const double zmp = s.cog.x() - (Ld.y() / p.mass + h.z * s.cog_acc.x()) / (p.gravity + h.zdd);
+    const double zmp = s.cog.x() - (Ld.y() / p.mass + h.z * s.cogAcc.x()) / (p.gravity + h.zdd);
     worstShift.add(std::abs(zmp - s.zmp.x()));
   }
   EXPECT_GT(worstShift.value(), 1e-5);
@@ -173,7 +173,7 @@ TEST(VerticalMotion, FrontalZmpStaysWithinTheLateralLimit) {
     Eigen::Vector3d L, Ld, L2, Ld2;
     keep.momentum(s.tau, s.half, L, Ld);
     lim.momentum(s.tau, s.half, L2, Ld2);
-    maxKeepErr.add(std::abs(Ld.x() - s.ang_mom_rate.x()));
+    maxKeepErr.add(std::abs(Ld.x() - s.angMomRate.x()));
     if (s.support == EipmSupport::kDouble) continue;
     worstFree.add(std::abs(frontalZmp(p, s, h, Ld.x()) - s.zmp.y()));
     worstLim.add(std::abs(frontalZmp(p, s, h, Ld2.x()) - s.zmp.y()));
@@ -189,14 +189,14 @@ TEST(VerticalMotion, HeightIsContinuousWithItsRates) {
     const EipmPlan plan = planEipm(walk());
     const VerticalMotion vm(plan, prof);
     // Across OIC, TO (= next OTO) and the cycle boundary: value, rate and acceleration.
-    for (double tb : {plan.events[2], plan.half_cycle, plan.half_cycle + plan.events[2], plan.cycle}) {
+    for (double tb : {plan.events[2], plan.halfCycle, plan.halfCycle + plan.events[2], plan.cycle}) {
       const HeightSample a = heightAt(plan, vm, tb - 1e-7), b = heightAt(plan, vm, tb + 1e-7);
       EXPECT_NEAR(a.z, b.z, 1e-7) << tb;
       EXPECT_NEAR(a.zd, b.zd, 1e-5) << tb;
       EXPECT_NEAR(a.zdd, b.zdd, 1e-3) << tb;
     }
     // Rates by central differences at interior points of each phase.
-    for (double t : {0.05, 0.21, plan.events[2] + 0.03, plan.half_cycle + 0.1}) {
+    for (double t : {0.05, 0.21, plan.events[2] + 0.03, plan.halfCycle + 0.1}) {
       const double h = 1e-5;
       const HeightSample m = heightAt(plan, vm, t), p = heightAt(plan, vm, t + h), q = heightAt(plan, vm, t - h);
       EXPECT_NEAR(m.zd, (p.z - q.z) / (2 * h), 1e-6) << t;

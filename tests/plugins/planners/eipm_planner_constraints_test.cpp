@@ -90,8 +90,8 @@ TEST_F(EipmConstraintsTest, ZmpSupportMarginIsTheEipmZmpsDistanceFromTheFootLine
   // The same settings through the core EIPM.
   EipmParams e;
   e.height = s.planner.getDouble("height", e.height);
-  e.step_length = s.planner.getDouble("step_length", e.step_length);
-  e.pivot_height = s.planner.getDouble("pivot_height", e.pivot_height);
+  e.stepLength = s.planner.getDouble("step_length", e.stepLength);
+  e.pivotHeight = s.planner.getDouble("pivot_height", e.pivotHeight);
   // Foot points, mass and gravity as the study sets them (core/study/study_compile.cpp).
   const FootMeasures fm = measureFoot(*model);
   e.heel = fm.heel + 0.01;
@@ -99,9 +99,9 @@ TEST_F(EipmConstraintsTest, ZmpSupportMarginIsTheEipmZmpsDistanceFromTheFootLine
   e.metatarsal = fm.ball + 0.005;
   e.mass = model->totalMass();
   e.gravity = model->spec().gravity.norm();
-  e.x_oto = p[0], e.x_hr = p[1], e.x_oic = p[2], e.v_oto = p[3], e.s = p[4], e.c_y = p[5];
+  e.xOto = p[0], e.xHr = p[1], e.xOic = p[2], e.vOto = p[3], e.s = p[4], e.cY = p[5];
   const EipmPlan plan = planEipm(e);
-  const double lateral = 0.5 * plan.step_width, back = e.toe, front = e.step_length + e.heel;
+  const double lateral = 0.5 * plan.stepWidth, back = e.toe, front = e.stepLength + e.heel;
   test::MaxError worst;
   for (int k = 0; k < 20000; ++k) {
     const double t = plan.events[2] + (plan.events[4] - plan.events[2]) * k / 20000.0;
