@@ -27,8 +27,11 @@ target_include_directories(gaitapp_core PUBLIC
 target_compile_features(gaitapp_core PUBLIC cxx_std_17)
 target_link_libraries(gaitapp_core PUBLIC gaitapp_simbody Eigen3::Eigen
   PRIVATE tinyxml2::tinyxml2 Threads::Threads ${CMAKE_DL_LIBS})
-# Where the bundled model is found when a study names none.
-target_compile_definitions(gaitapp_core PRIVATE GAITAPP_SOURCE_DIR_FOR_MODELS="${PROJECT_SOURCE_DIR}")
+# Where the bundled model is found when a study names none: an absolute path, so it is defined
+# for the one file that uses it (on every source it made each worktree's objects differ for
+# ccache).
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/study/bundled_model.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  GAITAPP_SOURCE_DIR_FOR_MODELS="${PROJECT_SOURCE_DIR}")
 
 if(GAITAPP_MPI AND MPI_C_FOUND)
   add_library(gaitapp_mpi SHARED ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_mpi.cpp)

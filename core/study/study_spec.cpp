@@ -66,14 +66,6 @@ int childInt(const std::string& file, const XMLElement* e, const char* name, int
 
 }  // namespace
 
-std::string bundledModelPath() {
-#ifdef GAITAPP_SOURCE_DIR_FOR_MODELS
-  return std::string(GAITAPP_SOURCE_DIR_FOR_MODELS) + "/models/osim/komura2004_29dof86.osim";
-#else
-  return "models/osim/komura2004_29dof86.osim";
-#endif
-}
-
 StudySpec readStudy(const std::string& path) { return parseStudy(xml::readFile(path), path); }
 
 StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
