@@ -10,10 +10,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
 
-#include <nlohmann/json.hpp>
+#include "core/common/error.h"
+#include "core/study/study_summary.h"
 
 namespace gaitapp {
 
@@ -36,10 +38,15 @@ StudyRun runStudy(const std::string& study, const std::string& out, unsigned thr
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ifstream in(out + "/summary.json");
   if (rc != 0 || !in) return r;
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.contains("optimization")) return r;
-  r.evaluations = j["optimization"].value("evaluations", 0L);
-  r.ok = true;
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    const StudySummary s = parseStudySummary(text.str(), out + "/summary.json");
+    if (!s.optimization) return r;
+    r.evaluations = s.optimization->evaluations;
+    r.ok = true;
+  } catch (const InputError&) {
+  }
   return r;
 }
 

@@ -24,19 +24,19 @@ double forceIntegral(const GaitResult& r, int m) {
 
 double frontalAngularMomentumP2P(const GaitResult& r) { return r.nframe() ? range(r.angMom.col(0)) : 0.0; }
 
-nlohmann::ordered_json summarizeGait(const Model& model, const GaitResult& r) {
-  nlohmann::ordered_json j;
+GaitSummary summarizeGait(const Model& model, const GaitResult& r) {
+  GaitSummary j;
   const double weight = model.totalMass();
-  j["speed_m_s"] = r.speed;
-  j["cycle_time_s"] = r.cycleTime;
-  j["step_length_m"] = r.stepLength;
-  j["step_width_m"] = r.stepWidth;
-  j["stance_fraction"] = r.stanceFraction;
-  j["hip_flexion_range_deg"] = range(column(model, r, "hip_flexion_r")) * kDeg;
-  j["knee_peak_flexion_deg"] = -column(model, r, "knee_angle_r").minCoeff() * kDeg;
-  j["ankle_range_deg"] = range(column(model, r, "ankle_angle_r")) * kDeg;
-  j["pelvis_list_range_deg"] = range(column(model, r, "pelvis_list")) * kDeg;
-  j["thorax_frontal_range_deg"] = range(r.thoraxTilt) * kDeg;
+  j.speed = r.speed;
+  j.cycleTime = r.cycleTime;
+  j.stepLength = r.stepLength;
+  j.stepWidth = r.stepWidth;
+  j.stanceFraction = r.stanceFraction;
+  j.hipFlexionRange = range(column(model, r, "hip_flexion_r")) * kDeg;
+  j.kneePeakFlexion = -column(model, r, "knee_angle_r").minCoeff() * kDeg;
+  j.ankleRange = range(column(model, r, "ankle_angle_r")) * kDeg;
+  j.pelvisListRange = range(column(model, r, "pelvis_list")) * kDeg;
+  j.thoraxFrontalRange = range(r.thoraxTilt) * kDeg;
   // Lean toward the stance leg in single support: mean tilt (toward +z = right positive)
   // while only the right foot is down, minus while only the left is.
   double rs = 0, ls = 0;
@@ -45,22 +45,22 @@ nlohmann::ordered_json summarizeGait(const Model& model, const GaitResult& r) {
     if (r.stance[i][0] && !r.stance[i][1]) rs += r.thoraxTilt[i], ++nr;
     if (r.stance[i][1] && !r.stance[i][0]) ls += r.thoraxTilt[i], ++nl;
   }
-  j["thorax_lean_toward_stance_deg"] = ((nr ? rs / nr : 0.0) - (nl ? ls / nl : 0.0)) * 0.5 * kDeg;
-  j["frontal_angular_momentum_p2p"] = frontalAngularMomentumP2P(r);
+  j.thoraxLeanTowardStance = ((nr ? rs / nr : 0.0) - (nl ? ls / nl : 0.0)) * 0.5 * kDeg;
+  j.frontalAngularMomentumP2p = frontalAngularMomentumP2P(r);
   // Peak hip abduction moment (abduction = negative hip_adduction torque), N m per kg.
   double abd = 0;
   for (const char* n : {"hip_adduction_r", "hip_adduction_l"}) {
     int c = model.coordinateIndex(n);
     if (c >= 0) abd = std::max(abd, -r.tau.col(c).minCoeff());
   }
-  j["peak_hip_abduction_moment_nm_per_kg"] = abd / weight;
-  j["max_pelvis_residual_force_n"] = r.maxPelvisResidualForce;
-  j["max_pelvis_residual_moment_nm"] = r.maxPelvisResidualMoment;
-  j["com_max_error_m"] = r.comMaxError;
-  j["angular_momentum_max_rel_error"] = r.angMomMaxRelError;
-  j["sagittal_angular_momentum_offset"] = r.sagittalMomentumOffset;
-  j["stance_foot_max_slip_m"] = r.stanceFootMaxSlip;
-  j["max_reserve_torque_nm"] = r.reserve.size() ? r.reserve.cwiseAbs().maxCoeff() : 0.0;
+  j.peakHipAbductionMomentPerKg = abd / weight;
+  j.maxPelvisResidualForce = r.maxPelvisResidualForce;
+  j.maxPelvisResidualMoment = r.maxPelvisResidualMoment;
+  j.comMaxError = r.comMaxError;
+  j.angularMomentumMaxRelError = r.angMomMaxRelError;
+  j.sagittalAngularMomentumOffset = r.sagittalMomentumOffset;
+  j.stanceFootMaxSlip = r.stanceFootMaxSlip;
+  j.maxReserveTorque = r.reserve.size() ? r.reserve.cwiseAbs().maxCoeff() : 0.0;
   // Reserves relative to each driven joint's peak torque.
   double worstRel = 0;
   for (size_t k = 0; k < r.drivenCoordinates.size(); ++k) {
@@ -68,12 +68,10 @@ nlohmann::ordered_json summarizeGait(const Model& model, const GaitResult& r) {
     double peak = r.tau.col(c).cwiseAbs().maxCoeff();
     if (peak > 1e-6) worstRel = std::max(worstRel, r.reserve.col(k).cwiseAbs().maxCoeff() / peak);
   }
-  j["max_reserve_fraction_of_peak_torque"] = worstRel;
-  nlohmann::ordered_json fi;
-  for (int m = 0; m < static_cast<int>(r.muscleNames.size()); ++m) fi[r.muscleNames[m]] = forceIntegral(r, m);
-  j["muscle_force_integral_ns"] = fi;
-  j["warnings"] = r.warnings.size();
-  j["wall_s"] = r.wallSeconds;
+  j.maxReserveFractionOfPeakTorque = worstRel;
+  for (int m = 0; m < static_cast<int>(r.muscleNames.size()); ++m) j.muscleForceIntegral.emplace_back(r.muscleNames[m], forceIntegral(r, m));
+  j.warnings = static_cast<int>(r.warnings.size());
+  j.wallSeconds = r.wallSeconds;
   return j;
 }
 

@@ -22,17 +22,17 @@ ReportStats writeStudyReport(const Study& study, const StudyResult& res, const s
   in.studyName = study.spec.name;
   in.weakenedMuscles = study.weakness.names;
   // The headline numbers as summary.json states them (core/gait/gait_summary.h).
-  const nlohmann::ordered_json normal = summarizeGait(*study.model, res.normal);
-  const nlohmann::ordered_json pathological = patho ? summarizeGait(*study.model, *patho) : nlohmann::ordered_json();
-  auto row = [&](const std::string& label, const char* key, const char* f) {
-    std::array<std::string, 3> r{label, fmt(normal[key].get<double>(), f), ""};
-    if (patho) r[2] = fmt(pathological[key].get<double>(), f);
+  const GaitSummary normal = summarizeGait(*study.model, res.normal);
+  const GaitSummary pathological = patho ? summarizeGait(*study.model, *patho) : GaitSummary();
+  auto row = [&](const std::string& label, double GaitSummary::*field, const char* f) {
+    std::array<std::string, 3> r{label, fmt(normal.*field, f), ""};
+    if (patho) r[2] = fmt(pathological.*field, f);
     in.headline.push_back(r);
   };
-  row("speed (m/s)", "speed_m_s", "%.2f");
-  row("trunk lateral tilt range (deg)", "thorax_frontal_range_deg", "%.1f");
-  row("frontal angular momentum p-p (kg m^2/s)", "frontal_angular_momentum_p2p", "%.2f");
-  row("peak hip abduction moment (N m/kg)", "peak_hip_abduction_moment_nm_per_kg", "%.2f");
+  row("speed (m/s)", &GaitSummary::speed, "%.2f");
+  row("trunk lateral tilt range (deg)", &GaitSummary::thoraxFrontalRange, "%.1f");
+  row("frontal angular momentum p-p (kg m^2/s)", &GaitSummary::frontalAngularMomentumP2p, "%.2f");
+  row("peak hip abduction moment (N m/kg)", &GaitSummary::peakHipAbductionMomentPerKg, "%.2f");
   if (!study.weakness.muscles.empty()) {
     std::array<std::string, 3> r{"weakened muscles' force integral (N s)", fmt(res.weakForceIntegralNormal, "%.1f"), ""};
     if (patho) r[2] = fmt(res.weakForceIntegralPathological, "%.1f");

@@ -2,12 +2,11 @@
 
 #include <filesystem>
 
-#include "core/common/version.h"
 #include "core/gait/gait_outputs.h"
-#include "core/gait/gait_summary.h"
 #include "core/io/json_file.h"
 #include "core/io/atomic_file.h"
 #include "core/io/table.h"
+#include "core/study/study_summary.h"
 
 namespace gaitapp {
 
@@ -38,56 +37,6 @@ void writeOptimizationTable(const OptimizationResult& o, const std::string& path
   writeStorage(t, path);
 }
 
-nlohmann::ordered_json studySummaryJson(const Study& study, const StudyResult& res) {
-  const StudySpec& spec = study.spec;
-  nlohmann::ordered_json summary;
-  summary["study"] = spec.name;
-  summary["model"] = spec.modelFile;
-  summary["planner"] = spec.plannerType;
-  if (spec.hasWeakness) summary["weakness"] = study.weakness.describe();
-  summary["normal"] = summarizeGait(*study.model, res.normal);
-  if (const OptimizationResult* opt = res.optimization ? &*res.optimization : nullptr) {
-    const GaitResult& patho = opt->best;
-    summary["pathological"] = summarizeGait(*study.model, patho);
-    nlohmann::ordered_json oj, pi, pf;
-    for (size_t i = 0; i < opt->parameterNames.size(); ++i) {
-      pi[opt->parameterNames[i]] = opt->pInitial[i];
-      pf[opt->parameterNames[i]] = patho.p[i];
-    }
-    oj["iterations"] = opt->iterations;
-    oj["evaluations"] = opt->evaluations;
-    oj["failed_evaluations"] = opt->failedEvaluations;
-    nlohmann::ordered_json causes = nlohmann::ordered_json::object();
-    for (const auto& [cause, c] : opt->failureCauses) causes[cause] = {{"count", c.count}, {"first", c.first}};
-    oj["failure_causes"] = causes;
-    oj["rejected_points"] = opt->rejectedPoints;
-    oj["best_feasible"] = opt->bestFeasible;
-    // The planner's constraints g(p) >= 0 at the initial p and at the pathological gait's p.
-    if (!opt->constraintNames.empty()) {
-      nlohmann::ordered_json cj;
-      for (size_t j = 0; j < opt->constraintNames.size(); ++j)
-        cj[opt->constraintNames[j]] = {{"initial", opt->constraintsInitial[j]}, {"final", res.constraintsFinal[j]}};
-      oj["constraints"] = cj;
-    }
-    oj["threads"] = opt->threads;
-    oj["p_initial"] = pi;
-    oj["p_final"] = pf;
-    oj["objective_initial"] = opt->objectiveInitial;
-    oj["objective_final"] = opt->objectiveBest;
-    oj["weakened_force_integral_initial_ns"] = res.weakForceIntegralNormal;
-    oj["weakened_force_integral_final_ns"] = res.weakForceIntegralPathological;
-    oj["status"] = opt->status + (opt->thresholdReached ? " (threshold reached)" : "") +
-                   (opt->stalled ? " (stalled)" : "") + (opt->interrupted ? " (interrupted: results so far)" : "");
-    oj["wall_s"] = opt->wallSeconds;
-    summary["optimization"] = oj;
-  }
-  summary["wall_s"] = res.wallSeconds;
-  summary["schema_version"] = kSummarySchemaVersion;  // which gaitapp wrote it (docs/study.md)
-  summary["gaitapp_version"] = version();
-  summary["git_revision"] = gitRevision();
-  return summary;
-}
-
 void writeStudyFiles(const Study& study, const StudyResult& res, const std::string& dir) {
   const fs::path d(dir);
   writeGaitFiles(*study.model, res.normal, (d / "normal").string());
@@ -95,7 +44,7 @@ void writeStudyFiles(const Study& study, const StudyResult& res, const std::stri
     writeGaitFiles(*study.model, *patho, (d / "pathological").string());
     writeOptimizationTable(*res.optimization, (d / "optimization.sto").string());
   }
-  writeJsonAtomically((d / "summary.json").string(), studySummaryJson(study, res));  // refuses NaN / inf
+  writeJsonAtomically((d / "summary.json").string(), studySummaryJson(summarizeStudy(study, res)));  // refuses NaN / inf
 }
 
 }  // namespace gaitapp

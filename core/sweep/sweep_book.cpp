@@ -11,7 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/common/error.h"
 #include "core/io/atomic_file.h"
+#include "core/io/json_fields.h"
 
 namespace gaitapp {
 
@@ -32,13 +34,6 @@ std::string slurp(const std::string& p) {
   return ss.str();
 }
 
-std::string num(const json& j, const char* key) {
-  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return "-";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", j[key].get<double>());
-  return b;
-}
-
 std::string num(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.6g", v);
@@ -46,13 +41,13 @@ std::string num(double v) {
 }
 
 // Sum of the force integrals of the muscles matching the patterns, "-" without patterns.
-std::string weakIntegral(const json& gait, const std::vector<std::string>& patterns) {
-  if (patterns.empty() || !gait.is_object() || !gait.contains("muscle_force_integral_ns")) return "-";
+std::string weakIntegral(const GaitSummary& gait, const std::vector<std::string>& patterns) {
+  if (patterns.empty()) return "-";
   double s = 0;
-  for (const auto& [name, v] : gait["muscle_force_integral_ns"].items())
+  for (const auto& [name, v] : gait.muscleForceIntegral)
     for (const auto& p : patterns)
       if (fnmatch(p.c_str(), name.c_str(), 0) == 0) {
-        s += v.get<double>();
+        s += v;
         break;
       }
   return num(s);
@@ -65,47 +60,24 @@ std::string oneLine(std::string s) {
   return s.empty() ? "-" : s;
 }
 
-const char* const kGaitFields[] = {"speed_m_s", "thorax_frontal_range_deg", "thorax_lean_toward_stance_deg",
-                                   "frontal_angular_momentum_p2p", "peak_hip_abduction_moment_nm_per_kg",
-                                   "max_reserve_torque_nm"};
+// The gait numbers of a row; their columns are named by summary.json's keys.
+double GaitSummary::* const kGaitFields[] = {&GaitSummary::speed, &GaitSummary::thoraxFrontalRange,
+                                             &GaitSummary::thoraxLeanTowardStance,
+                                             &GaitSummary::frontalAngularMomentumP2p,
+                                             &GaitSummary::peakHipAbductionMomentPerKg, &GaitSummary::maxReserveTorque};
 
-// True when j[key] is absent or satisfies ok.
-template <class F>
-bool absentOr(const json& j, const char* key, F ok) {
-  return !j.contains(key) || ok(j[key]);
-}
-bool isNumberObject(const json& j) {
-  if (!j.is_object()) return false;
-  for (const auto& [k, v] : j.items())
-    if (!v.is_number()) return false;
-  return true;
-}
-// A gait summary with the types the sweep reads: the headline numbers and the force integrals.
-bool validGait(const json& g) {
-  if (!g.is_object()) return false;
-  for (const char* f : kGaitFields)
-    if (!absentOr(g, f, [](const json& v) { return v.is_number(); })) return false;
-  return absentOr(g, "muscle_force_integral_ns", isNumberObject);
-}
-
-// A complete summary.json: parses, has the types the sweep reads (a damaged file, valid JSON
-// with other types, counts as missing and is rerun), and the optimization (if any) was not
-// interrupted.
-bool completeSummary(const std::string& text) {
-  if (text.empty()) return false;
-  json j = json::parse(text, nullptr, false);
-  if (j.is_discarded() || !j.is_object() || !j.contains("normal") || !validGait(j["normal"])) return false;
-  if (!absentOr(j, "pathological", validGait) || !absentOr(j, "wall_s", [](const json& v) { return v.is_number(); }))
-    return false;
-  if (j.contains("optimization")) {
-    const json& o = j["optimization"];
-    if (!o.is_object() || !o.contains("status") || !o["status"].is_string()) return false;
-    for (const char* f : {"objective_final", "iterations"})
-      if (!absentOr(o, f, [](const json& v) { return v.is_number(); })) return false;
-    if (!absentOr(o, "p_final", isNumberObject)) return false;
-    if (o["status"].get<std::string>().find("interrupted") != std::string::npos) return false;
+// A complete summary.json: reads as a StudySummary (a damaged file, valid JSON with other
+// types or without a field included, counts as missing and is rerun), and the optimization
+// (if any) was not interrupted.
+std::optional<StudySummary> completeSummary(const std::string& text, const std::string& file) {
+  if (text.empty()) return std::nullopt;
+  try {
+    StudySummary s = parseStudySummary(text, file);
+    if (s.optimization && s.optimization->interrupted()) return std::nullopt;
+    return s;
+  } catch (const InputError&) {
+    return std::nullopt;
   }
-  return true;
 }
 
 // A study folder a run left mid-swap (core/io/output_folder.h) holds no complete result.
@@ -120,9 +92,9 @@ std::vector<std::string> sweepColumns(const SweepSpec& spec) {
   std::vector<std::string> c = {"id"};
   for (const auto& a : spec.axes) c.push_back(a.name);
   c.push_back("status");
-  for (const char* f : kGaitFields) c.push_back(std::string("normal_") + f);
+  for (auto f : kGaitFields) c.push_back(std::string("normal_") + jsonKeyOf(f));
   c.push_back("normal_weak_force_integral_ns");
-  for (const char* f : kGaitFields) c.push_back(std::string("gait_") + f);
+  for (auto f : kGaitFields) c.push_back(std::string("gait_") + jsonKeyOf(f));
   for (const char* f : {"gait_weak_force_integral_ns", "objective_final", "iterations", "error", "wall_s"}) c.push_back(f);
   return c;
 }
@@ -131,19 +103,15 @@ std::string sweepRow(const SweepSpec& spec, const SweepStudy& study, const Study
   std::vector<std::string> cells = {study.id};
   for (const auto& l : study.labels) cells.push_back(l);
   cells.push_back(o.status.empty() ? "pending" : o.status);
-  json j = o.status == "ok" ? json::parse(o.summaryJson, nullptr, false) : json();
-  if (j.is_discarded()) j = json();
-  const json none;
-  const json& normal = j.is_object() && j.contains("normal") ? j["normal"] : none;
+  const StudySummary* sum = o.status == "ok" && o.summary ? &*o.summary : nullptr;
+  const OptimizationSummary* opt = sum && sum->optimization ? &*sum->optimization : nullptr;
   // The study's resulting gait: the pathological one when it optimized, else the normal one.
-  const json& gait = j.is_object() && j.contains("pathological") ? j["pathological"] : normal;
-  for (const char* f : kGaitFields) cells.push_back(num(normal, f));
-  cells.push_back(weakIntegral(normal, study.weakenedPatterns));
-  for (const char* f : kGaitFields) cells.push_back(num(gait, f));
-  cells.push_back(weakIntegral(gait, study.weakenedPatterns));
-  const json& opt = j.is_object() && j.contains("optimization") ? j["optimization"] : none;
-  cells.push_back(num(opt, "objective_final"));
-  cells.push_back(num(opt, "iterations"));
+  for (const GaitSummary* g : {sum ? &sum->normal : nullptr, sum ? &sum->gait() : nullptr}) {
+    for (auto f : kGaitFields) cells.push_back(g ? num(g->*f) : "-");
+    cells.push_back(g ? weakIntegral(*g, study.weakenedPatterns) : "-");
+  }
+  cells.push_back(opt ? num(opt->objectiveFinal) : "-");
+  cells.push_back(opt ? num(opt->iterations) : "-");
   cells.push_back(o.status == "ok" ? "-" : oneLine(o.error));
   cells.push_back(o.status.empty() ? "-" : num(o.wallSeconds));
   std::string row;
@@ -155,12 +123,12 @@ StudyOutcome readStudyOutcome(const std::string& dir, int exitCode, double wallS
   StudyOutcome o;
   o.exitCode = exitCode;
   o.wallSeconds = wallSeconds;
-  const std::string summary = slurp(dir + "/summary.json");
-  if (exitCode == 0 && completeSummary(summary) && !midSwap(dir)) {
+  std::optional<StudySummary> summary =
+      exitCode == 0 ? completeSummary(slurp(dir + "/summary.json"), dir + "/summary.json") : std::nullopt;
+  if (summary && !midSwap(dir)) {
     o.status = "ok";
-    o.summaryJson = summary;
-    json j = json::parse(summary);
-    if (j.contains("wall_s")) o.wallSeconds = j["wall_s"].get<double>();
+    o.wallSeconds = summary->wallSeconds;
+    o.summary = std::move(summary);
     return o;
   }
   o.status = exitCode == 130 || exitCode == 128 + 2 || exitCode == 128 + 15 ? "interrupted" : "failed";
@@ -197,8 +165,7 @@ SweepBook::SweepBook(const SweepSpec& spec, const std::vector<SweepStudy>& studi
     const bool waits = s.predecessor >= 0 && outcomes_[s.predecessor].status.empty();
     if (!waits) seed(s.index);
     const bool same = !waits && slurp(dir + "/study.xml") == s.studyXml;
-    const std::string summary = same ? slurp(dir + "/summary.json") : "";
-    if (same && completeSummary(summary) && !midSwap(dir)) {
+    if (same && completeSummary(slurp(dir + "/summary.json"), dir + "/summary.json") && !midSwap(dir)) {
       outcomes_[s.index] = readStudyOutcome(dir, 0, 0);
       outcomes_[s.index].reused = true;
       ++reused_;
@@ -240,7 +207,7 @@ void SweepBook::seed(int index) {
   const int j = s.predecessor;
   GAITAPP_DEMAND(!outcomes_[j].status.empty(), "a continuation study is seeded after its predecessor ran");
   seed(j);
-  NamedParameters p = outcomes_[j].status == "ok" ? finalParameters(outcomes_[j].summaryJson) : NamedParameters();
+  NamedParameters p = outcomes_[j].status == "ok" ? finalParameters(outcomes_[j].summary) : NamedParameters();
   seeds_[index] = p.empty() ? seeds_[j] : p;
   s.studyXml = seededStudyXml(s.studyXml, seeds_[index]);
   seeded_[index] = true;

@@ -4,9 +4,11 @@
 // atomically after every study) and the progress line.
 #include <functional>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/study/study_summary.h"
 #include "core/sweep/sweep_expand.h"
 
 namespace gaitapp {
@@ -16,7 +18,7 @@ struct StudyOutcome {
   std::string status;       // "ok", "failed", "interrupted" ("" = not run yet)
   int exitCode = 0;         // the study's exit status (or 128 + signal)
   std::string error;        // one line, for failed / interrupted
-  std::string summaryJson;  // the study's summary.json (status ok)
+  std::optional<StudySummary> summary;  // the study's summary.json, read (status ok)
   double wallSeconds = 0;   // the study's wall time (summary.json wall_s when ok)
   bool reused = false;      // found complete (or failed) from an earlier run
 };

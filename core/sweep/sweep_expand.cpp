@@ -9,7 +9,6 @@
 #include <set>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
 #include <tinyxml2.h>
 
 #include "core/io/xml_util.h"
@@ -158,13 +157,8 @@ std::string seededStudyXml(const std::string& studyXml, const NamedParameters& p
   return printer.CStr();
 }
 
-NamedParameters finalParameters(const std::string& summaryJson) {
-  NamedParameters out;
-  const auto j = nlohmann::json::parse(summaryJson, nullptr, false);
-  if (j.is_discarded() || !j.contains("optimization") || !j["optimization"].contains("p_final")) return out;
-  for (const auto& [name, v] : j["optimization"]["p_final"].items())
-    if (v.is_number()) out.emplace_back(name, v.get<double>());
-  return out;
+NamedParameters finalParameters(const std::optional<StudySummary>& summary) {
+  return summary && summary->optimization ? summary->optimization->pFinal : NamedParameters();
 }
 
 std::vector<SweepStudy> expandSweep(const SweepSpec& spec) {

@@ -2,10 +2,12 @@
 // Expanding a sweep into its studies: the product of the axes, each combination applied to
 // a copy of the base study's XML. Each study gets a stable id (a readable slug of its axis
 // values plus a short hash of them) and is written as a complete study file of its own.
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "core/study/study_summary.h"
 #include "core/sweep/sweep_spec.h"
 
 namespace gaitapp {
@@ -45,8 +47,8 @@ std::vector<SweepStudy> expandSweep(const SweepSpec& spec);
 /// gives that bound. An empty p returns the file unchanged.
 std::string seededStudyXml(const std::string& studyXml, const NamedParameters& p);
 
-/// optimization.p_final of a summary.json text; empty when it has none.
-NamedParameters finalParameters(const std::string& summaryJson);
+/// optimization.p_final of a study's summary; empty when it has none (or no summary).
+NamedParameters finalParameters(const std::optional<StudySummary>& summary);
 
 /// 16 hex digits of FNV-1a 64 of a text (stable across machines and runs).
 std::string stableHash(const std::string& text);

@@ -29,24 +29,24 @@ constexpr int kTagXml = 3;     // rank 0 -> worker, after an index >= 0: the stu
 constexpr int kTagResult = 2;  // worker -> rank 0: the outcome as JSON text
 
 std::string encode(int index, const StudyOutcome& o) {
-  nlohmann::json j;
+  nlohmann::ordered_json j;
   j["index"] = index;
   j["status"] = o.status;
   j["exit"] = o.exitCode;
   j["error"] = o.error;
-  j["summary"] = o.summaryJson;
+  if (o.summary) j["summary"] = studySummaryJson(*o.summary);
   j["wall_s"] = o.wallSeconds;
   return j.dump();
 }
 
 StudyOutcome decode(const std::string& text, int& index) {
-  auto j = nlohmann::json::parse(text);
+  auto j = nlohmann::ordered_json::parse(text);
   StudyOutcome o;
   index = j["index"];
   o.status = j["status"];
   o.exitCode = j["exit"];
   o.error = j["error"];
-  o.summaryJson = j["summary"];
+  if (j.contains("summary")) o.summary = readStudySummary(j["summary"], "the MPI result of study " + std::to_string(index));
   o.wallSeconds = j["wall_s"];
   return o;
 }

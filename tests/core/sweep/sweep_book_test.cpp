@@ -1,6 +1,7 @@
 // Resuming a sweep (core/sweep/sweep_book.h): a study folder counts as done only with a
-// summary.json that parses and has the types the sweep reads; a damaged one, valid JSON of
-// other types included, and a folder left mid-swap (INCOMPLETE.txt) are rerun.
+// summary.json that reads as a StudySummary (core/study/study_summary.h); a damaged one, valid
+// JSON of other types or without a field included, an interrupted one and a folder left
+// mid-swap (INCOMPLETE.txt) are rerun.
 #include <filesystem>
 #include <fstream>
 
@@ -32,30 +33,47 @@ size_t pendingWith(const std::string& summary, bool midSwap = false) {
   return book.pending().size();
 }
 
-const char* const kComplete =
-    R"({"normal": {"speed_m_s": 1.2, "muscle_force_integral_ns": {"glut_med1_r": 3.5}},
-        "optimization": {"status": "Solve_Succeeded", "p_final": {"x_oto": -0.1}, "objective_final": 2, "iterations": 3},
-        "wall_s": 4.5})";
+// A summary.json as a study writes it (with an optimization), and with one field replaced.
+std::string complete(const char* pointer = nullptr, const nlohmann::ordered_json& value = nullptr) {
+  StudySummary s;
+  s.study = "t";
+  s.normal.muscleForceIntegral = {{"glut_med1_r", 3.5}};
+  s.optimization.emplace().status = "Solve_Succeeded";
+  s.optimization->pFinal = {{"x_oto", -0.1}};
+  nlohmann::ordered_json j = studySummaryJson(s);
+  if (pointer) j[nlohmann::ordered_json::json_pointer(pointer)] = value;
+  return j.dump(2);
+}
 
-TEST(SweepBook, ACompleteSummaryIsReused) { EXPECT_EQ(pendingWith(kComplete), 0u); }
+TEST(SweepBook, ACompleteSummaryIsReused) { EXPECT_EQ(pendingWith(complete()), 0u); }
 
 TEST(SweepBook, ValidJsonWithWrongTypesIsDamagedAndRerun) {
-  for (const char* damaged : {
-           R"([1, 2, 3])",
-           R"({"normal": 3})",
-           R"({"normal": {"speed_m_s": "fast"}})",
-           R"({"normal": {"muscle_force_integral_ns": {"glut_med1_r": "much"}}})",
-           R"({"normal": {}, "optimization": {"status": 5}})",
-           R"({"normal": {}, "optimization": {"status": "ok", "p_final": {"x_oto": "left"}}})",
-           R"({"normal": {}, "optimization": {"status": "ok", "iterations": "3"}})",
-           R"({"normal": {}, "pathological": []})",
-           R"({"normal": {}, "wall_s": "4 s"})",
-           R"({"normal": {"speed_m_s": 1.2)",  // truncated, as before
+  for (const std::string& damaged : {
+           std::string(R"([1, 2, 3])"),
+           complete("/normal", 3),
+           complete("/normal/speed_m_s", "fast"),
+           complete("/normal/muscle_force_integral_ns/glut_med1_r", "much"),
+           complete("/optimization/status", 5),
+           complete("/optimization/p_final/x_oto", "left"),
+           complete("/optimization/iterations", "3"),
+           complete("/pathological", nlohmann::ordered_json::array()),
+           complete("/wall_s", "4 s"),
+           complete().substr(0, 40),  // truncated
        })
     EXPECT_EQ(pendingWith(damaged), 1u) << damaged;
 }
 
-TEST(SweepBook, AFolderLeftMidSwapIsRerun) { EXPECT_EQ(pendingWith(kComplete, /*midSwap=*/true), 1u); }
+TEST(SweepBook, ASummaryWithoutAFieldIsRerun) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(complete());
+  j["normal"].erase("speed_m_s");
+  EXPECT_EQ(pendingWith(j.dump()), 1u);
+}
+
+TEST(SweepBook, AnInterruptedOptimizationIsRerun) {
+  EXPECT_EQ(pendingWith(complete("/optimization/status", "Solve_Succeeded (interrupted: results so far)")), 1u);
+}
+
+TEST(SweepBook, AFolderLeftMidSwapIsRerun) { EXPECT_EQ(pendingWith(complete(), /*midSwap=*/true), 1u); }
 
 }  // namespace
 }  // namespace gaitapp

@@ -96,10 +96,13 @@ TEST(SweepContinuation, SeedingSetsExactValuesClampedToTheBounds) {
   EXPECT_EQ(spec.planner.getDouble("c_y", 0), 2.5);
   EXPECT_EQ(spec.planner.getDouble("v_oto", 0), 1.2);  // not in p: the base value
   EXPECT_EQ(seededStudyXml(studies[1].studyXml, {}), studies[1].studyXml);
-  // p_final as summary.json writes it.
-  const NamedParameters p = finalParameters(R"({"optimization":{"p_final":{"x_oto":-0.1,"s":0.05}}})");
-  ASSERT_EQ(p.size(), 2u);
-  EXPECT_TRUE(finalParameters(R"({"normal":{}})").empty());
+  // p_final of the predecessor's summary; none without an optimization or a summary.
+  StudySummary done;
+  done.optimization.emplace().pFinal = {{"x_oto", -0.1}, {"s", 0.05}};
+  EXPECT_EQ(finalParameters(done), done.optimization->pFinal);
+  done.optimization.reset();
+  EXPECT_TRUE(finalParameters(done).empty());
+  EXPECT_TRUE(finalParameters(std::nullopt).empty());
 }
 
 }  // namespace
