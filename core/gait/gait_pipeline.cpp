@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/dynamics/sampled_motion.h"
+#include "core/gait/leg_height.h"
 #include "core/gait/plan_targets.h"
 
 namespace gaitapp {
@@ -46,6 +47,11 @@ GaitPipeline::GaitPipeline(const Model& model, const Planner& planner, PipelineS
   torso_ = model.bodyIndex("torso");
   if (!settings_.footMeasures) settings_.footMeasures = measureFoot(model);
   settings_.ik.sampleRate = settings_.sampleRate;
+  if (settings_.heightFromLegs) {
+    Eigen::VectorXd p0(planner_.parameters().size());
+    for (size_t i = 0; i < planner_.parameters().size(); ++i) p0[i] = planner_.parameters()[i].value;
+    measureHeightFromLegs(p0);
+  }
   // A p0 whose run-in cannot be followed (e.g. a knee stretched in the second cycle) leaves
   // the evaluations starting from rest, with a warning in every result.
   if (settings_.steadyStart) {
@@ -57,15 +63,57 @@ GaitPipeline::GaitPipeline(const Model& model, const Planner& planner, PipelineS
   }
 }
 
+std::unique_ptr<GaitPlan> GaitPipeline::planOf(const Eigen::VectorXd& p) const {
+  if (!height_) return planner_.plan(p);
+  std::unique_ptr<GaitPlan> plan = planner_.planWithHeight(p, height_);
+  GAITAPP_DEMAND(plan != nullptr, "measureHeightFromLegs checked that the planner takes a height");
+  return plan;
+}
+
+// Two cycles from rest at p0, first with the planner's own height, then with the height the
+// legs allowed on the previous pass (settings.heightFromLegs->iterations passes): the COG
+// height over the last cycle of each pass from the hips' reach (heightFromLegs).
+void GaitPipeline::measureHeightFromLegs(const Eigen::VectorXd& p0) {
+  constexpr int kRunIn = 2, kPerHalf = 64;
+  const StanceKnee& knee = *settings_.heightFromLegs;
+  if (!planner_.planWithHeight(p0, std::make_shared<PhaseHeight>()))
+    throw InputError(SourceLoc{"", 0, "height.from_legs"}, "the planner does not take a COG height from the legs");
+  const LegLength leg = measureLegLength(model_);
+  Eigen::VectorXd seedQ, seedU;  // each pass starts where the previous one ended
+  double seedOffset = settings_.ik.sagittalOffset;
+  for (int pass = 0; pass < knee.iterations; ++pass) {
+    std::unique_ptr<GaitPlan> plan = planOf(p0);
+    const double T = plan->cycleTime();
+    PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, kRunIn * T, stanceKnee());
+    WholeBodyIkSettings ik = settings_.ik;
+    ik.seedQ = seedQ;
+    ik.seedU = seedU;
+    ik.sagittalOffset = seedOffset;
+    ik.checkRanges = false;  // a knee past straight here only lowers the next pass's height
+    ik.sampleRate = 2 * kPerHalf / T;
+    if (settings_.adaptSagittalMomentum) {
+      ik.sagittalPeriod = 0.5 * T;
+      ik.sagittalFreeze = kRunIn * T;
+    }
+    const WholeBodyMotion wm = solveWholeBodyMotion(model_, targets, 0.0, kRunIn * T, ik);
+    LegHeights h = gaitapp::heightFromLegs(model_, *plan, wm, (kRunIn - 1) * T, kPerHalf, knee, leg);
+    h.realized.relaxTowards(h.legs, knee.relaxation);
+    height_ = std::make_shared<PhaseHeight>(std::move(h.realized));
+    seedQ = wm.q.row(wm.nframe() - 1).transpose();
+    seedU = wm.u.row(wm.nframe() - 1).transpose();
+    seedOffset = wm.sagittalOffset[wm.nframe() - 1];
+  }
+}
+
 // Two cycles from rest at the planner's initial p (the sagittal momentum constant adapted
 // every half cycle, as in run-in cycles): the state at their end seeds every evaluation.
 void GaitPipeline::storeSteadyStart() {
   constexpr int kRunIn = 2;
   Eigen::VectorXd p0(planner_.parameters().size());
   for (size_t i = 0; i < planner_.parameters().size(); ++i) p0[i] = planner_.parameters()[i].value;
-  std::unique_ptr<GaitPlan> plan = planner_.plan(p0);
+  std::unique_ptr<GaitPlan> plan = planOf(p0);
   const double T = plan->cycleTime();
-  PlanTargets targets(model_, *plan, settings_.foot, 0.0, kRunIn * T);
+  PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, kRunIn * T, stanceKnee());
   WholeBodyIkSettings ik = settings_.ik;
   ik.sampleRate = 1.0 / T;  // samples at 0, T, 2T
   if (settings_.adaptSagittalMomentum) {
@@ -90,14 +138,14 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
   r.p = p;
 
   // 1. Plan and whole-body motion over the evaluated cycles.
-  std::unique_ptr<GaitPlan> plan = planner_.plan(p);
+  std::unique_ptr<GaitPlan> plan = planOf(p);
   const double T = plan->cycleTime(), t1 = settings_.cycles * T;
   r.cycleTime = T;
   r.speed = plan->speed();
   r.stepLength = plan->stepLength();
   r.stepWidth = plan->stepWidth();
   r.stanceFraction = plan->stanceFraction();
-  PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, t1);
+  PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, t1, stanceKnee());
   WholeBodyIkSettings ik = settings_.ik;
   // The run-in cycles estimate the sagittal momentum constant; the reported one keeps it fixed.
   if (settings_.adaptSagittalMomentum) {

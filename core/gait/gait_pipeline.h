@@ -10,6 +10,7 @@
 
 #include "core/dynamics/contact_split.h"
 #include "core/gait/gait_result.h"
+#include "core/gait/leg_height.h"
 #include "core/gait/plan_targets.h"
 #include "core/kinematics/foot_trajectory.h"
 #include "core/kinematics/whole_body_ik.h"
@@ -31,6 +32,11 @@ struct PipelineSettings {
   // start"): the state two cycles after rest of the planner's initial p, computed once when
   // the pipeline is built; false: from rest (the squat of wholeBodyInitialState).
   bool steadyStart = true;
+  // The COG height from the legs (docs/eipm.md, "Height from the legs"): measured once when
+  // the pipeline is built, on a run-in at the planner's initial p in which the carrying leg's
+  // knee follows `knee` and the legs set the height; every evaluation then plans with that
+  // height (PhaseHeight over the half cycle). Unset: the planner's own height profile.
+  std::optional<StanceKnee> heightFromLegs;
   FootMotionParams foot;                 // swing and heel/toe rocker shape
   WholeBodyIkSettings ik;
   ContactSplitSettings contact;
@@ -65,13 +71,19 @@ class GaitPipeline {
   const PipelineSettings& settings() const { return settings_; }
   const std::vector<int>& drivenCoordinates() const { return driven_; }
   const std::vector<BoundActuator>& reserves() const { return reserves_; }
+  /// The COG height from the legs every evaluation plans with (null: the planner's own).
+  const std::shared_ptr<const PhaseHeight>& heightFromLegs() const { return height_; }
 
   /// Evaluates p. Throws InputError (no plan for p) or NumericalError (the body cannot
   /// follow the plan: stage, time, quantity).
   GaitResult evaluate(const Eigen::VectorXd& p, PipelineWorkspace& ws) const;
 
  private:
-  void storeSteadyStart();  // settings_.ik.seedQ, seedU, sagittalOffset
+  void storeSteadyStart();  // settings_.ik.seedQ, seed_u, sagittal_offset
+  void measureHeightFromLegs(const Eigen::VectorXd& p0);  // height_
+  std::unique_ptr<GaitPlan> planOf(const Eigen::VectorXd& p) const;  // with height_ if set
+  std::shared_ptr<const PhaseHeight> height_;  // the height from the legs, or null
+  const StanceKnee* stanceKnee() const { return settings_.heightFromLegs ? &*settings_.heightFromLegs : nullptr; }
   std::string steadyStartWarning_;  // why there is no steady start ("" if there is)
   friend struct PipelineWorkspace;
   const Model& model_;

@@ -1,5 +1,7 @@
 #include "core/gait/plan_targets.h"
 
+#include <cmath>
+
 #include "core/model/model_data.h"
 
 namespace gaitapp {
@@ -24,13 +26,17 @@ FootMeasures measureFoot(const Model& model) {
 }
 
 PlanTargets::PlanTargets(const Model& model, const GaitPlan& plan, const FootMotionParams& foot,
-                         const FootMeasures& fm, double t0, double t1)
-    : plan_(plan) {
+                         const FootMeasures& fm, double t0, double t1, const StanceKnee* knee)
+    : plan_(plan), kneeTask_(knee != nullptr), knee_(knee ? *knee : StanceKnee{}) {
   const char* side[2] = {"r", "l"};
   for (int s = 0; s < 2; ++s) {
     FootGeometry g = footGeometryFromModel(model, side[s]);
     std::vector<StancePhase> phases;
-    for (const StanceKeyframes& k : plan.stancePhases(s, t0, t1)) {
+    stance_[s] = plan.stancePhases(s, t0, t1);
+    // Flexion is the knee coordinate's long side (gait2392: negative, Rajagopal: positive).
+    const int ik = model.coordinateIndex(std::string("knee_angle_") + side[s]);
+    if (ik >= 0) kneeSign_[s] = model.coordinates()[ik].rangeMax + model.coordinates()[ik].rangeMin > 0 ? 1 : -1;
+    for (const StanceKeyframes& k : stance_[s]) {
       StancePhase p;
       p.tIc = k.tIc;
       p.tFf = k.tFf;
@@ -55,6 +61,35 @@ void PlanTargets::eval(double t, TaskTargets& out) const {
   out.angMomRate = s.angMomRate;
   feet_[0]->eval(t, out.feet[0]);
   feet_[1]->eval(t, out.feet[1]);
+  out.knees = KneeHeightTask{};
+  if (kneeTask_) kneeTargets(t, out.knees);
+}
+
+// In single support of foot s (the other foot between its toe off and its next initial
+// contact), the stance knee on its target; the blend rises over `blend` after the other toe
+// off and falls over `blend` before the other initial contact (quintic steps).
+void PlanTargets::kneeTargets(double t, KneeHeightTask& out) const {
+  const StanceKeyframes* on[2] = {nullptr, nullptr};
+  for (int s = 0; s < 2; ++s)
+    for (const StanceKeyframes& k : stance_[s])
+      if (k.tIc <= t && t <= k.tTo) on[s] = &k;
+  if ((on[0] != nullptr) == (on[1] != nullptr)) return;  // double support (or none): cog.y
+  const int s = on[0] ? 0 : 1, o = 1 - s;
+  double otherTo = -HUGE_VAL, otherIc = HUGE_VAL;
+  for (const StanceKeyframes& k : stance_[o]) {
+    if (k.tTo <= t) otherTo = std::max(otherTo, k.tTo);
+    if (k.tIc >= t) otherIc = std::min(otherIc, k.tIc);
+  }
+  const double b = knee_.blend;
+  out.blend = smoothStep(otherTo, 0, otherTo + b, 1, t) * smoothStep(otherIc - b, 1, otherIc, 0, t);
+  const StanceKeyframes& k = *on[s];
+  const double D = k.tTo - k.tIc;
+  double th, thd, thdd;
+  knee_.at((t - k.tIc) / D, th, thd, thdd);
+  out.weight[s] = 1;
+  out.angle[s] = kneeSign_[s] * th;
+  out.rate[s] = kneeSign_[s] * thd / D;
+  out.acc[s] = kneeSign_[s] * thdd / (D * D);
 }
 
 }  // namespace gaitapp

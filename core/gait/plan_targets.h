@@ -6,6 +6,7 @@
 #include <array>
 #include <memory>
 
+#include "core/gait/stance_knee.h"
 #include "core/kinematics/foot_trajectory.h"
 #include "core/kinematics/whole_body_ik.h"
 #include "core/plan/planner.h"
@@ -29,8 +30,9 @@ class PlanTargets : public WholeBodyTargets {
  public:
   /// Foot trajectories covering [t0, t1]; `measures` is measureFoot(model) (measured once by
   /// the caller, e.g. the pipeline).
+  /// With `knee`, the stance knee follows it in single support (KneeHeightTask).
   PlanTargets(const Model& model, const GaitPlan& plan, const FootMotionParams& foot, const FootMeasures& measures,
-              double t0, double t1);
+              double t0, double t1, const StanceKnee* knee = nullptr);
   /// The same, measuring the foot.
   PlanTargets(const Model& model, const GaitPlan& plan, const FootMotionParams& foot, double t0, double t1)
       : PlanTargets(model, plan, foot, measureFoot(model), t0, t1) {}
@@ -38,8 +40,14 @@ class PlanTargets : public WholeBodyTargets {
   const FootTrajectory& foot(int side) const { return *feet_[side]; }
 
  private:
+  void kneeTargets(double t, KneeHeightTask& out) const;
+
   const GaitPlan& plan_;
   std::array<std::unique_ptr<FootTrajectory>, 2> feet_;  // right, left
+  std::array<std::vector<StanceKeyframes>, 2> stance_;   // right, left
+  bool kneeTask_ = false;
+  StanceKnee knee_;
+  std::array<double, 2> kneeSign_{{-1, -1}};             // model knee angle per unit flexion
 };
 
 }  // namespace gaitapp

@@ -44,6 +44,7 @@ std::string dominantTask(const WholeBodyIkData& w, const Eigen::MatrixXd& Ss) {
 
 std::string taskRowName(const WholeBodyIkData& w, int row) {
   static const char* const axis[3] = {"x", "y", "z"};
+  if (row == 1 && w.targets.knees.blend > 0) return "cog.y and the stance knee";
   if (row < 3) return std::string("cog.") + axis[row];
   if (row == 3) return "angular_momentum.x (frontal)";
   if (row == 4) return "angular_momentum.z (sagittal)";
@@ -64,6 +65,7 @@ WholeBodyIkData::WholeBodyIkData(const Model& model, const WholeBodyIkSettings& 
     if (i < 0) throw InputError(SourceLoc{"", 0, "whole-body IK"}, std::string("model has no coordinate ") + name);
     posture.push_back(i);
   }
+  knee = {model.coordinateIndex("knee_angle_r"), model.coordinateIndex("knee_angle_l")};
   q0 = model.defaultCoordinates();
   weight = Eigen::VectorXd::Constant(n, s.regWeight);
   kStiff = Eigen::VectorXd::Constant(n, s.regK);
@@ -140,6 +142,21 @@ void assemble(const Model& model, WholeBodyIkData& w, const WholeBodyTargets& ta
     w.r.head<3>() = tg.cogAcc + s.kd * (tg.cogVel - c.cogVel) + s.kp * (tg.cog - c.cog) - c.cogBias;
   else
     w.r.head<3>() = tg.cogVel;
+  if (tg.knees.blend > 0) {
+    if (w.knee[0] < 0 || w.knee[1] < 0)
+      throw InputError(SourceLoc{model.spec().file, 0, "CoordinateSet"},
+                       "the stance-knee task needs the coordinates knee_angle_r and knee_angle_l");
+    const KneeHeightTask& kt = tg.knees;
+    const double b = kt.blend, l = kKneeLever * b;
+    w.J.row(1) *= 1 - b;
+    w.r[1] *= 1 - b;
+    for (int side = 0; side < 2; ++side) {
+      const int i = w.knee[side];
+      w.J(1, i) += l * kt.weight[side];
+      w.r[1] += l * kt.weight[side] *
+                (acc ? kt.acc[side] + s.kd * (kt.rate[side] - u[i]) + s.kp * (kt.angle[side] - q[i]) : kt.rate[side]);
+    }
+  }
   // Angular momentum about the COG (eq. 18): frontal (x), sagittal (z), vertical (y) if hard.
   double sc = 0, scdot = 0;
   sagittalOffset(w, t, sc, scdot);
@@ -272,6 +289,10 @@ TaskErrors wholeBodyTaskErrors(const Model& model, WholeBodyIkData& w) {
   TaskErrors e;
   e.cog = w.cd.cog - w.targets.cog;
   e.cogVel = w.cd.cogVel - w.targets.cogVel;
+  // Where the stance knee carries the cog.y row, the height is the leg's: only the cog.y part
+  // of the row is a task error.
+  e.cog.y() *= 1 - w.targets.knees.blend;
+  e.cogVel.y() *= 1 - w.targets.knees.blend;
   e.angMom = w.cd.angMom - w.targets.angMom;
   for (int side = 0; side < 2; ++side) {
     Eigen::Vector3d p;

@@ -28,6 +28,20 @@
 
 namespace gaitapp {
 
+/// The stance knee in single support (docs/whole_body_ik.md, "The stance knee in single
+/// support"). Near extension the leg's length hardly changes with the knee angle (0.8 mm from
+/// 8 deg to straight on the bundled model), so a prescribed COG height leaves the knee
+/// anywhere within +-10 deg; where `blend` > 0 the cog.y row becomes
+///   (1 - blend) cog.y + blend * kKneeLever * sum_s weight_s knee_s
+/// with the knee part on its target (PD feedback as the other rows): the knee is controlled
+/// and the height follows from the leg. Knee angles in the model's coordinate sign.
+struct KneeHeightTask {
+  double blend = 0;                      // 0: cog.y only, 1: the knees only
+  std::array<double, 2> weight{{0, 0}};  // right, left
+  std::array<double, 2> angle{{0, 0}}, rate{{0, 0}}, acc{{0, 0}};  // rad, rad/s, rad/s^2
+};
+constexpr double kKneeLever = 0.1;  // m per rad: the knee row's scale against cog.y
+
 /// Task targets at one time, ground frame.
 struct TaskTargets {
   Eigen::Vector3d cog = Eigen::Vector3d::Zero();         // COG position, m
@@ -37,6 +51,7 @@ struct TaskTargets {
   Eigen::Vector3d angMomRate = Eigen::Vector3d::Zero();  // its rate, N m
   std::array<FootState, 2> feet;                         // 0 = right, 1 = left: heel-point pose, twist, acc,
                                                          // mtp, and the toes frame in push-off
+  KneeHeightTask knees;                                  // the stance knee in single support
 };
 
 /// Source of the targets (the EIPM planner plus the foot trajectories, or a synthetic plan).
@@ -124,6 +139,7 @@ struct WholeBodyIkData {
   CentroidalData cd;
   std::array<FootGeometry, 2> feet;      // right, left
   std::vector<int> posture;              // coordinate indices of the upright-posture set
+  std::array<int, 2> knee{{-1, -1}};      // knee_angle_r, knee_angle_l (-1: the model has none)
   Eigen::VectorXd q0;                    // ncoord: posture / regularisation targets
   Eigen::VectorXd weight;                // ncoord: objective weights
   Eigen::VectorXd kStiff, dDamp;         // ncoord: stiffness 1/s^2, damping 1/s

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "core/common/error.h"
+#include "core/plan/phase_height.h"
 
 namespace gaitapp {
 
@@ -78,6 +79,14 @@ class Planner {
   /// Plans a cycle for p (same order as parameters()). Throws InputError naming the
   /// parameter when p has no solution.
   virtual std::unique_ptr<GaitPlan> plan(const Eigen::VectorXd& p) const = 0;
+  /// The same with the COG height over the half cycle given (docs/eipm.md, "Height from the
+  /// legs"): the planner keeps its horizontal plan and makes its momentum consistent with
+  /// that height. nullptr when the planner plans no height it could replace.
+  virtual std::unique_ptr<GaitPlan> planWithHeight(const Eigen::VectorXd& p, std::shared_ptr<const PhaseHeight> height) const {
+    (void)p;
+    (void)height;
+    return nullptr;
+  }
   /// The inequality constraints g(p) >= 0 the outer optimization keeps (default: none).
   virtual const std::vector<PlanConstraint>& constraints() const {
     static const std::vector<PlanConstraint> kNone;

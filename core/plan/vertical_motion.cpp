@@ -84,6 +84,9 @@ HeightSample VerticalMotion::height(double tau, double x, double v, double a) co
     case VerticalProfile::Kind::kArc:
       h = tau < tOic_ ? arcAt(x, v, a) : quinticJoin(tOic_, oic_, half_, to_, tau);
       break;
+    case VerticalProfile::Kind::kTable:
+      h = prof_.table->at(tau, half_);
+      break;
   }
   return h;
 }
@@ -91,6 +94,7 @@ HeightSample VerticalMotion::height(double tau, double x, double v, double a) co
 VerticalMotion::VerticalMotion(const EipmPlan& plan, const VerticalProfile& profile, int n)
     : H_(plan.params.height), prof_(profile), tOic_(plan.events[2]), half_(plan.events[4]) {
   const EipmParams& p = plan.params;
+  GAITAPP_DEMAND(prof_.kind != VerticalProfile::Kind::kTable || prof_.table, "a table height profile needs its table");
   if (prof_.kind == VerticalProfile::Kind::kArc) {
     // The arc must reach every COG position of single support and the next OTO.
     const double reach = std::max(std::abs(plan.xEvents[0] - prof_.apex), std::abs(plan.xEvents[2] - prof_.apex));

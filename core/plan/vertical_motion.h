@@ -16,9 +16,11 @@
 // half mirrors the right). Both are integrated once per plan into a table and
 // sampled by cubic Hermite interpolation, without allocation.
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "core/plan/eipm.h"
+#include "core/plan/phase_height.h"
 
 namespace gaitapp {
 
@@ -29,19 +31,17 @@ struct VerticalProfile {
     kCosine,    // z = H + A cos(2 pi (tau - t_mss) / T_half), t_mss = mid single support
     kArc,       // single support: z = H - R + sqrt(R^2 - (x - apex)^2) over the stance
                 // ankle (inverted-pendulum vault); double support: quintic join (C2)
+    kTable,     // z(tau / T_half) given (PhaseHeight), e.g. measured on the legs by the
+                // gait pipeline (docs/eipm.md, "Height from the legs")
   };
   Kind kind = Kind::kConstant;
   double amplitude = 0;  // A (kCosine), m
   double radius = 0;     // R (kArc), m
   double apex = 0;       // COG x over the stance ankle at the top of the arc (kArc), m
+  std::shared_ptr<const PhaseHeight> table;  // kTable
   // Frontal: the largest lateral distance of the ZMP from the stance foot's line in single
   // support (0: the ZMP stays on the line; +inf: the EIPM's frontal momentum unchanged), m.
   double zmpLateralLimit = 0.03;
-};
-
-/// The planned height and its rates at one time.
-struct HeightSample {
-  double z = 0, zd = 0, zdd = 0;  // m, m/s, m/s^2
 };
 
 /// The vertical motion of one plan: height profile plus the consistent angular momentum.

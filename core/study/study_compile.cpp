@@ -1,6 +1,8 @@
 #include "core/study/study_compile.h"
 
 #include <algorithm>
+#include <cmath>
+#include <tuple>
 
 #include "core/gait/plan_targets.h"
 #include "core/io/table.h"
@@ -72,6 +74,8 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
   s.reserveOptimalForce = study.reserveOptimalForce;
   s.muscleForceScale = forceScale;
   const PropertyMap& p = study.pipeline;
+  StanceKnee knee;
+  bool heightFromLegs = false;
   // Every <pipeline> setting, once: its key and the field it sets (defaults: PipelineSettings).
   const std::pair<const char*, double*> numbers[] = {
       {"foot.clearance", &s.foot.clearance}, {"foot.pitch_ic", &s.foot.pitchIc},     {"foot.pitch_to", &s.foot.pitchTo},
@@ -79,17 +83,36 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
       {"foot.l_s", &s.foot.lS},             {"foot.apex_time", &s.foot.apexTime},   {"foot.half_width", &s.footHalfWidth},
       {"ik.kp", &s.ik.kp},                   {"ik.kd", &s.ik.kd},                     {"ik.posture_k", &s.ik.postureK},
       {"ik.posture_d", &s.ik.postureD},     {"ik.reg_weight", &s.ik.regWeight},
-      {"ik.vertical_momentum_weight", &s.ik.verticalMomentumWeight}};
+      {"ik.vertical_momentum_weight", &s.ik.verticalMomentumWeight},
+      {"height.knee_ic", &knee.ic},          {"height.knee_peak", &knee.peak},        {"height.knee_min", &knee.min},
+      {"height.knee_to", &knee.to},          {"height.peak_at", &knee.peakAt},        {"height.min_at", &knee.minAt},
+      {"height.blend", &knee.blend},         {"height.softness", &knee.softness},    {"height.relaxation", &knee.relaxation}};
   const std::pair<const char*, bool*> flags[] = {{"foot.toe_clearance", &s.foot.toeClearance},
                                                  {"include_passive", &s.includePassive},
                                                  {"ik.vertical_momentum_hard", &s.ik.verticalMomentumHard},
-                                                 {"ik.adapt_sagittal_momentum", &s.adaptSagittalMomentum}};
+                                                 {"ik.adapt_sagittal_momentum", &s.adaptSagittalMomentum},
+                                                 {"height.from_legs", &heightFromLegs}};
   std::vector<std::string> known;
   for (const auto& [key, field] : numbers) known.push_back(key);
   for (const auto& [key, field] : flags) known.push_back(key);
+  for (const char* key : {"height.iterations", "height.harmonics"}) known.push_back(key);
   rejectUnknownKeys(p, known, "<pipeline>");
   for (const auto& [key, field] : numbers) *field = p.getDouble(key, *field);
   for (const auto& [key, field] : flags) *field = p.getBool(key, *field);
+  if (!(knee.peakAt > 0 && knee.peakAt < knee.minAt && knee.minAt < 1))
+    throw InputError(p.locOf(p.has("height.min_at") ? "height.min_at" : "height.peak_at"),
+                     "height: 0 < peak_at < min_at < 1 is needed");
+  if (!(knee.blend > 0 && knee.blend < 0.2)) throw InputError(p.locOf("height.blend"), "height.blend must be in (0, 0.2) s");
+  // Whole numbers, each in its range.
+  for (auto [key, field, lo, hi] : {std::tuple<const char*, int*, int, int>{"height.iterations", &knee.iterations, 1, 10},
+                                    {"height.harmonics", &knee.harmonics, 1, 30}}) {
+    const double v = p.getDouble(key, *field);
+    if (!(v >= lo && v <= hi && v == std::floor(v)))
+      throw InputError(p.locOf(key), std::string(key) + " must be a whole number in [" + std::to_string(lo) + ", " +
+                                         std::to_string(hi) + "]");
+    *field = static_cast<int>(v);
+  }
+  if (heightFromLegs) s.heightFromLegs = knee;
   if (!(s.footHalfWidth > 0)) throw InputError(p.locOf("foot.half_width"), "foot.half_width must be > 0 m");
   try {
     checkFootMotionParams(s.foot);

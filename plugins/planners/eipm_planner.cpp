@@ -246,6 +246,13 @@ class EipmPlanner : public Planner {
     return std::make_unique<EipmGaitPlan>(planEipm(paramsOf(p)), vertical_);
   }
 
+  std::unique_ptr<GaitPlan> planWithHeight(const Eigen::VectorXd& p, std::shared_ptr<const PhaseHeight> height) const override {
+    VerticalProfile v = vertical_;
+    v.kind = VerticalProfile::Kind::kTable;
+    v.table = std::move(height);
+    return std::make_unique<EipmGaitPlan>(planEipm(paramsOf(p)), v);
+  }
+
   const std::vector<PlanConstraint>& constraints() const override { return constraints_; }
 
   void constraintValues(const Eigen::VectorXd& p, Eigen::VectorXd& g) const override {

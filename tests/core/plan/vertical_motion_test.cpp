@@ -3,6 +3,7 @@
 #include "core/plan/vertical_motion.h"
 
 #include <cmath>
+#include <memory>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -46,6 +47,21 @@ VerticalProfile arc(double R, double apex, double lateral = 0.03) {
   return v;
 }
 
+// The cosine of amplitude A as a table (PhaseHeight): cos(w (tau - t0)) = cos(w t0) cos(w tau)
+// + sin(w t0) sin(w tau), t0 = t_OIC / 2.
+VerticalProfile tableCosine(const EipmPlan& plan, double A, double lateral = 0.03) {
+  auto h = std::make_shared<PhaseHeight>();
+  const double w = 2 * M_PI / plan.events[4], t0 = 0.5 * plan.events[2];
+  h->mean = plan.params.height;
+  h->cosines = {A * std::cos(w * t0)};
+  h->sines = {A * std::sin(w * t0)};
+  VerticalProfile v;
+  v.kind = VerticalProfile::Kind::kTable;
+  v.table = h;
+  v.zmpLateralLimit = lateral;
+  return v;
+}
+
 // The lateral ZMP (EIPM world) that the frontal rate Mx implies under the planned height.
 double frontalZmp(const EipmParams& p, const EipmSample& s, const HeightSample& h, double Mx) {
   return s.cog.y() + (Mx / p.mass - h.z * s.cogAcc.y()) / (p.gravity + h.zdd);
@@ -55,6 +71,24 @@ double frontalZmp(const EipmParams& p, const EipmSample& s, const HeightSample& 
 HeightSample heightAt(const EipmPlan& plan, const VerticalMotion& vm, double t) {
   const EipmSample s = sampleEipm(plan, t);
   return vm.height(s.tau, s.cog.x() - s.ankle, s.cogVel.x(), s.cogAcc.x());
+}
+
+// A table holding the cosine gives the cosine profile's heights and momentum.
+TEST(VerticalMotion, TableHeightReproducesTheCosine) {
+  const EipmPlan plan = planEipm(walk());
+  const VerticalMotion a(plan, cosine(0.02)), b(plan, tableCosine(plan, 0.02));
+  test::MaxError dz, dL;
+  for (double t = 0; t < 2 * plan.cycle; t += 0.0071) {
+    const HeightSample ha = heightAt(plan, a, t), hb = heightAt(plan, b, t);
+    dz.add(std::abs(ha.z - hb.z) + std::abs(ha.zd - hb.zd) + std::abs(ha.zdd - hb.zdd));
+    const EipmSample s = sampleEipm(plan, t);
+    Eigen::Vector3d La, Lda, Lb, Ldb;
+    a.momentum(s.tau, s.half, La, Lda);
+    b.momentum(s.tau, s.half, Lb, Ldb);
+    dL.add((La - Lb).norm() + (Lda - Ldb).norm());
+  }
+  EXPECT_TRUE(dz.within(1e-12));
+  EXPECT_TRUE(dL.within(1e-9));
 }
 
 TEST(VerticalMotion, QuinticJoinMatchesBothEnds) {
@@ -98,7 +132,9 @@ TEST(VerticalMotion, ConstantHeightReproducesTheEipmMomentum) {
 // planned ZMP about the COG at the planned height (frontal: with a zero lateral limit); the
 // momentum is its integral and periodic.
 TEST(VerticalMotion, MomentIsGroundForceAtPlannedZmpUnderTheHeight) {
-  for (const VerticalProfile& prof : {cosine(0.03, 0.0), arc(1.1, 0.03, 0.0), cosine(0.03), arc(1.1, 0.03)}) {
+  const EipmPlan walkPlan = planEipm(walk());
+  for (const VerticalProfile& prof : {cosine(0.03, 0.0), arc(1.1, 0.03, 0.0), cosine(0.03), arc(1.1, 0.03),
+                                      tableCosine(walkPlan, 0.02, 0.0), tableCosine(walkPlan, 0.02)}) {
     const EipmPlan plan = planEipm(walk());
     const VerticalMotion vm(plan, prof);
     const EipmParams& p = plan.params;
