@@ -48,6 +48,7 @@ target_compile_options(gaitapp_simbody INTERFACE -UNDEBUG)
 add_compile_definitions($<$<CONFIG:Release>:EIGEN_NO_DEBUG>)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 
+include(GNUInstallDirs)  # the install layout, also compiled into core (bundled data folder)
 add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(app)

@@ -37,6 +37,10 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/gaitappConfigVersion.cmak
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/gaitappConfig.cmake ${PROJECT_BINARY_DIR}/gaitappConfigVersion.cmake
   DESTINATION ${GAITAPP_CMAKE_DIR})
+# The bundled model and the example studies: <prefix>/share/gaitapp/{models,examples}, where
+# an installed gaitapp finds them (bundledDataFolder, core/study/study_spec.cpp).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models ${PROJECT_SOURCE_DIR}/examples
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/gaitapp)
 # The licence (docs/license.md).
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/NOTICE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 # `man gaitapp`: made from the --help texts of the built executable (cmake/make_man.cmake).

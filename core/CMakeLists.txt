@@ -27,8 +27,12 @@ target_include_directories(gaitapp_core PUBLIC
 target_compile_features(gaitapp_core PUBLIC cxx_std_17)
 target_link_libraries(gaitapp_core PUBLIC gaitapp_simbody Eigen3::Eigen
   PRIVATE tinyxml2::tinyxml2 Threads::Threads ${CMAKE_DL_LIBS})
-# Where the bundled model is found when a study names none.
-target_compile_definitions(gaitapp_core PRIVATE GAITAPP_SOURCE_DIR_FOR_MODELS="${PROJECT_SOURCE_DIR}")
+# Where the bundled model and examples are found (core/study/study_spec.cpp bundledDataFolder):
+# installed, <libdir>/GAITAPP_DATA_FROM_LIBDIR (../share/gaitapp) from libgaitapp_core.so's
+# folder, so that the prefix may move; else the source tree.
+file(RELATIVE_PATH GAITAPP_DATA_FROM_LIBDIR ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_FULL_DATADIR}/gaitapp)
+target_compile_definitions(gaitapp_core PRIVATE GAITAPP_SOURCE_DIR_FOR_MODELS="${PROJECT_SOURCE_DIR}"
+  GAITAPP_DATA_FROM_LIBDIR="${GAITAPP_DATA_FROM_LIBDIR}")
 
 if(GAITAPP_MPI AND MPI_C_FOUND)
   add_library(gaitapp_mpi SHARED ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_mpi.cpp)

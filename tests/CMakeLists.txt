@@ -48,6 +48,13 @@ add_test(NAME sdk.example_plugin_out_of_tree
           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:gaitapp_tests>)
 set_tests_properties(sdk.example_plugin_out_of_tree PROPERTIES TIMEOUT 120)
 
+# `cmake --install` into a temporary prefix (then moved) and the installed GMED example run
+# from an unrelated folder, with its bundled model and report; its gait must equal the
+# gmed_report fixture's build-tree run of the same study.
+add_test(NAME install.gmed_study_from_prefix
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_gmed_study.sh ${PROJECT_BINARY_DIR} ${GAITAPP_GMED_REPORT_DIR})
+set_tests_properties(install.gmed_study_from_prefix PROPERTIES FIXTURES_REQUIRED gmed_report TIMEOUT 600)
+
 # Libraries along the layers (docs/architecture.md): fails when libgaitapp_core.so or the
 # gaitapp commands library (all that `gaitapp` loads before a command asks for more) loads GL,
 # libav, PLplot, FreeType or MPI.

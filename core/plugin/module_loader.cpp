@@ -9,19 +9,14 @@
 
 namespace gaitapp {
 
-namespace {
-
-// The folder of the shared library that holds this function (libgaitapp_core.so).
-std::string thisLibraryFolder() {
+std::string coreLibraryFolder() {
   Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&thisLibraryFolder), &info) == 0 || !info.dli_fname) return "";
+  if (dladdr(reinterpret_cast<void*>(&coreLibraryFolder), &info) == 0 || !info.dli_fname) return "";
   return std::filesystem::path(info.dli_fname).parent_path().string();
 }
 
-}  // namespace
-
 void* loadModuleSymbol(const std::string& library, const char* symbol) {
-  const std::string beside = thisLibraryFolder();
+  const std::string beside = coreLibraryFolder();
   void* handle = nullptr;
   std::string why;
   if (!beside.empty()) {

@@ -5,6 +5,10 @@
 
 namespace gaitapp {
 
+/// The folder that holds libgaitapp_core.so as loaded (dladdr), e.g. <prefix>/lib when
+/// installed or build/core in the build tree; "" if the loader cannot say.
+std::string coreLibraryFolder();
+
 /// dlopen of `library` (a file name, e.g. "libgaitapp_report.so") from the folder that holds
 /// libgaitapp_core.so, else through the loader's search path, and dlsym of `symbol`. The
 /// library stays loaded. Throws InternalError naming the library, the symbol and dlerror().

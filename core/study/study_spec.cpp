@@ -7,6 +7,7 @@
 
 #include "core/io/table.h"
 #include "core/io/xml_util.h"
+#include "core/plugin/module_loader.h"
 
 namespace gaitapp {
 
@@ -66,13 +67,26 @@ int childInt(const std::string& file, const XMLElement* e, const char* name, int
 
 }  // namespace
 
-std::string bundledModelPath() {
+std::string bundledDataFolder() {
+#ifdef GAITAPP_DATA_FROM_LIBDIR
+  // Installed: <prefix>/share/gaitapp beside <prefix>/lib/libgaitapp_core.so, wherever the
+  // prefix was moved (cmake --install --prefix, DESTDIR); checked first, so that an installed
+  // gaitapp never reads the source tree it was built from.
+  const std::string lib = coreLibraryFolder();
+  if (!lib.empty()) {
+    std::error_code ec;
+    const fs::path installed = fs::path(lib) / GAITAPP_DATA_FROM_LIBDIR;
+    if (fs::is_directory(installed / "models", ec)) return installed.lexically_normal().string();
+  }
+#endif
 #ifdef GAITAPP_SOURCE_DIR_FOR_MODELS
-  return std::string(GAITAPP_SOURCE_DIR_FOR_MODELS) + "/models/osim/komura2004_29dof86.osim";
+  return GAITAPP_SOURCE_DIR_FOR_MODELS;  // the build tree: the sources' models/ and examples/
 #else
-  return "models/osim/komura2004_29dof86.osim";
+  return ".";
 #endif
 }
+
+std::string bundledModelPath() { return bundledDataFolder() + "/models/osim/komura2004_29dof86.osim"; }
 
 StudySpec readStudy(const std::string& path) { return parseStudy(xml::readFile(path), path); }
 

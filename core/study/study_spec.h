@@ -81,8 +81,12 @@ StudySpec readStudy(const std::string& path);
 /// relative paths (model, output, plugins) the study gives. Used by the fuzz target.
 StudySpec parseStudy(const std::string& xmlText, const std::string& path);
 
-/// The bundled default model (models/osim/komura2004_29dof86.osim next to the executable's
-/// source tree or install prefix).
+/// The folder that holds the bundled models/ and examples/: <prefix>/share/gaitapp when
+/// gaitapp runs from an install (found from libgaitapp_core.so's location), else the source
+/// tree it was built from.
+std::string bundledDataFolder();
+
+/// The bundled default model: bundledDataFolder() + /models/osim/komura2004_29dof86.osim.
 std::string bundledModelPath();
 
 }  // namespace gaitapp
