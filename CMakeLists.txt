@@ -5,11 +5,6 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-# Debian's Simbody 3.7 is built WITHOUT NDEBUG, and SimTKcommon's StateImpl changes its
-# layout with NDEBUG: defining it here corrupts Simbody states (crash in realizeTopology).
-# So Release is -O3 without -DNDEBUG; Eigen's own asserts are switched off separately.
-set(CMAKE_CXX_FLAGS_RELEASE "-O3" CACHE STRING "" FORCE)
-set(CMAKE_C_FLAGS_RELEASE "-O3" CACHE STRING "" FORCE)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -40,9 +35,17 @@ find_package(SUNDIALS REQUIRED CONFIG COMPONENTS cvode nvecserial sunnonlinsolfi
 add_library(gaitapp_simbody INTERFACE)
 target_link_libraries(gaitapp_simbody INTERFACE SimTKsimbody SimTKmath SimTKcommon)
 target_include_directories(gaitapp_simbody SYSTEM INTERFACE ${Simbody_INCLUDE_DIR})
-# Whoever includes Simbody headers must not define NDEBUG (see above); -UNDEBUG comes
-# after CMAKE_CXX_FLAGS_<CONFIG> on the command line, so it also protects plugin
-# projects that link the installed gaitapp::core with CMake's default Release flags.
+# Whoever includes Simbody headers must not define NDEBUG. Debian's libSimTKcommon 3.7 is
+# built without it, and SimTKcommon/internal/StateImpl.h gives CacheEntryInfo three more
+# members (the q/u/z, discrete and cache versions it checks prerequisites with) and inline
+# code that uses them under #ifndef NDEBUG: a translation unit with NDEBUG lays out and
+# updates Simbody's State differently from the library (heap corruption, crash in
+# realizeTopology). The build type's flags (CMake's Release: -O3 -DNDEBUG, or the user's
+# CMAKE_CXX_FLAGS_RELEASE) stay as they are for everything else; this -UNDEBUG comes after
+# them on the command line of every target that links gaitapp_simbody (gaitapp_core and all
+# that link it, plugin projects that link the installed gaitapp::core included).
+# layers.simbody_units_without_ndebug (tests/layers/check_simbody_flags.py) checks every
+# compiled file that includes a Simbody header.
 target_compile_options(gaitapp_simbody INTERFACE -UNDEBUG)
 
 add_compile_definitions($<$<CONFIG:Release>:EIGEN_NO_DEBUG>)

@@ -55,6 +55,13 @@ add_test(NAME install.gmed_study_from_prefix
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_gmed_study.sh ${PROJECT_BINARY_DIR} ${GAITAPP_GMED_REPORT_DIR})
 set_tests_properties(install.gmed_study_from_prefix PROPERTIES FIXTURES_REQUIRED gmed_report TIMEOUT 600)
 
+# NDEBUG (CMakeLists.txt, gaitapp_simbody): every compiled file that includes a Simbody header
+# has -UNDEBUG after the build type's -DNDEBUG (from Ninja's own deps and commands).
+if(CMAKE_GENERATOR MATCHES "Ninja")
+  add_test(NAME layers.simbody_units_without_ndebug
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_simbody_flags.py ${PROJECT_BINARY_DIR})
+endif()
+
 # Libraries along the layers (docs/architecture.md): fails when libgaitapp_core.so or the
 # gaitapp commands library (all that `gaitapp` loads before a command asks for more) loads GL,
 # libav, PLplot, FreeType or MPI.
