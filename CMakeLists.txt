@@ -29,6 +29,7 @@ find_package(tinyxml2 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)  # compressed .vtp meshes (core/render/vtp_reader.cpp)
 find_package(SUNDIALS REQUIRED CONFIG COMPONENTS cvode nvecserial sunnonlinsolfixedpoint)
 
 # Simbody's exported targets carry no link dependencies between them: link all three.

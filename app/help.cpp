@@ -115,12 +115,15 @@ const std::map<std::string, CommandHelp>& commandHelp() {
       {"render",
        {"offscreen MP4 of any motion on a model (frontal and sagittal views)",
         "usage: gaitapp render --model M --motion FILE.mot [--forces FILE.sto] --out FILE.mp4\n"
-        "                      [--width 1280] [--height 720] [--fps 30] [--samples 1]\n\n"
+        "                      [--geometry DIR] [--width 1280] [--height 720] [--fps 30] [--samples 1]\n\n"
         "Renders the motion (an OpenSim .mot/.sto of coordinates, degrees or radians per its\n"
         "header) offscreen (OSMesa), frontal and sagittal views, to an H.264 MP4 (in-process\n"
         "libavcodec). --forces colours each muscle by force / F0 (e.g. muscle_forces.sto or an\n"
         "OpenSim StaticOptimization force file). Edges are antialiased by FXAA; --samples 4\n"
-        "uses 4x MSAA instead (slower).\n"}},
+        "uses 4x MSAA instead (slower). --geometry DIR draws the bones as the model's .vtp meshes\n"
+        "from DIR (e.g. OpenSim's Geometry folder; VTK XML PolyData, ascii or binary, zlib\n"
+        "compressed or not); without it, analytic shapes. Progress goes to stderr: one line\n"
+        "rewritten in place on a terminal, a plain line per tenth of the frames otherwise.\n"}},
   };
   return table;
 }

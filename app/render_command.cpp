@@ -1,5 +1,8 @@
 // `gaitapp render`: the command line of core/report/motion_video.h.
 #include <cstdio>
+#include <filesystem>
+
+#include <unistd.h>
 
 #include "app/commands.h"
 #include "app/options.h"
@@ -12,7 +15,7 @@
 namespace gaitapp::app {
 
 int runRender(Registry& registry, const std::vector<std::string>& args) {
-  Options o("render", {{"model"}, {"motion"}, {"forces"}, {"out"}, {"width"}, {"height"}, {"fps"}, {"samples"}}, args);
+  Options o("render", {{"model"}, {"motion"}, {"forces"}, {"out"}, {"width"}, {"height"}, {"fps"}, {"samples"}, {"geometry"}}, args);
   if (!o.positional().empty()) throw UsageError("render: unexpected argument '" + o.positional()[0] + "'");
   auto model = loadModel(o.require("model"), registry);
   KinematicsOptions k;
@@ -33,6 +36,13 @@ int runRender(Registry& registry, const std::vector<std::string>& args) {
   vs.height = height;
   vs.fps = fps;
   vs.samples = o.getInt("samples", 1);
+  if (o.has("geometry")) {
+    vs.geometryDir = o.require("geometry");
+    if (!std::filesystem::is_directory(vs.geometryDir))
+      throw UsageError("render: --geometry '" + vs.geometryDir + "' is not a folder");
+  }
+  // Progress rewritten in place on a terminal; plain lines in a log or a pipe.
+  vs.progressInPlace = isatty(fileno(stderr)) != 0;
   // Ctrl-C / SIGTERM stop between frames: the temporary video is removed, exit 130 / 143.
   InterruptScope interrupts;
   removeStaleTemporaries(vs.out);  // a killed render's .<name>.tmp<pid>

@@ -52,7 +52,7 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswsca
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 add_library(gaitapp_report SHARED ${GAITAPP_REPORT_SOURCES})
 target_link_libraries(gaitapp_report PUBLIC gaitapp_core PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::LIBAV
-  PkgConfig::LIBPNG Threads::Threads)
+  PkgConfig::LIBPNG ZLIB::ZLIB Threads::Threads)
 # Whole-body motion integration (core/kinematics): SUNDIALS CVODE, linked statically with its
 # symbols kept local. libSimTKmath exports its own SUNDIALS-2-era N_V* functions (for CPodes);
 # with the shared libsundials_cvode, whichever of the two the loader meets first serves both,

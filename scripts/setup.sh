@@ -7,7 +7,7 @@ PKGS=(
   libsimbody-dev coinor-libipopt-dev libeigen3-dev libtinyxml2-dev libsundials-dev
   libosmesa6-dev libgtest-dev libbenchmark-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev ffmpeg
-  libfreetype-dev fonts-dejavu-core nlohmann-json3-dev libpng-dev
+  libfreetype-dev fonts-dejavu-core nlohmann-json3-dev libpng-dev zlib1g-dev
   libplplot-dev plplot-driver-cairo
   libopenmpi-dev openmpi-bin
   python3-dev pybind11-dev python3-numpy python3-pytest

@@ -12,7 +12,7 @@ add_executable(gaitapp_tests ${GAITAPP_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/example_study.cpp
   ${PROJECT_SOURCE_DIR}/app/plugins_command.cpp)
 target_link_libraries(gaitapp_tests PRIVATE gaitapp_builtins gaitapp_core gaitapp_report GTest::gtest GTest::gtest_main
-  tinyxml2::tinyxml2)
+  tinyxml2::tinyxml2 ZLIB::ZLIB)  # zlib: the .vtp fixtures (tests/core/render/vtp_fixture.h)
 target_include_directories(gaitapp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gaitapp_tests PRIVATE
   GAITAPP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

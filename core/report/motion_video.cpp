@@ -31,6 +31,7 @@ MotionVideoInfo renderMotionVideo(const Model& model, const Motion& m, const Tab
   ModelData data(model);
   Scene scene;
   SceneOptions so;
+  so.geometryDir = s.geometryDir;
   // Frame f + 1 is drawn while the encoder's thread encodes frame f.
   FramePipeline pipeline([&](const Image& frame) { video.addFrame(frame); }, 3);
   Eigen::VectorXd act = Eigen::VectorXd::Zero(model.nmuscle()), q(model.ncoord()), fv(forces ? forces->ncol() : 0);
@@ -61,11 +62,15 @@ MotionVideoInfo renderMotionVideo(const Model& model, const Motion& m, const Tab
                      {&scene, sagittalCamera(target, 3.5), {width / 2, 0, width / 2, height}}},
                     pipeline.acquire());
     pipeline.submit();
-    std::fprintf(stderr, "\rgaitapp render: frame %d/%d (%3.0f %%)", f + 1, nframes, 100.0 * (f + 1) / nframes);
+    const double percent = 100.0 * (f + 1) / nframes;
+    if (s.progressInPlace)
+      std::fprintf(stderr, "\rgaitapp render: frame %d/%d (%3.0f %%)", f + 1, nframes, percent);
+    else if ((f + 1) * 10 / nframes != f * 10 / nframes)  // each tenth, and the last frame
+      std::fprintf(stderr, "gaitapp render: frame %d/%d (%3.0f %%)\n", f + 1, nframes, percent);
   }
   pipeline.finish();
   video.finish();
-  std::fprintf(stderr, "\n");
+  if (s.progressInPlace) std::fprintf(stderr, "\n");
   return MotionVideoInfo{video.frameCount(), video.encoderName()};
 }
 

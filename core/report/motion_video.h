@@ -1,7 +1,7 @@
 #pragma once
 // `gaitapp render`: an offscreen MP4 of any motion (e.g. an OpenSim user's .mot) on a model,
 // frontal and sagittal views side by side, muscles coloured by force / F0 when forces are
-// given. A progress line on stderr while rendering and encoding.
+// given; bones as the model's meshes when a geometry folder is given. Progress on stderr.
 #include <string>
 
 #include "core/dynamics/motion.h"
@@ -15,6 +15,9 @@ struct MotionVideoSettings {
   int width = 1280, height = 720;  // pixels, even, >= 64
   int fps = 30;
   int samples = 1;    // 1: FXAA; 4: 4x MSAA
+  std::string geometryDir;  // the model's .vtp bone meshes; "" = analytic bone shapes
+  bool progressInPlace = true;  // one progress line rewritten with \r (a terminal), else a
+                                // plain line per tenth of the frames (a log, a pipe)
 };
 
 struct MotionVideoInfo {

@@ -27,7 +27,7 @@ struct ReportModule {
                                        const MotionVideoSettings& settings) = nullptr;
 };
 
-constexpr int kReportModuleVersion = 1;
+constexpr int kReportModuleVersion = 2;  // 2: MotionVideoSettings::geometryDir
 
 /// The report library's entry points, loaded on first use from the folder of
 /// libgaitapp_core.so (then the loader's search path). Throws InternalError naming the
