@@ -4,7 +4,9 @@
 // [render|encode] (the report video benchmark alone, bench/video_bench.cpp; with a stage: that stage only)
 // | gaitapp_bench --pipeline [REPS [DUMP]] (the pipeline evaluation alone with its stages, and its
 // numbers written to DUMP; bench/pipeline_bench.cpp) | gaitapp_bench --processes [REFERENCE_DIR]
-// (whole gaitapp processes against OpenSim: startup, inspect, so end to end; bench/process_bench.cpp).
+// (whole gaitapp processes against OpenSim: startup, inspect, so end to end; bench/process_bench.cpp)
+// | gaitapp_bench --chain [REFERENCE_DIR] (markers -> IK -> ID -> SO through setup files against
+// OpenSim's tools on the same files; bench/chain_bench.cpp).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +22,7 @@
 #include "core/model/osim_reader.h"
 #include "core/muscle/muscle_paths.h"
 #include "core/so/static_optimization.h"
+#include "bench/chain_bench.h"
 #include "bench/pipeline_bench.h"
 #include "bench/process_bench.h"
 #include "bench/study_bench.h"
@@ -72,6 +75,10 @@ int main(int argc, char** argv) {
     // The whole-process benchmarks alone (bench/process_bench.cpp), with the OpenSim baseline.
     const std::string ref = argc > 2 ? argv[2] : std::string(GAITAPP_SOURCE_DIR) + "/../shared/reference/opensim46";
     benchProcesses(ref, std::filesystem::exists(ref + "/models") ? openSimBaseline(ref) : std::map<std::string, double>{});
+    return 0;
+  }
+  if (argc > 1 && std::string(argv[1]) == "--chain") {
+    benchChain(argc > 2 ? argv[2] : std::string(GAITAPP_SOURCE_DIR) + "/../shared/reference/opensim46");
     return 0;
   }
   if (argc > 1 && std::string(argv[1]) == "--video") {
@@ -164,6 +171,8 @@ int main(int argc, char** argv) {
   }
   // 4. Whole gaitapp processes: startup, inspect, so end to end (bench/process_bench.cpp).
   benchProcesses(ref, base);
+  // 4b. markers -> IK -> ID -> SO through setup files, against OpenSim's tools (bench/chain_bench.cpp).
+  benchChain(ref);
   // 5. One pipeline evaluation p -> 86 muscle forces over one cycle at 100 Hz (default study).
   benchPipeline(registry, 3, false);
   // 6. The whole GMED study as a user runs it (bench/study_bench.cpp).

@@ -22,13 +22,6 @@ extern char** environ;
 
 namespace gaitapp {
 
-namespace {
-
-struct ProcessTime {
-  double wall = -1, cpu = -1;  // s; wall < 0: the run failed
-};
-
-// Wall and CPU (user + system) time of one run of argv (stdout and stderr to /dev/null).
 ProcessTime runOnce(const std::vector<std::string>& argv) {
   std::vector<char*> a;
   for (const auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
@@ -51,6 +44,8 @@ ProcessTime runOnce(const std::vector<std::string>& argv) {
   t.wall = WIFEXITED(status) && WEXITSTATUS(status) == 0 ? wall : -1;
   return t;
 }
+
+namespace {
 
 // Medians of the wall and CPU times of n runs (after one warm-up run); wall < 0 if any failed.
 ProcessTime median(const std::vector<std::string>& argv, int n) {

@@ -4,8 +4,17 @@
 // `gaitapp so` on subject01 end to end against OpenSim's AnalyzeTool, ratios in the same run.
 #include <map>
 #include <string>
+#include <vector>
 
 namespace gaitapp {
+
+struct ProcessTime {
+  double wall = -1, cpu = -1;  // s; wall < 0: the run failed
+};
+
+/// Wall (spawn to exit) and CPU (user + system) time of one run of argv, stdout and stderr to
+/// /dev/null; wall < 0 if it could not start or did not exit 0.
+ProcessTime runOnce(const std::vector<std::string>& argv);
 
 /// `base`: the OpenSim baseline of this run (tools/bench/opensim_baseline.py; empty: absolute
 /// times only). `ref`: the reference folder (gait2392, subject01; absent: --help only).

@@ -105,8 +105,11 @@ class FrameSolver {
         if (std::isfinite(trial) && trial <= cost) {
           const double moved = (xTrial - x).cwiseAbs().maxCoeff();
           const double decrease = cost - trial;
+          // The state is at xTrial and rTrial holds its residuals: only the Jacobian is new.
           x = xTrial;
-          cost = evaluate(x, m, wtot, r, &J);
+          r.swap(rTrial);
+          cost = trial;
+          jacobianAtCurrentState(x, wtot, J);
           lambda = std::max(lambda / 3, 1e-12 * A.diagonal().maxCoeff());
           accepted = true;
           if (moved < settings_.stepTolerance || decrease <= 1e-16 * cost) {
@@ -127,6 +130,8 @@ class FrameSolver {
   }
 
   const Eigen::VectorXd& q() const { return q_; }
+  /// The start of the next solve (clamped to the ranges there; coupled coordinates follow).
+  void startFrom(const Eigen::VectorXd& q) { q_ = q; }
 
   // Model marker locations (3 nmarker) and unweighted squared errors (0 if missing) of every
   // compiled marker at the current solution.
@@ -160,7 +165,8 @@ class FrameSolver {
     expand(x, q);
     setCoordinates(model_, data_, q);
     int row = 0;
-    std::vector<SimTK::Vec3> rel(active_.size());
+    std::vector<SimTK::Vec3>& rel = rel_;
+    rel.resize(active_.size());
     for (size_t a = 0; a < active_.size(); ++a) {
       const CompiledMarker& mk = markers_[active_[a]];
       const SimTK::Transform& X = model_.matter().getMobilizedBody(mk.mobod).getBodyTransform(data_.state);
@@ -174,6 +180,13 @@ class FrameSolver {
       r[row + j] = std::sqrt(tasks_[j].weight) * (q[tasks_[j].coordinate] - targets_[j]);
     if (J) jacobian(q, wtot, rel, *J);
     return 0.5 * r.squaredNorm();
+  }
+
+  // The Jacobian at x, where the last evaluate() left the state (and rel_).
+  void jacobianAtCurrentState(const Eigen::VectorXd& x, double wtot, Eigen::MatrixXd& J) {
+    Eigen::VectorXd q = q_;
+    expand(x, q);
+    jacobian(q, wtot, rel_, J);
   }
 
   // dq(state)/dx_f as a mobility-space vector (the u that moves the system like dx_f = 1).
@@ -201,14 +214,19 @@ class FrameSolver {
     SimTK::Vector du;
     for (size_t f = 0; f < free_.size(); ++f) {
       mobilityDirection(q, static_cast<int>(f), du);
+      // The few mobilities this variable moves (its own, its coupled coordinates'), read out of
+      // the SimTK vector once: element access there is an out-of-line call (80 % of the IK's
+      // time when it was made for every marker and mobility).
+      nonzero_.clear();
+      for (int k = 0; k < model_.nu(); ++k)
+        if (const double d = du[k]; d != 0) nonzero_.emplace_back(k, d);
       for (size_t a = 0; a < active_.size(); ++a) {
         const CompiledMarker& mk = markers_[active_[a]];
         SimTK::Vec3 v(0);
-        for (int k = 0; k < model_.nu(); ++k)
-          if (du[k] != 0) {
-            const SimTK::SpatialVec& Jk = data_.J(mk.mobod, k);
-            v += du[k] * (Jk[1] + Jk[0] % rel[a]);
-          }
+        for (const auto& [k, d] : nonzero_) {
+          const SimTK::SpatialVec& Jk = data_.J(mk.mobod, k);
+          v += d * (Jk[1] + Jk[0] % rel[a]);
+        }
         const double s = std::sqrt(mk.weight / wtot);
         for (int d = 0; d < 3; ++d) J(3 * a + d, f) = s * v[d];
       }
@@ -226,6 +244,8 @@ class FrameSolver {
 
   const Model& model_;
   ModelData data_;
+  std::vector<std::pair<int, double>> nonzero_;  // (mobility, du) of one variable (jacobian)
+  std::vector<SimTK::Vec3> rel_;                  // marker stations from their body origins, ground axes
   std::vector<CompiledMarker> markers_;
   std::vector<CompiledCoordinateTask> tasks_;
   IkSettings settings_;
@@ -291,6 +311,13 @@ IkResult solveMarkerIk(const Model& model, const MarkerTrajectories& traj, const
   Eigen::VectorXd m, e2, locations;
   for (int f = 0; f < n; ++f) {
     m = traj.xyz.row(r0 + f).transpose();
+    // From the second frame on, the start is the line through the last two solutions at this
+    // frame's time (a walking trial moves smoothly between frames): about 3 fewer iterations
+    // per frame than the last solution alone, and the same optimum.
+    if (f >= 2) {
+      const double a = (out.time[f] - out.time[f - 1]) / (out.time[f - 1] - out.time[f - 2]);
+      solver.startFrom(out.q.row(f - 1).transpose() + a * (out.q.row(f - 1) - out.q.row(f - 2)).transpose());
+    }
     out.iterations[f] = solver.solve(m, out.time[f]);
     out.q.row(f) = solver.q().transpose();
     solver.markerErrors(m, locations, e2);

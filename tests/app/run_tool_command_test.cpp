@@ -34,6 +34,40 @@ TEST(RunToolCommand, PrintSetupThenRunIsOneLocatedErrorWithExitStatus2) {
   EXPECT_NE(u.err.find("InverseKinematicsTool"), std::string::npos);
 }
 
+TEST(RunToolCommand, ChainOfSetupsInOneProcess) {
+  // subject01: markers -> IK (OpenSim's example setup) -> ID and AnalyzeTool/SO, which read the
+  // .mot the IK writes: one `run-tool` with three setups, in order.
+  GAITAPP_REQUIRE_SHARED(pipeline, "reference/opensim-models/data/gait2392_pipeline/subject01_Setup_IK.xml");
+  GAITAPP_REQUIRE_REFERENCE(walk, "subject01_walk1");
+  GAITAPP_REQUIRE_REFERENCE(model, "models/subject01_simbody_adjusted.osim");
+  namespace fs = std::filesystem;
+  const std::string dir = test::tempDir("rt_chain");
+  const fs::path from = fs::path(pipeline).parent_path();
+  for (const char* f : {"subject01_Setup_IK.xml", "subject01_walk1.trc"}) fs::copy_file(from / f, dir + "/" + f);
+  for (const char* f : {"subject01_walk1_id_setup.xml", "subject01_walk1_so_setup.xml", "subject01_walk1_grf.mot",
+                        "subject01_walk1_grf.xml", "gait2392_SO_Residual_Actuators.xml"})
+    fs::copy_file(walk + "/" + f, dir + "/" + f);
+  fs::copy_file(model, dir + "/subject01_simbody_adjusted.osim");
+  fs::copy_file(model, dir + "/subject01_simbody.osim");
+  const std::string ik = dir + "/subject01_Setup_IK.xml", id = dir + "/subject01_walk1_id_setup.xml",
+                    so = dir + "/subject01_walk1_so_setup.xml";
+  // A setup that fails ends the chain there: exit 2, the earlier ones done, the later not run.
+  auto r = test::runGaitapp({"run-tool", ik, dir + "/missing_setup.xml", so});
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("missing_setup.xml"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir + "/subject01_walk1_ik.mot"));
+  EXPECT_FALSE(fs::exists(dir + "/so_out")) << "the setup after the failing one ran";
+  fs::remove(dir + "/subject01_walk1_ik.mot");
+  r = test::runGaitapp({"run-tool", ik, id, so});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(test::occurrences(r.out, "wrote "), 2 + 1 + 2) << r.out;  // .mot + errors; ID; activation + force
+  const std::string mot = test::slurp(dir + "/subject01_walk1_ik.mot");
+  EXPECT_NE(mot.find("nRows=121"), std::string::npos);
+  for (const char* f : {"/id_out/subject01_walk1_InverseDynamics.sto", "/so_out/subject01_walk1_StaticOptimization_activation.sto"})
+    EXPECT_TRUE(fs::exists(dir + f)) << f;
+  fs::remove_all(dir);
+}
+
 TEST(RunToolCommand, ManPageHoldsEveryCommandsHelp) {
   const std::string man = test::slurp(std::string(GAITAPP_BINARY_DIR) + "/gaitapp.1");
   ASSERT_FALSE(man.empty()) << "build/gaitapp.1 (target gaitapp_man) is missing";
