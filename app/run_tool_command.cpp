@@ -4,6 +4,7 @@
 #include "app/commands.h"
 #include "app/options.h"
 #include "core/setup/run_tool.h"
+#include "core/setup/tool_models.h"
 
 namespace gaitapp::app {
 
@@ -14,8 +15,9 @@ int runRunTool(Registry& registry, const std::vector<std::string>& args) {
   // Several setups (a chain: IK, then ID and SO on its output) run in order in this process,
   // as `gaitapp run-tool A && gaitapp run-tool B ...` would: each one whole before the next is
   // read, and the first that fails or warns ends the run with its exit status.
+  ToolModels models;  // a chain's setups that name the same model share one load
   for (const std::string& setup : o.positional()) {
-    ToolRun r = runSetupFile(setup, registry, o.get("model"));
+    ToolRun r = runSetupFile(setup, registry, o.get("model"), &models);
     for (const auto& w : r.warnings) std::fprintf(stderr, "gaitapp: warning: %s\n", w.c_str());
     std::printf("%s\n", r.summary.c_str());
     for (const auto& f : r.files) std::printf("wrote %s\n", f.c_str());

@@ -10,6 +10,7 @@
 #include "core/io/table.h"
 #include "core/io/xml_util.h"
 #include "core/muscle/muscle_paths.h"
+#include "core/setup/tool_models.h"
 #include "core/setup/tool_output.h"
 #include "core/so/static_optimization.h"
 
@@ -119,8 +120,8 @@ const char* const kMuscleAnalysisComment =
 
 }  // namespace
 
-ToolRun runAnalyzeTool(const AnalyzeToolSetup& s, const Registry& registry, const std::string& modelOverride) {
-  auto model = loadModel(toolModelFile(s.paths, modelOverride), registry);
+ToolRun runAnalyzeTool(const AnalyzeToolSetup& s, const Registry& registry, const std::string& modelOverride, ToolModels* models) {
+  const std::shared_ptr<const Model> model = toolModel(s.paths, modelOverride, registry, models);
   TrialInputs in;
   readTrialInputs(*model, s.coordinatesFile, s.lowpassHz, s.initialTime, s.finalTime, s.externalLoadsFile, in);
   const Motion& m = in.motion;

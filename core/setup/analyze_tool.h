@@ -9,6 +9,8 @@
 
 namespace gaitapp {
 
+class ToolModels;  // core/setup/tool_models.h: models shared by the setups of one run
+
 struct AnalysisSetup {
   std::string type, name;  // Kinematics, StaticOptimization, MuscleAnalysis
   double startTime = -HUGE_VAL, endTime = HUGE_VAL;
@@ -36,6 +38,7 @@ AnalyzeToolSetup readAnalyzeTool(const SetupDocument& doc);
 /// <name>_StaticOptimization_activation.sto / _force.sto, <name>_MuscleAnalysis_Length.sto and
 /// <name>_MuscleAnalysis_MomentArm_<coordinate>.sto. Exit-worthy infeasible SO frames are
 /// reported in ToolRun::summary and `warnings`.
-ToolRun runAnalyzeTool(const AnalyzeToolSetup& setup, const Registry& registry, const std::string& modelOverride);
+ToolRun runAnalyzeTool(const AnalyzeToolSetup& setup, const Registry& registry, const std::string& modelOverride,
+                 ToolModels* models = nullptr);
 
 }  // namespace gaitapp

@@ -11,6 +11,7 @@
 #include "core/io/external_loads.h"
 #include "core/io/table.h"
 #include "core/io/xml_util.h"
+#include "core/setup/tool_models.h"
 #include "core/setup/tool_output.h"
 
 namespace gaitapp {
@@ -61,8 +62,8 @@ void requireForcesExcluded(const Model& model, const std::vector<std::string>& e
         throw InputError(where, "force '" + f + "' is not excluded: gaitapp's inverse dynamics applies no model forces");
 }
 
-ToolRun runIdTool(const IdToolSetup& s, const Registry& registry, const std::string& modelOverride) {
-  auto model = loadModel(toolModelFile(s.paths, modelOverride), registry);
+ToolRun runIdTool(const IdToolSetup& s, const Registry& registry, const std::string& modelOverride, ToolModels* models) {
+  const std::shared_ptr<const Model> model = toolModel(s.paths, modelOverride, registry, models);
   requireForcesExcluded(*model, s.forcesToExclude, s.excludeLoc);
   TrialInputs in;
   readTrialInputs(*model, s.coordinatesFile, s.lowpassHz, s.startTime, s.endTime, s.externalLoadsFile, in);

@@ -8,6 +8,8 @@
 
 namespace gaitapp {
 
+class ToolModels;  // core/setup/tool_models.h: models shared by the setups of one run
+
 struct IdToolSetup {
   std::string file, name;
   ToolPaths paths;                 // input_directory, model_file, results_directory
@@ -22,7 +24,8 @@ IdToolSetup readIdTool(const SetupDocument& doc);
 
 /// Writes <results>/<output_gen_force_file>: generalized forces in OpenSim 4.6's layout
 /// (columns in multibody-tree order, <coordinate>_moment or _force).
-ToolRun runIdTool(const IdToolSetup& setup, const Registry& registry, const std::string& modelOverride);
+ToolRun runIdTool(const IdToolSetup& setup, const Registry& registry, const std::string& modelOverride,
+                 ToolModels* models = nullptr);
 
 /// The model's forces that `forcesToExclude` leaves in, which gaitapp's inverse dynamics does
 /// not apply: InputError at `where` naming the first, if any (OpenSim would apply them).

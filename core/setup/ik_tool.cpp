@@ -7,6 +7,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/table.h"
 #include "core/io/xml_util.h"
+#include "core/setup/tool_models.h"
 #include "core/setup/tool_output.h"
 #include "core/signal/gcv_spline.h"
 #include "core/signal/lowpass.h"
@@ -72,8 +73,8 @@ IkToolSetup readIkTool(const SetupDocument& doc) {
   return s;
 }
 
-ToolRun runIkTool(const IkToolSetup& s, const Registry& registry, const std::string& modelOverride) {
-  auto model = loadModel(toolModelFile(s.paths, modelOverride), registry);
+ToolRun runIkTool(const IkToolSetup& s, const Registry& registry, const std::string& modelOverride, ToolModels* models) {
+  const std::shared_ptr<const Model> model = toolModel(s.paths, modelOverride, registry, models);
   if (std::isfinite(s.constraintWeight))
     for (const auto& c : model->spec().constraints)
       if (c.enforced)

@@ -10,6 +10,8 @@
 
 namespace gaitapp {
 
+class ToolModels;  // core/setup/tool_models.h: models shared by the setups of one run
+
 class Registry;
 
 struct IkCoordinateTaskSetup {
@@ -46,6 +48,7 @@ struct ToolRun {
 /// Runs the tool: `modelOverride` (non-empty) replaces the setup's model_file. Reads and checks
 /// every input before writing anything; writes output_motion_file (coordinates, rotations in
 /// degrees, as OpenSim) and, with report_errors, <results>/<name>_ik_marker_errors.sto.
-ToolRun runIkTool(const IkToolSetup& setup, const Registry& registry, const std::string& modelOverride);
+ToolRun runIkTool(const IkToolSetup& setup, const Registry& registry, const std::string& modelOverride,
+                 ToolModels* models = nullptr);
 
 }  // namespace gaitapp

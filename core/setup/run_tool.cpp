@@ -5,13 +5,14 @@
 
 namespace gaitapp {
 
-ToolRun runSetupFile(const std::string& setupFile, const Registry& registry, const std::string& modelOverride) {
+ToolRun runSetupFile(const std::string& setupFile, const Registry& registry, const std::string& modelOverride,
+                     ToolModels* models) {
   SetupDocument doc;
   loadSetup(setupFile, doc);
   const std::string type = doc.toolType();
-  if (type == "InverseKinematicsTool") return runIkTool(readIkTool(doc), registry, modelOverride);
-  if (type == "InverseDynamicsTool") return runIdTool(readIdTool(doc), registry, modelOverride);
-  if (type == "AnalyzeTool") return runAnalyzeTool(readAnalyzeTool(doc), registry, modelOverride);
+  if (type == "InverseKinematicsTool") return runIkTool(readIkTool(doc), registry, modelOverride, models);
+  if (type == "InverseDynamicsTool") return runIdTool(readIdTool(doc), registry, modelOverride, models);
+  if (type == "AnalyzeTool") return runAnalyzeTool(readAnalyzeTool(doc), registry, modelOverride, models);
   throw InputError(SourceLoc{setupFile, doc.tool->GetLineNum(), type},
                    "tool '" + type + "' is not supported (run-tool runs InverseKinematicsTool, InverseDynamicsTool, AnalyzeTool)");
 }

@@ -1,0 +1,29 @@
+#include "core/setup/tool_models.h"
+
+#include <filesystem>
+
+namespace gaitapp {
+
+std::shared_ptr<const Model> ToolModels::load(const ToolPaths& paths, const std::string& modelOverride,
+                                              const Registry& registry) {
+  namespace fs = std::filesystem;
+  const std::string file = toolModelFile(paths, modelOverride);
+  std::error_code ec;
+  const fs::path canonical = fs::canonical(file, ec);
+  if (ec) return loadModel(file, registry);  // loadModel names the file's problem
+  const auto size = fs::file_size(canonical, ec);
+  const auto time = fs::last_write_time(canonical, ec).time_since_epoch().count();
+  if (ec) return loadModel(file, registry);
+  const std::string key = canonical.string() + "\n" + std::to_string(size) + "\n" + std::to_string(time);
+  auto it = models_.find(key);
+  if (it == models_.end()) it = models_.emplace(key, loadModel(file, registry)).first;
+  return it->second;
+}
+
+std::shared_ptr<const Model> toolModel(const ToolPaths& paths, const std::string& modelOverride,
+                                       const Registry& registry, ToolModels* models) {
+  if (models) return models->load(paths, modelOverride, registry);
+  return loadModel(toolModelFile(paths, modelOverride), registry);
+}
+
+}  // namespace gaitapp
