@@ -189,6 +189,25 @@ class FrameSolver {
     jacobian(q, wtot, rel_, J);
   }
 
+  // nonzero_ = the (mobility, du) pairs, in mobility order, of the u that moves the system
+  // like dx_f = 1 (mobilityDirection's nonzero entries; without it when q' = u).
+  void mobilityTerms(const Eigen::VectorXd& q, int f, SimTK::Vector& du) {
+    nonzero_.clear();
+    if (qdotIsU_) {
+      const FreeVariable& fv = free_[f];
+      nonzero_.emplace_back(model_.coordinates()[fv.coordinate].uIndex, 1.0);
+      for (int k : fv.dependents)
+        nonzero_.emplace_back(model_.coordinates()[k].uIndex, model_.coordinates()[k].coupling->deriv1(q[fv.coordinate]));
+      std::sort(nonzero_.begin(), nonzero_.end());
+      nonzero_.erase(std::remove_if(nonzero_.begin(), nonzero_.end(), [](const auto& t) { return t.second == 0; }),
+                     nonzero_.end());
+      return;
+    }
+    mobilityDirection(q, f, du);
+    for (int k = 0; k < model_.nu(); ++k)
+      if (const double d = du[k]; d != 0) nonzero_.emplace_back(k, d);
+  }
+
   // dq(state)/dx_f as a mobility-space vector (the u that moves the system like dx_f = 1).
   void mobilityDirection(const Eigen::VectorXd& q, int f, SimTK::Vector& du) {
     const FreeVariable& fv = free_[f];
@@ -211,22 +230,29 @@ class FrameSolver {
   void jacobian(const Eigen::VectorXd& q, double wtot, const std::vector<SimTK::Vec3>& rel, Eigen::MatrixXd& J) {
     calcSystemJacobian(model_, data_.state, data_.J);
     J.setZero();
+    // Element access of SimTK matrices and vectors is an out-of-line call (it was 80 % of the
+    // IK's time when made for every marker, variable and mobility): the entries of the markers'
+    // bodies are looked up once per Jacobian, and each variable's few mobilities (its own, its
+    // coupled coordinates') are listed directly.
+    const int nu = model_.nu();
+    jrow_.assign(active_.size() * nu, nullptr);
+    for (size_t a = 0; a < active_.size(); ++a) {
+      const SimTK::MobilizedBodyIndex b = markers_[active_[a]].mobod;
+      size_t same = a;  // an earlier marker on the same body
+      for (size_t e = 0; e < a && same == a; ++e)
+        if (markers_[active_[e]].mobod == b) same = e;
+      for (int k = 0; k < nu; ++k) jrow_[a * nu + k] = same < a ? jrow_[same * nu + k] : &data_.J(b, k);
+    }
     SimTK::Vector du;
     for (size_t f = 0; f < free_.size(); ++f) {
-      mobilityDirection(q, static_cast<int>(f), du);
-      // The few mobilities this variable moves (its own, its coupled coordinates'), read out of
-      // the SimTK vector once: element access there is an out-of-line call (80 % of the IK's
-      // time when it was made for every marker and mobility).
-      nonzero_.clear();
-      for (int k = 0; k < model_.nu(); ++k)
-        if (const double d = du[k]; d != 0) nonzero_.emplace_back(k, d);
+      mobilityTerms(q, static_cast<int>(f), du);
       for (size_t a = 0; a < active_.size(); ++a) {
-        const CompiledMarker& mk = markers_[active_[a]];
         SimTK::Vec3 v(0);
         for (const auto& [k, d] : nonzero_) {
-          const SimTK::SpatialVec& Jk = data_.J(mk.mobod, k);
+          const SimTK::SpatialVec& Jk = *jrow_[a * nu + k];
           v += d * (Jk[1] + Jk[0] % rel[a]);
         }
+        const CompiledMarker& mk = markers_[active_[a]];
         const double s = std::sqrt(mk.weight / wtot);
         for (int d = 0; d < 3; ++d) J(3 * a + d, f) = s * v[d];
       }
@@ -246,6 +272,7 @@ class FrameSolver {
   ModelData data_;
   std::vector<std::pair<int, double>> nonzero_;  // (mobility, du) of one variable (jacobian)
   std::vector<SimTK::Vec3> rel_;                  // marker stations from their body origins, ground axes
+  std::vector<const SimTK::SpatialVec*> jrow_;    // J(body of active marker a, k) at [a nu + k]
   std::vector<CompiledMarker> markers_;
   std::vector<CompiledCoordinateTask> tasks_;
   IkSettings settings_;
