@@ -27,11 +27,13 @@ target_include_directories(gaitapp_core PUBLIC
 target_compile_features(gaitapp_core PUBLIC cxx_std_17)
 target_link_libraries(gaitapp_core PUBLIC gaitapp_simbody Eigen3::Eigen
   PRIVATE tinyxml2::tinyxml2 Threads::Threads ${CMAKE_DL_LIBS})
-# Where the bundled model is found when a study names none: an absolute path, so it is defined
-# for the one file that uses it (on every source it made each worktree's objects differ for
-# ccache).
+# Where the bundled model and examples are found (core/study/bundled_model.cpp): installed,
+# <libdir>/GAITAPP_DATA_FROM_LIBDIR (../share/gaitapp) from libgaitapp_core.so's folder, so that
+# the prefix may move; else the source tree, an absolute path, so it is defined for the one file
+# that uses it (on every source it made each worktree's objects differ for ccache).
+file(RELATIVE_PATH GAITAPP_DATA_FROM_LIBDIR ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_FULL_DATADIR}/gaitapp)
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/study/bundled_model.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-  GAITAPP_SOURCE_DIR_FOR_MODELS="${PROJECT_SOURCE_DIR}")
+  GAITAPP_SOURCE_DIR_FOR_MODELS="${PROJECT_SOURCE_DIR}" GAITAPP_DATA_FROM_LIBDIR="${GAITAPP_DATA_FROM_LIBDIR}")
 
 if(GAITAPP_MPI AND MPI_C_FOUND)
   add_library(gaitapp_mpi SHARED ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_mpi.cpp)
@@ -51,7 +53,7 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswsca
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 add_library(gaitapp_report SHARED ${GAITAPP_REPORT_SOURCES})
 target_link_libraries(gaitapp_report PUBLIC gaitapp_core PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::LIBAV
-  PkgConfig::LIBPNG Threads::Threads)
+  PkgConfig::LIBPNG ZLIB::ZLIB Threads::Threads)
 # Whole-body motion integration (core/kinematics): SUNDIALS CVODE, linked statically with its
 # symbols kept local. libSimTKmath exports its own SUNDIALS-2-era N_V* functions (for CPodes);
 # with the shared libsundials_cvode, whichever of the two the loader meets first serves both,
