@@ -12,7 +12,7 @@ add_executable(gaitapp_tests ${GAITAPP_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/example_study.cpp
   ${PROJECT_SOURCE_DIR}/app/plugins_command.cpp)
 target_link_libraries(gaitapp_tests PRIVATE gaitapp_builtins gaitapp_core gaitapp_report GTest::gtest GTest::gtest_main
-  tinyxml2::tinyxml2)
+  tinyxml2::tinyxml2 ZLIB::ZLIB)  # zlib: the .vtp fixtures (tests/core/render/vtp_fixture.h)
 target_include_directories(gaitapp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gaitapp_tests PRIVATE
   GAITAPP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -47,6 +47,20 @@ add_test(NAME sdk.example_plugin_out_of_tree
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/example_plugin_out_of_tree.sh
           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:gaitapp_tests>)
 set_tests_properties(sdk.example_plugin_out_of_tree PROPERTIES TIMEOUT 120)
+
+# `cmake --install` into a temporary prefix (then moved) and the installed GMED example run
+# from an unrelated folder, with its bundled model and report; its gait must equal the
+# gmed_report fixture's build-tree run of the same study.
+add_test(NAME install.gmed_study_from_prefix
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_gmed_study.sh ${PROJECT_BINARY_DIR} ${GAITAPP_GMED_REPORT_DIR})
+set_tests_properties(install.gmed_study_from_prefix PROPERTIES FIXTURES_REQUIRED gmed_report TIMEOUT 600)
+
+# NDEBUG (CMakeLists.txt, gaitapp_simbody): every compiled file that includes a Simbody header
+# has -UNDEBUG after the build type's -DNDEBUG (from Ninja's own deps and commands).
+if(CMAKE_GENERATOR MATCHES "Ninja")
+  add_test(NAME layers.simbody_units_without_ndebug
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_simbody_flags.py ${PROJECT_BINARY_DIR})
+endif()
 
 # Libraries along the layers (docs/architecture.md): fails when libgaitapp_core.so or the
 # gaitapp commands library (all that `gaitapp` loads before a command asks for more) loads GL,
