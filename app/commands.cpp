@@ -21,7 +21,7 @@ const std::map<std::string, CommandFunction>& commands() {
   static const std::map<std::string, CommandFunction> table = {
       {"inspect", runInspect}, {"paths", runPaths},   {"id", runId},         {"so", runSo},
       {"centroidal", runCentroidal}, {"sweep", runSweep}, {"plugins", runPluginsCommand}, {"render", runRender},
-      {"run-tool", runRunTool}, {"print-setup", runPrintSetup},
+      {"run-tool", runRunTool}, {"print-setup", runPrintSetup}, {"compare", runCompare},
   };
   return table;
 }

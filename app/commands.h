@@ -25,6 +25,7 @@ int runRender(Registry& registry, const std::vector<std::string>& args);
 int runSweep(Registry& registry, const std::vector<std::string>& args);
 int runRunTool(Registry& registry, const std::vector<std::string>& args);
 int runPrintSetup(Registry& registry, const std::vector<std::string>& args);
+int runCompare(Registry& registry, const std::vector<std::string>& args);
 
 /// Runs fn, catching every error once and printing it as one line on stderr; returns fn's
 /// exit status or the error's: 2 usage / bad input, 3 numerical failure, 1 anything else.

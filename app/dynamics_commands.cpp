@@ -156,20 +156,12 @@ int runCentroidal(Registry& registry, const std::vector<std::string>& args) {
   const KinematicsOptions k = kinematicsOptions(o);
   const std::string outPath = o.require("out");
   Motion m = readKinematics(*model, k);
-  ModelData data(*model);
   Table out;
   out.name = "Centroidal quantities";
   out.labels = {"cog_x", "cog_y", "cog_z", "cog_vx", "cog_vy", "cog_vz", "L_x", "L_y", "L_z"};
   out.time = m.time;
-  out.data.resize(m.nframe(), 9);
+  out.data = centroidalOverMotion(*model, m);
   out.header["inDegrees"] = "no";
-  for (int f = 0; f < m.nframe(); ++f) {
-    setCoordinatesAndSpeeds(*model, data, m.q.row(f).transpose(), m.u.row(f).transpose());
-    const SimTK::Vec3 c = model->matter().calcSystemMassCenterLocationInGround(data.state);
-    const SimTK::Vec3 v = model->matter().calcSystemMassCenterVelocityInGround(data.state);
-    const SimTK::SpatialVec h = model->matter().calcSystemCentralMomentum(data.state);
-    out.data.row(f) << c[0], c[1], c[2], v[0], v[1], v[2], h[0][0], h[0][1], h[0][2];
-  }
   writeStorage(out, outPath);
   std::printf("wrote %s (%d frames)\n", outPath.c_str(), m.nframe());
   return 0;

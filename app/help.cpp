@@ -53,6 +53,24 @@ const char* const kPrintSetupHelp =
     "Writes a template setup file (every element run-tool honours, with comments) to stdout, as\n"
     "`opensim-cmd print-xml` does. TOOL: InverseKinematicsTool, InverseDynamicsTool, AnalyzeTool.\n";
 
+const char* const kCompareHelp =
+    "usage: gaitapp compare GAITFOLDER [--model M] [--reference IK.mot --reference-loads GRF.xml\n"
+    "                       [--reference-model M.osim]] [--emg TIMING.tsv] [--markdown] [--json FILE]\n\n"
+    "Measures a gait folder of a study (normal/ or pathological/: motion.mot, com.sto,\n"
+    "angular_momentum.sto, joint_torques.sto, muscle_forces.sto, activations.sto; the cycle time\n"
+    "and speed from ../summary.json) over its right-heel-strike cycle, the events taken from the\n"
+    "vertical ground forces (20 N), and prints the criteria of a human normal gait (issue 17:\n"
+    "cycle closure, knee flexion, cadence, speed, curves against a measured walk, pelvis ranges,\n"
+    "angular momentum, SO force smoothness, EMG timing, early-swing hip moment) with value, goal\n"
+    "and whether it is met (docs/gait_metrics.md).\n"
+    "  --model FILE            the gait's model (default: the study's, from ../summary.json)\n"
+    "  --reference FILE        a measured walk's coordinates (e.g. OpenSim IK .mot)\n"
+    "  --reference-loads XML   its ground forces (OpenSim ExternalLoads; forces on *_r / *_l bodies)\n"
+    "  --reference-model FILE  the measured subject's model (angular momentum; default --model)\n"
+    "  --emg FILE              EMG on/off table (group, muscles, bursts in %; docs/gait_metrics.md)\n"
+    "  --markdown              the table as markdown (docs/results.md)\n"
+    "  --json FILE             also write the measures, the comparison and the criteria\n";
+
 struct CommandHelp {
   std::string summary;
   std::string help;
@@ -110,6 +128,7 @@ const std::map<std::string, CommandHelp>& commandHelp() {
         "for each frame, e.g. of a measured walk to compare with a planned gait.\n"}},
       {"run-tool", {"run an OpenSim setup file (IK, ID, AnalyzeTool: SO, Kinematics, MuscleAnalysis)", kRunToolHelp}},
       {"print-setup", {"write a template OpenSim setup file for run-tool", kPrintSetupHelp}},
+      {"compare", {"measure a gait folder against the criteria of a human normal gait", kCompareHelp}},
       {"sweep", {"run many studies: the product of a sweep file's axes (threads or MPI)", kSweepHelp}},
       {"plugins", {"list muscle models, objectives and planners", kPluginsHelp}},
       {"render",

@@ -14,6 +14,6 @@ const char* gitRevision();
 std::string versionLine();
 
 /// Version of the summary.json layout (docs/study.md); raised when a field changes meaning.
-constexpr int kSummarySchemaVersion = 1;
+constexpr int kSummarySchemaVersion = 2;
 
 }  // namespace gaitapp

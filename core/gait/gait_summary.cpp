@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/gait/gait_metrics.h"
+
 namespace gaitapp {
 
 namespace {
@@ -20,6 +22,16 @@ double forceIntegral(const GaitResult& r, int m) {
   for (int i = 0; i + 1 < r.nframe(); ++i)
     s += 0.5 * (r.muscleForce(i, m) + r.muscleForce(i + 1, m)) * (r.motion.time[i + 1] - r.motion.time[i]);
   return s;
+}
+
+nlohmann::ordered_json gaitMetricsBlock(const Model& model, const GaitResult& r) {
+  // A gait without a complete step on its ground forces has no measures; the study still runs.
+  try {
+    const WalkRecord w = walkRecordOf(model, r);
+    return walkMetricsJson(w, measureWalk(w));
+  } catch (const InputError& e) {
+    return {{"error", e.message()}};
+  }
 }
 
 double frontalAngularMomentumP2P(const GaitResult& r) { return r.nframe() ? range(r.angMom.col(0)) : 0.0; }
@@ -72,6 +84,7 @@ nlohmann::ordered_json summarizeGait(const Model& model, const GaitResult& r) {
   nlohmann::ordered_json fi;
   for (int m = 0; m < static_cast<int>(r.muscleNames.size()); ++m) fi[r.muscleNames[m]] = forceIntegral(r, m);
   j["muscle_force_integral_ns"] = fi;
+  j["metrics"] = gaitMetricsBlock(model, r);
   j["warnings"] = r.warnings.size();
   j["wall_s"] = r.wallSeconds;
   return j;

@@ -1,0 +1,84 @@
+// `gaitapp compare`: a gait folder measured against issue 17's criteria of a human normal
+// gait (core/gait/gait_criteria.h), optionally beside a measured walk and an EMG timing table.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "app/options.h"
+#include "core/gait/gait_criteria.h"
+#include "core/gait/walk_record_io.h"
+#include "core/io/json_file.h"
+#include "core/study/study_spec.h"
+
+namespace gaitapp::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The model a gait folder was made with: its study's summary.json names it; else the bundled one.
+std::string gaitModelPath(const std::string& folder) {
+  std::ifstream in(fs::path(folder).lexically_normal().parent_path() / "summary.json");
+  if (in) {
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_object() && j.contains("model") && j["model"].is_string() && fs::exists(j["model"].get<std::string>()))
+      return j["model"].get<std::string>();
+  }
+  return bundledModelPath();
+}
+
+}  // namespace
+
+int runCompare(Registry& registry, const std::vector<std::string>& args) {
+  Options o("compare", {{"model"}, {"reference"}, {"reference-loads"}, {"reference-model"}, {"emg"}, {"json"},
+                        {"markdown", false}},
+            args);
+  if (o.positional().size() != 1) throw UsageError("compare: give one gait folder (e.g. out/normal_gait/normal)");
+  if (o.has("reference") != o.has("reference-loads"))
+    throw UsageError("compare: --reference and --reference-loads go together (the motion and its ground forces)");
+  const std::string folder = o.positional()[0];
+  auto model = loadModel(o.get("model", gaitModelPath(folder)), registry);
+  const WalkRecord walk = readGaitFolder(*model, folder);
+  const WalkMetrics metrics = measureWalk(walk);
+  // Everything is read before anything is printed.
+  std::unique_ptr<Model> refModel;
+  WalkRecord reference;
+  if (o.has("reference")) {
+    if (o.has("reference-model")) refModel = loadModel(o.require("reference-model"), registry);
+    reference = readMeasuredWalk(refModel ? *refModel : *model, o.require("reference"), o.require("reference-loads"));
+  }
+  const std::vector<EmgGroup> emg = o.has("emg") ? readEmgTiming(o.require("emg")) : std::vector<EmgGroup>{};
+  const bool compared = o.has("reference") || o.has("emg");
+  WalkComparison comparison;
+  if (compared) comparison = compareWalks(walk, metrics, o.has("reference") ? &reference : nullptr, emg);
+  const std::vector<Criterion> rows = normalGaitCriteria(metrics, compared ? &comparison : nullptr);
+
+  std::printf("%s: cycle %.3f-%.3f s (right heel strike to right heel strike, vertical force through %g N)\n",
+              folder.c_str(), metrics.events.cycleStart, metrics.events.cycleEnd, WalkMetricsOptions{}.contactThreshold);
+  if (comparison.hasReference) {
+    const WalkMetrics& r = comparison.reference;
+    std::printf("reference %s: cycle %.3f-%.3f s, cadence %.1f steps/min, speed %.2f m/s, frontal L p2p %.2f kg m^2/s\n",
+                o.require("reference").c_str(), r.events.cycleStart, r.events.cycleEnd, r.cadence, r.speed,
+                r.frontalAngularMomentumP2P);
+    for (const CurveComparison& c : comparison.curves)
+      std::printf("  %-14s range %6.1f .. %5.1f deg (reference %6.1f .. %5.1f)\n", c.coordinate.c_str(), c.min, c.max,
+                  c.refMin, c.refMax);
+  }
+  for (const auto& [group, v] : comparison.emgAgreement) std::printf("  EMG %-10s agreement %.2f\n", group.c_str(), v);
+  std::printf("\n%s", formatCriteria(rows, o.has("markdown")).c_str());
+  if (o.has("json")) {
+    nlohmann::ordered_json j;
+    j["folder"] = folder;
+    j["metrics"] = walkMetricsJson(walk, metrics);
+    if (compared) j["comparison"] = walkComparisonJson(comparison);
+    j["criteria"] = criteriaJson(rows);
+    writeJsonAtomically(o.require("json"), j);
+    std::printf("wrote %s\n", o.require("json").c_str());
+  }
+  return 0;
+}
+
+}  // namespace gaitapp::app

@@ -1,0 +1,125 @@
+#include "core/gait/walk_record_io.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/common/error.h"
+#include "core/dynamics/kinematics_input.h"
+#include "core/dynamics/motion_dynamics.h"
+#include "core/io/external_loads.h"
+#include "core/io/table.h"
+
+namespace gaitapp {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Coordinates of the model and their kind, with the motion's q.
+void setCoordinates(const Model& model, const Motion& m, WalkRecord& w) {
+  w.coordinates = m.coordinates;
+  for (const CoordinateInfo& c : model.coordinates()) w.rotational.push_back(c.motionType == MotionType::Rotational);
+  w.time = m.time;
+  w.q = m.q;
+}
+
+// Columns `labels` of a table sampled at the record's times (linear; the gait's files share
+// their times, so this copies them).
+Eigen::MatrixXd columnsAt(const Table& t, const std::vector<std::string>& labels, const Eigen::VectorXd& time) {
+  std::vector<int> cols;
+  for (const std::string& l : labels) cols.push_back(t.columnIndex(l));  // throws naming the file and column
+  Eigen::MatrixXd out(time.size(), labels.size());
+  for (size_t k = 0; k < cols.size(); ++k)
+    for (int i = 0; i < time.size(); ++i) out(i, k) = interpolateAt(t.time, t.data, cols[k], time[i]);
+  return out;
+}
+
+// The period and advance of a study's gait from ../summary.json (false when absent).
+bool readCycleFromSummary(const fs::path& dir, double& period, double& advance) {
+  const fs::path summary = dir.parent_path() / "summary.json";
+  std::ifstream in(summary);
+  if (!in) return false;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw InputError(SourceLoc{summary.string(), 0, ""}, std::string("not valid JSON: ") + e.what());
+  }
+  const std::string gait = dir.filename().string();
+  if (!j.contains(gait) || !j[gait].contains("cycle_time_s") || !j[gait].contains("speed_m_s")) return false;
+  period = j[gait]["cycle_time_s"].get<double>();
+  advance = j[gait]["speed_m_s"].get<double>() * period;
+  return period > 0;
+}
+
+}  // namespace
+
+WalkRecord readGaitFolder(const Model& model, const std::string& folder) {
+  fs::path dir = fs::path(folder).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();
+  if (!fs::is_directory(dir)) throw InputError(SourceLoc{folder, 0, ""}, "not a gait folder (no such directory)");
+  auto file = [&](const char* name) { return (dir / name).string(); };
+  WalkRecord w;
+  KinematicsOptions k;
+  k.coordinatesFile = file("motion.mot");
+  setCoordinates(model, readKinematics(model, k), w);
+  const Table com = readStorage(file("com.sto"));
+  w.grfTime = com.time;
+  w.grfVertical.resize(com.nrow(), 2);
+  w.grfVertical.col(0) = com.column("grf_r_fy");
+  w.grfVertical.col(1) = com.column("grf_l_fy");
+  if (fs::exists(file("angular_momentum.sto")))
+    w.angMom = columnsAt(readStorage(file("angular_momentum.sto")), {"L_x", "L_y", "L_z"}, w.time);
+  if (fs::exists(file("joint_torques.sto"))) {
+    std::vector<std::string> labels;
+    for (size_t c = 0; c < w.coordinates.size(); ++c) labels.push_back(w.coordinates[c] + (w.rotational[c] ? "_moment" : "_force"));
+    w.tau = columnsAt(readStorage(file("joint_torques.sto")), labels, w.time);
+  }
+  if (fs::exists(file("muscle_forces.sto"))) {
+    const Table f = readStorage(file("muscle_forces.sto"));
+    w.muscles = f.labels;
+    w.muscleForce = columnsAt(f, w.muscles, w.time);
+    if (fs::exists(file("activations.sto"))) w.activation = columnsAt(readStorage(file("activations.sto")), w.muscles, w.time);
+  }
+  w.mass = model.totalMass();
+  readCycleFromSummary(dir, w.period, w.advance);
+  return w;
+}
+
+WalkRecord readMeasuredWalk(const Model& model, const std::string& motionFile, const std::string& externalLoadsFile) {
+  WalkRecord w;
+  KinematicsOptions k;
+  k.coordinatesFile = motionFile;
+  setCoordinates(model, readKinematics(model, k), w);
+  // The angular momentum from the filtered motion (as OpenSim's tools differentiate it).
+  k.lowpassHz = 6;
+  const Motion filtered = readKinematics(model, k);
+  const Eigen::MatrixXd L = centroidalOverMotion(model, filtered).rightCols(3);
+  w.angMom.resize(w.nframe(), 3);
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < w.nframe(); ++i) w.angMom(i, a) = interpolateAt(filtered.time, L, a, w.time[i]);
+  const ExternalLoadsSpec loads = readExternalLoads(externalLoadsFile);
+  w.grfTime = loads.data.time;
+  w.grfVertical = Eigen::MatrixXd::Zero(loads.data.nrow(), 2);
+  int found[2] = {0, 0};
+  for (const ExternalForceSpec& f : loads.forces) {
+    const std::string& b = f.appliedToBody;
+    const int side = b.size() > 2 && b.compare(b.size() - 2, 2, "_r") == 0   ? 0
+                     : b.size() > 2 && b.compare(b.size() - 2, 2, "_l") == 0 ? 1
+                                                                             : -1;
+    if (side < 0 || f.forceColumns[1] < 0) continue;
+    if (f.forceExpressedInBody != "ground")
+      throw InputError(f.loc, "the force on " + b + " is expressed in " + f.forceExpressedInBody +
+                                  "; gait events need it in ground");
+    w.grfVertical.col(side) += loads.data.data.col(f.forceColumns[1]);
+    ++found[side];
+  }
+  if (!found[0] || !found[1])
+    throw InputError(SourceLoc{externalLoadsFile, 0, "ExternalLoads"},
+                     "needs a ground force on a right (_r) and a left (_l) body, found " + std::to_string(found[0]) +
+                         " and " + std::to_string(found[1]));
+  w.mass = model.totalMass();
+  return w;
+}
+
+}  // namespace gaitapp
