@@ -202,7 +202,8 @@ WalkMetrics measureWalk(const WalkRecord& record, const WalkMetricsOptions& o) {
   m.cycleTime = e.cycleEnd - e.cycleStart;
   m.cadence = 120.0 / m.cycleTime;
   if (int tx = u.coordinateIndex("pelvis_tx"); tx >= 0)
-    m.speed = (interpolateAt(u.time, u.q, tx, e.cycleEnd) - interpolateAt(u.time, u.q, tx, e.cycleStart)) / m.cycleTime;
+    m.speed = (interpolateAt(u.time, u.q, tx, e.cycleEnd) - interpolateAt(u.time, u.q, tx, e.cycleStart)) / m.cycleTime -
+              u.groundSpeed;
   m.strideLength = m.speed * m.cycleTime;
   m.stepLength = 0.5 * m.strideLength;
   for (int s = 0; s < 2; ++s) {

@@ -33,6 +33,8 @@ struct WalkRecord {
   Eigen::MatrixXd muscleForce;           // nframe x nmuscle, N
   Eigen::MatrixXd activation;            // nframe x nmuscle, -
   double mass = 0;                       // kg (moments per kg)
+  double groundSpeed = 0;                // m/s along ground x of the ground under the stance foot
+                                         // (a treadmill belt: negative); 0 overground
   // A generated gait holds one cycle of a periodic walk: every signal repeats after `period`,
   // pelvis_tx advanced by `advance`. period 0: a measured trial.
   double period = 0;                     // s
@@ -69,7 +71,7 @@ struct WalkMetrics {
   GaitEvents events;
   double cycleTime = 0;                            // s
   double cadence = 0;                              // steps/min
-  double speed = 0;                                // m/s (pelvis_tx over the cycle)
+  double speed = 0;                                // m/s (pelvis_tx over the cycle less the ground's speed)
   double strideLength = 0, stepLength = 0;         // m (step = stride / 2)
   std::array<double, 2> stanceFraction{};          // right, left
   std::array<double, 2> kneeFlexionAtHeelStrike{}; // deg

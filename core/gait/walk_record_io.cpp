@@ -1,5 +1,6 @@
 #include "core/gait/walk_record_io.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -8,6 +9,7 @@
 #include "core/dynamics/motion_dynamics.h"
 #include "core/io/external_loads.h"
 #include "core/io/table.h"
+#include "core/model/model_data.h"
 
 namespace gaitapp {
 
@@ -50,6 +52,28 @@ bool readCycleFromSummary(const fs::path& dir, double& period, double& advance) 
   period = j[gait]["cycle_time_s"].get<double>();
   advance = j[gait]["speed_m_s"].get<double>() * period;
   return period > 0;
+}
+
+// Velocity along ground x of the ground under the stance foot: the median, over the frames of
+// single support, of the stance foot's calcaneus origin velocity (about 0 overground, the
+// belt's speed on a treadmill). 0 when the model has no calcn_r / calcn_l.
+double stanceGroundSpeed(const Model& model, const Motion& m, const WalkRecord& w) {
+  const int body[2] = {model.bodyIndex("calcn_r"), model.bodyIndex("calcn_l")};
+  if (body[0] < 0 || body[1] < 0) return 0;
+  ModelData data(model);
+  std::vector<double> v;
+  for (int f = 0; f < m.nframe(); ++f) {
+    const double fr = interpolateAt(w.grfTime, w.grfVertical, 0, m.time[f]);
+    const double fl = interpolateAt(w.grfTime, w.grfVertical, 1, m.time[f]);
+    const int side = fr > 20 && fl <= 20 ? 0 : fl > 20 && fr <= 20 ? 1 : -1;
+    if (side < 0) continue;
+    setCoordinatesAndSpeeds(model, data, m.q.row(f).transpose(), m.u.row(f).transpose());
+    const SimTK::MobilizedBody& b = model.matter().getMobilizedBody(model.bodies()[body[side]].mobod);
+    v.push_back(b.findStationVelocityInGround(data.state, SimTK::Vec3(0))[0]);
+  }
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
 }
 
 }  // namespace
@@ -119,6 +143,7 @@ WalkRecord readMeasuredWalk(const Model& model, const std::string& motionFile, c
                      "needs a ground force on a right (_r) and a left (_l) body, found " + std::to_string(found[0]) +
                          " and " + std::to_string(found[1]));
   w.mass = model.totalMass();
+  w.groundSpeed = stanceGroundSpeed(model, filtered, w);
   return w;
 }
 

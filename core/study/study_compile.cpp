@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/gait/plan_targets.h"
+#include "core/gait/walk_record_io.h"
 #include "core/io/table.h"
 #include "core/plugin/plugin_loader.h"
 
@@ -138,6 +139,19 @@ std::unique_ptr<const Study> compileStudy(const StudySpec& spec, const Registry&
   healthy.footMeasures = foot;
   PipelineSettings weakened = makePipelineSettings(spec, study->weakness.soForceScale());
   weakened.footMeasures = foot;
+  if (spec.reference.present) {
+    if (!spec.reference.modelFile.empty()) study->referenceModel = loadModel(spec.reference.modelFile, registry);
+    const Model& refModel = study->referenceModel ? *study->referenceModel : *model;
+    study->reference = std::make_unique<const WalkRecord>(
+        readMeasuredWalk(refModel, spec.reference.motionFile, spec.reference.loadsFile));
+    // A reference without a complete cycle is refused here, not after the study has run.
+    try {
+      findGaitEvents(*study->reference);
+    } catch (const InputError& e) {
+      throw InputError(spec.reference.loc, e.message());
+    }
+    if (!spec.reference.emgFile.empty()) study->emg = readEmgTiming(spec.reference.emgFile);
+  }
   study->model = std::move(model);
   study->healthy = std::make_unique<GaitPipeline>(*study->model, *study->planner, std::move(healthy));
   study->weakened = std::make_unique<GaitPipeline>(*study->model, *study->planner, std::move(weakened));

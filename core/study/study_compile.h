@@ -9,6 +9,7 @@
 
 #include "core/common/registry.h"
 #include "core/gait/gait_pipeline.h"
+#include "core/gait/walk_comparison.h"
 #include "core/gait/plan_targets.h"
 #include "core/model/model.h"
 #include "core/optimize/composite_objective.h"
@@ -28,6 +29,10 @@ struct Study {
   std::unique_ptr<const GaitPipeline> weakened;  // F0 x weakness.forceScale (mode weaken)
   std::unique_ptr<const CompositeObjective> objective;  // null without <optimizer>
   OuterOptions outer;                            // the <optimizer> settings
+  // <reference>: the measured walk (read once) and the EMG timing table (empty without).
+  std::unique_ptr<const Model> referenceModel;   // its <model>, else null (the study's model)
+  std::unique_ptr<const WalkRecord> reference;   // null without <reference>
+  std::vector<EmgGroup> emg;
 
   bool optimizes() const { return objective != nullptr; }
   /// The planner's initial parameters p (np).

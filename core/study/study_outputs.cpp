@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "core/common/version.h"
+#include "core/gait/gait_criteria.h"
 #include "core/gait/gait_outputs.h"
 #include "core/gait/gait_summary.h"
 #include "core/io/json_file.h"
@@ -38,6 +39,25 @@ void writeOptimizationTable(const OptimizationResult& o, const std::string& path
   writeStorage(t, path);
 }
 
+namespace {
+
+// With <reference>: a gait beside the measured walk and the EMG table, and the criteria of a
+// human normal gait (docs/gait_metrics.md) into its summary object.
+void addComparison(const Study& study, const GaitResult& gait, nlohmann::ordered_json& j) {
+  if (!study.reference) return;
+  try {
+    const WalkRecord w = walkRecordOf(*study.model, gait);
+    const WalkMetrics m = measureWalk(w);
+    const WalkComparison c = compareWalks(w, m, study.reference.get(), study.emg);
+    j["comparison"] = walkComparisonJson(c);
+    j["normal_gait_criteria"] = criteriaJson(normalGaitCriteria(m, &c));
+  } catch (const InputError& e) {
+    j["comparison"] = {{"error", e.message()}};
+  }
+}
+
+}  // namespace
+
 nlohmann::ordered_json studySummaryJson(const Study& study, const StudyResult& res) {
   const StudySpec& spec = study.spec;
   nlohmann::ordered_json summary;
@@ -46,9 +66,11 @@ nlohmann::ordered_json studySummaryJson(const Study& study, const StudyResult& r
   summary["planner"] = spec.plannerType;
   if (spec.hasWeakness) summary["weakness"] = study.weakness.describe();
   summary["normal"] = summarizeGait(*study.model, res.normal);
+  addComparison(study, res.normal, summary["normal"]);
   if (const OptimizationResult* opt = res.optimization ? &*res.optimization : nullptr) {
     const GaitResult& patho = opt->best;
     summary["pathological"] = summarizeGait(*study.model, patho);
+    addComparison(study, patho, summary["pathological"]);
     nlohmann::ordered_json oj, pi, pf;
     for (size_t i = 0; i < opt->parameterNames.size(); ++i) {
       pi[opt->parameterNames[i]] = opt->pInitial[i];

@@ -83,7 +83,7 @@ StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
   if (std::string(root->Name()) != "GaitStudy")
     throw InputError(xml::locOf(path, root), "not a gaitapp study (root element must be GaitStudy)");
   xml::requireKnown(path, root, {"model", "output", "plugins", "planner", "sample_rate", "cycles", "static_optimization",
-                                 "pipeline", "weakness", "objectives", "optimizer", "description"});
+                                 "pipeline", "weakness", "objectives", "optimizer", "reference", "description"});
   rejectRepeatedChildren(path, root);
   StudySpec s;
   s.file = path;
@@ -175,6 +175,26 @@ StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
     s.optimizer.objectiveThreshold = xml::childDouble(path, op, "objective_threshold", s.optimizer.objectiveThreshold);
     s.optimizer.finiteDifferenceStep = xml::childDouble(path, op, "finite_difference_step", s.optimizer.finiteDifferenceStep);
     s.optimizer.threads = childInt(path, op, "threads", 0, 0, 1024);
+  }
+  if (const XMLElement* r = xml::child(root, "reference")) {
+    xml::requireKnown(path, r, {"motion", "loads", "model", "emg"});
+    rejectRepeatedChildren(path, r);
+    s.reference.present = true;
+    s.reference.loc = xml::locOf(path, r);
+    // Each file given must exist (named at its element).
+    auto file = [&](const char* name, bool required) {
+      const XMLElement* e = required ? xml::requireChild(path, r, name) : xml::child(r, name);
+      if (!e) return std::string();
+      const std::string f = xml::resolvePath(path, xml::text(e));
+      std::error_code ec;
+      if (xml::text(e).empty() || !fs::is_regular_file(f, ec))
+        throw InputError(xml::locOf(path, e), std::string(name) + " file '" + f + "' does not exist");
+      return f;
+    };
+    s.reference.motionFile = file("motion", true);
+    s.reference.loadsFile = file("loads", true);
+    s.reference.modelFile = file("model", false);
+    s.reference.emgFile = file("emg", false);
   }
   return s;
 }

@@ -44,6 +44,18 @@ struct OptimizerSpec {
   SourceLoc loc;
 };
 
+/// A measured walk the study's gaits are compared with (issue 17 criteria 3-4;
+/// docs/gait_metrics.md): its coordinates, ground forces and, optionally, its subject's
+/// model and an EMG on/off table. Paths resolved, files checked to exist.
+struct ReferenceSpec {
+  bool present = false;
+  std::string motionFile;   // <motion>: e.g. OpenSim IK .mot
+  std::string loadsFile;    // <loads>: OpenSim ExternalLoads .xml
+  std::string modelFile;    // <model>: optional ("" = the study's model)
+  std::string emgFile;      // <emg>: optional EMG timing table
+  SourceLoc loc;            // the <reference> element
+};
+
 struct StudySpec {
   std::string name;
   SourceLoc nameLoc;                // the root element, whose name attribute gives it
@@ -70,6 +82,7 @@ struct StudySpec {
   std::vector<ObjectiveSpec> objectives;
   bool optimize = false;            // true when <optimizer> is present
   OptimizerSpec optimizer;
+  ReferenceSpec reference;          // optional <reference>
 };
 
 /// Reads a study file. Throws InputError naming the file, line and element for malformed

@@ -145,7 +145,9 @@ TEST(GaitMetrics, ClosureIsTheDriftOverOneCycle) {
   for (int i = 0; i < w.nframe(); ++i) w.q(i, h) += 0.01 * w.time[i] / kT;  // 0.573 deg per cycle
   const WalkMetrics m = measureWalk(w);
   EXPECT_EQ(m.closureWorstCoordinate, "hip_flexion_r");
-  EXPECT_NEAR(m.closureWorst, 0.01 / kDeg, 2e-3);
+  // The end is the quadratic through the last three samples at t = T: its error on the
+  // 0.3 rad sine of the hip is q''' h1 h2 h3 / 6 = 0.0043 deg (h = 10, 20, 30 ms).
+  EXPECT_NEAR(m.closureWorst, 0.01 / kDeg, 5e-3);
   // pelvis_tx advances by exactly the stride: no closure error.
   EXPECT_NEAR(m.closure[w.coordinateIndex("pelvis_tx")], 0, 1e-6);
 }

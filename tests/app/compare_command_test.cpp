@@ -1,0 +1,161 @@
+// `gaitapp compare` and the study's <reference> (issue 17's criteria, docs/gait_metrics.md) on
+// the bundled examples' gaits (their golden output folders, tests/data/golden: the outputs of
+// examples/normal_gait and of examples/gmed_weakness's normal gait). Every criterion is
+// printed; asserted are the invariants (the measures from the files equal the summary's from
+// the GaitResult; cadence, speed and step length from the ground forces equal the plan's) and
+// the criteria met on main today. The goals not met yet are printed, not asserted: the lead
+// turns them into assertions as the gait meets them.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "test_support.h"
+
+namespace gaitapp {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json readJson(const std::string& path) { return nlohmann::json::parse(test::slurp(path)); }
+
+// The criterion row whose measure starts with `what`.
+const nlohmann::json& criterion(const nlohmann::json& rows, const std::string& what) {
+  for (const auto& r : rows)
+    if (r["measure"].get<std::string>().rfind(what, 0) == 0) return r;
+  static const nlohmann::json none;
+  ADD_FAILURE() << "no criterion '" << what << "'";
+  return none;
+}
+
+// The reference arguments of `gaitapp compare` (empty when ../shared is absent).
+std::vector<std::string> referenceArgs() {
+  const std::string walk = test::referencePath("subject01_walk1");
+  const std::string model = test::referencePath("models/subject01_simbody_adjusted.osim");
+  const std::string emg = test::sharedPath("reference/perry_emg_timing.tsv");
+  if (walk.empty() || model.empty() || emg.empty()) return {};
+  return {"--reference", walk + "/subject01_walk1_ik.mot", "--reference-loads", walk + "/subject01_walk1_grf.xml",
+          "--reference-model", model, "--emg", emg};
+}
+
+// Runs compare on a golden gait folder; returns its JSON (and prints the table).
+nlohmann::json compare(const std::string& gold, const std::vector<std::string>& extra) {
+  const std::string json = test::tempDir("compare") + "/criteria.json";
+  std::vector<std::string> args = {"compare", test::dataPath("golden/" + gold), "--json", json};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const test::RunResult r = test::runGaitapp(args);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  std::printf("%s", r.out.c_str());
+  return r.exitCode == 0 ? readJson(json) : nlohmann::json();
+}
+
+// The invariants and today's met criteria of one example's normal gait.
+void expectExampleCriteria(const std::string& gold) {
+  const nlohmann::json j = compare(gold + "/normal", {});
+  ASSERT_TRUE(j.is_object());
+  const nlohmann::json summary = readJson(test::dataPath("golden/" + gold + "/summary.json"))["normal"];
+  const nlohmann::json& m = j["metrics"];
+  // The events come from the ground force, yet the cycle is the plan's cycle and the pelvis
+  // advances by the plan's stride.
+  EXPECT_NEAR(m["cycle_time_s"].get<double>(), summary["cycle_time_s"].get<double>(), 1e-9);
+  EXPECT_NEAR(m["speed_m_s"].get<double>(), summary["speed_m_s"].get<double>(), 1e-9);
+  EXPECT_NEAR(m["step_length_m"].get<double>(), summary["step_length_m"].get<double>(), 1e-6);
+  EXPECT_NEAR(m["cadence_steps_per_min"].get<double>() * m["cycle_time_s"].get<double>(), 120, 1e-9);
+  // Stance from the ground force within a frame (10 ms) of the plan's.
+  EXPECT_NEAR(m["stance_fraction"]["right"].get<double>(), summary["stance_fraction"].get<double>(),
+              0.011 / summary["cycle_time_s"].get<double>());
+  // Read back from the files = computed from the GaitResult (summary.json's metrics block).
+  const nlohmann::json& s = summary["metrics"];
+  for (const char* k : {"cycle_start_s", "pelvis_list_range_deg", "pelvis_rotation_range_deg",
+                        "frontal_angular_momentum_p2p", "vertical_angular_momentum_p2p"})
+    EXPECT_NEAR(m[k].get<double>(), s[k].get<double>(), 1e-6) << k;
+  for (const char* k : {"knee_flexion_at_heel_strike_deg", "knee_flexion_swing_peak_deg",
+                        "early_swing_hip_flexion_moment_nm_per_kg"})
+    for (const char* side : {"right", "left"}) EXPECT_NEAR(m[k][side].get<double>(), s[k][side].get<double>(), 1e-6) << k;
+  EXPECT_NEAR(m["so_force_jump"]["fraction_of_peak"].get<double>(), s["so_force_jump"]["fraction_of_peak"].get<double>(), 1e-6);
+  EXPECT_NEAR(m["closure"]["worst"].get<double>(), s["closure"]["worst"].get<double>(), 1e-6);
+  // Criteria met on main today (session 5): swing peak knee flexion 55-70 deg, speed 1.1-1.4 m/s.
+  const nlohmann::json& rows = j["criteria"];
+  EXPECT_TRUE(criterion(rows, "swing peak knee flexion, right")["met"].get<bool>());
+  EXPECT_TRUE(criterion(rows, "swing peak knee flexion, left")["met"].get<bool>());
+  EXPECT_TRUE(criterion(rows, "speed")["met"].get<bool>());
+}
+
+TEST(CompareCommand, NormalGaitExampleCriteria) { expectExampleCriteria("normal_gait"); }
+TEST(CompareCommand, GmedStudyNormalGaitCriteria) { expectExampleCriteria("gmed_weakness_3it"); }
+
+TEST(CompareCommand, NormalGaitBesideSubject01AndPerry) {
+  const std::vector<std::string> ref = referenceArgs();
+  GAITAPP_SKIP_UNLESS(!ref.empty(), "../shared/reference (subject01's walk, its model, perry_emg_timing.tsv) is absent");
+  for (const char* gold : {"normal_gait/normal", "gmed_weakness_3it/normal"}) {
+    SCOPED_TRACE(gold);
+    const nlohmann::json j = compare(gold, ref);
+    ASSERT_TRUE(j.is_object());
+    const nlohmann::json& c = j["comparison"];
+    // subject01 measured with the same code: the issue's numbers (cycle 1.23 s, about 98
+    // steps/min, frontal angular momentum 7.6 kg m^2/s); on a treadmill (the pelvis stays
+    // put), so its speed is the pelvis's over the stance foot's belt.
+    EXPECT_NEAR(c["reference"]["cycle_time_s"].get<double>(), 1.234, 0.002);
+    EXPECT_NEAR(c["reference"]["frontal_angular_momentum_p2p"].get<double>(), 7.6, 0.05);
+    EXPECT_GT(c["reference"]["speed_m_s"].get<double>(), 1.0);
+    EXPECT_LT(c["reference"]["speed_m_s"].get<double>(), 1.4);
+    // Met today: the hip flexion curve's shape (r 0.95).
+    EXPECT_TRUE(criterion(j["criteria"], "hip_flexion_r r vs reference")["met"].get<bool>());
+    // Agreement is a fraction of the cycle for every group of the table.
+    const double emg = c["emg_timing_agreement"]["mean"].get<double>();
+    EXPECT_GT(emg, 0.0);
+    EXPECT_LE(emg, 1.0);
+  }
+}
+
+TEST(CompareCommand, StudyReferenceWritesTheSameComparison) {
+  const std::vector<std::string> ref = referenceArgs();
+  GAITAPP_SKIP_UNLESS(!ref.empty(), "../shared/reference (subject01's walk, its model, perry_emg_timing.tsv) is absent");
+  const std::string dir = test::tempDir("study_reference");
+  std::string study = test::slurp(test::sourceDir() + "/examples/normal_gait/study.xml");
+  study = test::replaced(study, "<output>../../out/normal_gait</output>",
+                         "<output>out</output>\n  <reference><motion>" + ref[1] + "</motion><loads>" + ref[3] +
+                             "</loads><model>" + ref[5] + "</model><emg>" + ref[7] + "</emg></reference>");
+  std::ofstream(dir + "/study.xml") << study;
+  const test::RunResult r = test::runGaitapp({dir + "/study.xml", "--no-report"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json summary = readJson(dir + "/out/summary.json");
+  ASSERT_TRUE(summary["normal"].contains("comparison")) << summary["normal"].dump();
+  // The same numbers as `gaitapp compare` on the folder it wrote.
+  const std::string json = dir + "/criteria.json";
+  std::vector<std::string> args = {"compare", dir + "/out/normal", "--json", json};
+  args.insert(args.end(), ref.begin(), ref.end());
+  ASSERT_EQ(test::runGaitapp(args).exitCode, 0);
+  const nlohmann::json c = readJson(json)["comparison"], s = summary["normal"]["comparison"];
+  for (const char* joint : {"hip_flexion_r", "knee_angle_r", "ankle_angle_r"}) {
+    EXPECT_NEAR(c["curves"][joint]["rms_deg"].get<double>(), s["curves"][joint]["rms_deg"].get<double>(), 1e-6) << joint;
+    EXPECT_NEAR(c["curves"][joint]["r"].get<double>(), s["curves"][joint]["r"].get<double>(), 1e-8) << joint;
+  }
+  EXPECT_NEAR(c["emg_timing_agreement"]["mean"].get<double>(), s["emg_timing_agreement"]["mean"].get<double>(), 1e-12);
+  EXPECT_EQ(summary["normal"]["normal_gait_criteria"].size(), readJson(json)["criteria"].size());
+}
+
+TEST(CompareCommand, BadInputsAreOneLineErrors) {
+  auto r = test::runGaitapp({"compare", test::tempDir("compare_bad") + "/absent"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("absent"), std::string::npos) << r.err;
+  r = test::runGaitapp({"compare", test::dataPath("golden/normal_gait/normal"), "--reference", "ik.mot"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--reference-loads"), std::string::npos) << r.err;
+  // A study's <reference> naming a missing file: refused at its line before anything runs.
+  const std::string dir = test::tempDir("study_reference_bad");
+  std::string study = test::slurp(test::sourceDir() + "/examples/normal_gait/study.xml");
+  study = test::replaced(study, "<output>../../out/normal_gait</output>",
+                         "<output>out</output>\n  <reference><motion>missing.mot</motion><loads>x.xml</loads></reference>");
+  std::ofstream(dir + "/study.xml") << study;
+  r = test::runGaitapp({dir + "/study.xml", "--no-report"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("missing.mot"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("study.xml:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
+}  // namespace
+}  // namespace gaitapp
