@@ -11,6 +11,8 @@
 #include "core/gait/gait_criteria.h"
 #include "core/gait/walk_record_io.h"
 #include "core/io/json_file.h"
+#include "core/io/table.h"
+#include "core/report/report_module.h"
 #include "core/study/study_spec.h"
 
 namespace gaitapp::app {
@@ -30,13 +32,34 @@ std::string gaitModelPath(const std::string& folder) {
   return bundledModelPath();
 }
 
+// Both walks' curves over their cycles, 101 points: percent, gait:<coordinate>, reference:<coordinate>.
+Table cycleCurvesTable(const WalkRecord& walk, const WalkMetrics& m, const WalkRecord& ref, const WalkMetrics& refMetrics) {
+  const std::vector<std::string> names = {"hip_flexion_r", "knee_angle_r",  "ankle_angle_r",
+                                          "pelvis_list",   "pelvis_tilt",   "pelvis_rotation"};
+  const Eigen::MatrixXd a = normalizedCycle(walk, m.events, names), b = normalizedCycle(ref, refMetrics.events, names);
+  Table t;
+  t.firstLabel = "percent";
+  t.time = Eigen::VectorXd::LinSpaced(a.rows(), 0, 100);
+  t.data.resize(a.rows(), 2 * names.size());
+  for (size_t k = 0; k < names.size(); ++k) {
+    t.labels.push_back("gait:" + names[k]);
+    t.labels.push_back("reference:" + names[k]);
+    t.data.col(2 * k) = a.col(k);
+    t.data.col(2 * k + 1) = b.col(k);
+  }
+  t.comments.push_back("gaitapp compare: one cycle, right heel strike to right heel strike, deg");
+  return t;
+}
+
 }  // namespace
 
 int runCompare(Registry& registry, const std::vector<std::string>& args) {
   Options o("compare", {{"model"}, {"reference"}, {"reference-loads"}, {"reference-model"}, {"emg"}, {"json"},
-                        {"markdown", false}},
+                        {"markdown", false}, {"curves"}, {"figure"}},
             args);
   if (o.positional().size() != 1) throw UsageError("compare: give one gait folder (e.g. out/normal_gait/normal)");
+  if ((o.has("curves") || o.has("figure")) && !o.has("reference"))
+    throw UsageError("compare: --curves and --figure need --reference (the measured walk to set the curves beside)");
   if (o.has("reference") != o.has("reference-loads"))
     throw UsageError("compare: --reference and --reference-loads go together (the motion and its ground forces)");
   const std::string folder = o.positional()[0];
@@ -69,6 +92,19 @@ int runCompare(Registry& registry, const std::vector<std::string>& args) {
   }
   for (const auto& [group, v] : comparison.emgAgreement) std::printf("  EMG %-10s agreement %.2f\n", group.c_str(), v);
   std::printf("\n%s", formatCriteria(rows, o.has("markdown")).c_str());
+  if (o.has("curves") || o.has("figure")) {
+    const Table curves = cycleCurvesTable(walk, metrics, reference, comparison.reference);
+    if (o.has("curves")) {
+      writeTsv(curves, o.require("curves"));
+      std::printf("wrote %s\n", o.require("curves").c_str());
+    }
+    if (o.has("figure")) {
+      // The report library (PLplot) is loaded for the figure only.
+      reportModule().writeCycleCurvesPlot(curves, "gaitapp", "measured walk",
+                                          o.require("figure"));
+      std::printf("wrote %s\n", o.require("figure").c_str());
+    }
+  }
   if (o.has("json")) {
     nlohmann::ordered_json j;
     j["folder"] = folder;

@@ -55,7 +55,8 @@ const char* const kPrintSetupHelp =
 
 const char* const kCompareHelp =
     "usage: gaitapp compare GAITFOLDER [--model M] [--reference IK.mot --reference-loads GRF.xml\n"
-    "                       [--reference-model M.osim]] [--emg TIMING.tsv] [--markdown] [--json FILE]\n\n"
+    "                       [--reference-model M.osim]] [--emg TIMING.tsv] [--markdown] [--json FILE]\n"
+    "                       [--curves FILE.tsv] [--figure FILE.png]\n\n"
     "Measures a gait folder of a study (normal/ or pathological/: motion.mot, com.sto,\n"
     "angular_momentum.sto, joint_torques.sto, muscle_forces.sto, activations.sto; the cycle time\n"
     "and speed from ../summary.json) over its right-heel-strike cycle, the events taken from the\n"
@@ -69,6 +70,8 @@ const char* const kCompareHelp =
     "  --reference-model FILE  the measured subject's model (angular momentum; default --model)\n"
     "  --emg FILE              EMG on/off table (group, muscles, bursts in %; docs/gait_metrics.md)\n"
     "  --markdown              the table as markdown (docs/results.md)\n"
+    "  --curves FILE.tsv       both cycles' hip, knee, ankle and pelvis curves, 0-100 % (needs --reference)\n"
+    "  --figure FILE.png       the same as a figure (and FILE.svg; needs --reference)\n"
     "  --json FILE             also write the measures, the comparison and the criteria\n";
 
 struct CommandHelp {

@@ -34,7 +34,7 @@ std::vector<Criterion> normalGaitCriteria(const WalkMetrics& m, const WalkCompar
     out.push_back(k);
   };
   const double inf = INFINITY;
-  add("1", "cycle closure, worst coordinate (" + m.closureWorstCoordinate + ")", "deg|mm", std::abs(m.closureWorst), -inf, 0.5);
+  add("1", "cycle closure, worst coordinate (" + m.closureWorstCoordinate + ")", "deg or mm", std::abs(m.closureWorst), -inf, 0.5);
   add("2", "knee flexion at heel strike (worse leg)", "deg", worse(m.kneeFlexionAtHeelStrike), -inf, 10);
   add("2", "smallest knee flexion in stance (worse leg)", "deg", worse(m.kneeFlexionStanceMin), -inf, 10);
   add("2", "swing peak knee flexion, right", "deg", m.kneeFlexionSwingPeak[0], 55, 70);

@@ -1,6 +1,7 @@
 // The report library's one exported entry (core/report/report_module.h).
 #include "core/report/report_module.h"
 
+#include "core/report/cycle_curves_plot.h"
 #include "core/report/study_report.h"
 #include "core/report/sweep_plot.h"
 
@@ -21,6 +22,7 @@ extern "C" const gaitapp::ReportModule* gaitapp_report_module() {
     m.writeStudyReport = gaitapp::studyReport;
     m.writeStrengthPlot = gaitapp::writeStrengthPlot;
     m.renderMotionVideo = gaitapp::renderMotionVideo;
+    m.writeCycleCurvesPlot = gaitapp::writeCycleCurvesPlot;
     return m;
   }();
   return &module;

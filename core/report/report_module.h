@@ -25,9 +25,12 @@ struct ReportModule {
   /// core/report/motion_video.h.
   MotionVideoInfo (*renderMotionVideo)(const Model& model, const Motion& motion, const Table* forces,
                                        const MotionVideoSettings& settings) = nullptr;
+  /// core/report/cycle_curves_plot.h.
+  void (*writeCycleCurvesPlot)(const Table& curves, const std::string& gaitLabel, const std::string& referenceLabel,
+                               const std::string& pngPath) = nullptr;
 };
 
-constexpr int kReportModuleVersion = 1;
+constexpr int kReportModuleVersion = 2;
 
 /// The report library's entry points, loaded on first use from the folder of
 /// libgaitapp_core.so (then the loader's search path). Throws InternalError naming the
