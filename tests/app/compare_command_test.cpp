@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/io/table.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -110,6 +111,27 @@ TEST(CompareCommand, NormalGaitBesideSubject01AndPerry) {
   }
 }
 
+TEST(CompareCommand, CurvesAndFigureBesideSubject01) {
+  const std::vector<std::string> ref = referenceArgs();
+  GAITAPP_SKIP_UNLESS(!ref.empty(), "../shared/reference (subject01's walk, its model, perry_emg_timing.tsv) is absent");
+  const std::string dir = test::tempDir("compare_figure");
+  std::vector<std::string> args = {"compare", test::dataPath("golden/normal_gait/normal"), "--curves", dir + "/c.tsv",
+                                   "--figure", dir + "/f.png"};
+  args.insert(args.end(), ref.begin(), ref.end());
+  const test::RunResult r = test::runGaitapp(args);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Table t = readTsv(dir + "/c.tsv");
+  EXPECT_EQ(t.nrow(), 101);
+  EXPECT_EQ(t.ncol(), 12) << "gait and reference: hip, knee, ankle, pelvis list, tilt, rotation";
+  EXPECT_DOUBLE_EQ(t.time[100], 100.0);
+  // The knee curve of the gait starts at its heel strike: minus the summary's knee flexion there.
+  const double hs = readJson(test::dataPath("golden/normal_gait/summary.json"))["normal"]["metrics"]
+                        ["knee_flexion_at_heel_strike_deg"]["right"];
+  EXPECT_NEAR(t.data(0, t.columnIndex("gait:knee_angle_r")), -hs, 1e-6);
+  EXPECT_GT(fs::file_size(dir + "/f.png"), 10000u);
+  EXPECT_TRUE(fs::exists(dir + "/f.svg"));
+}
+
 TEST(CompareCommand, StudyReferenceWritesTheSameComparison) {
   const std::vector<std::string> ref = referenceArgs();
   GAITAPP_SKIP_UNLESS(!ref.empty(), "../shared/reference (subject01's walk, its model, perry_emg_timing.tsv) is absent");
@@ -144,6 +166,9 @@ TEST(CompareCommand, BadInputsAreOneLineErrors) {
   r = test::runGaitapp({"compare", test::dataPath("golden/normal_gait/normal"), "--reference", "ik.mot"});
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("--reference-loads"), std::string::npos) << r.err;
+  r = test::runGaitapp({"compare", test::dataPath("golden/normal_gait/normal"), "--figure", "f.png"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--figure need --reference"), std::string::npos) << r.err;
   // A study's <reference> naming a missing file: refused at its line before anything runs.
   const std::string dir = test::tempDir("study_reference_bad");
   std::string study = test::slurp(test::sourceDir() + "/examples/normal_gait/study.xml");
