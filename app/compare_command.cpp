@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -10,10 +12,12 @@
 #include "app/options.h"
 #include "core/gait/gait_criteria.h"
 #include "core/gait/walk_record_io.h"
+#include "core/gait/walk_summary.h"
 #include "core/io/json_file.h"
 #include "core/io/table.h"
 #include "core/report/report_module.h"
 #include "core/study/study_spec.h"
+#include "core/study/study_summary.h"
 
 namespace gaitapp::app {
 
@@ -21,15 +25,35 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The model a gait folder was made with: its study's summary.json names it; else the bundled one.
-std::string gaitModelPath(const std::string& folder) {
-  std::ifstream in(fs::path(folder).lexically_normal().parent_path() / "summary.json");
-  if (in) {
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_object() && j.contains("model") && j["model"].is_string() && fs::exists(j["model"].get<std::string>()))
-      return j["model"].get<std::string>();
+std::string slurpFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// `--json`: the measures, the comparison and the criteria (core/gait/walk_summary.h).
+struct CompareSummary {
+  std::string folder;
+  WalkMetricsSummary metrics;
+  std::optional<WalkComparisonSummary> comparison;
+  KeyedList<CriterionSummary> criteria;
+
+  template <class Self, class V>
+  static void fields(Self& s, V& v) {
+    v("folder", s.folder);
+    v("metrics", s.metrics);
+    v("comparison", s.comparison);
+    v("criteria", s.criteria);
   }
-  return bundledModelPath();
+};
+
+// The study summary beside a gait folder (../summary.json), when there is one: its model and
+// the folder's gait (normal, pathological) give the model, the cycle time and the speed.
+std::optional<StudySummary> studySummaryOf(const fs::path& folder) {
+  const fs::path file = folder.parent_path() / "summary.json";
+  if (!fs::is_regular_file(file)) return std::nullopt;
+  return parseStudySummary(slurpFile(file.string()), file.string());
 }
 
 // Both walks' curves over their cycles, 101 points: percent, gait:<coordinate>, reference:<coordinate>.
@@ -63,8 +87,18 @@ int runCompare(Registry& registry, const std::vector<std::string>& args) {
   if (o.has("reference") != o.has("reference-loads"))
     throw UsageError("compare: --reference and --reference-loads go together (the motion and its ground forces)");
   const std::string folder = o.positional()[0];
-  auto model = loadModel(o.get("model", gaitModelPath(folder)), registry);
-  const WalkRecord walk = readGaitFolder(*model, folder);
+  fs::path dir = fs::path(folder).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();
+  const std::optional<StudySummary> summary = studySummaryOf(dir);
+  const GaitSummary* gait = !summary ? nullptr
+                            : dir.filename() == "normal" ? &summary->normal
+                            : dir.filename() == "pathological" && summary->pathological ? &*summary->pathological
+                                                                                        : nullptr;
+  std::string modelFile = bundledModelPath();
+  if (summary && fs::exists(summary->model)) modelFile = summary->model;
+  auto model = loadModel(o.get("model", modelFile), registry);
+  const WalkRecord walk =
+      readGaitFolder(*model, folder, gait ? gait->cycleTime : 0, gait ? gait->speed * gait->cycleTime : 0);
   const WalkMetrics metrics = measureWalk(walk);
   // Everything is read before anything is printed.
   std::unique_ptr<Model> refModel;
@@ -106,12 +140,12 @@ int runCompare(Registry& registry, const std::vector<std::string>& args) {
     }
   }
   if (o.has("json")) {
-    nlohmann::ordered_json j;
-    j["folder"] = folder;
-    j["metrics"] = walkMetricsJson(walk, metrics);
-    if (compared) j["comparison"] = walkComparisonJson(comparison);
-    j["criteria"] = criteriaJson(rows);
-    writeJsonAtomically(o.require("json"), j);
+    CompareSummary j;
+    j.folder = folder;
+    j.metrics = summarizeWalkMetrics(walk, metrics);
+    if (compared) j.comparison = summarizeWalkComparison(comparison, o.has("reference") ? &reference : nullptr);
+    j.criteria = summarizeCriteria(rows);
+    writeJsonAtomically(o.require("json"), toJsonObject(j));
     std::printf("wrote %s\n", o.require("json").c_str());
   }
   return 0;

@@ -1,11 +1,9 @@
 #pragma once
 // The criteria a human normal gait meets (issue 17, criteria 1-4; docs/gait_metrics.md),
 // each a measured value against its goal: printed by `gaitapp compare`, written to
-// summary.json (`normal_gait_criteria`) and set as markdown into docs/results.md.
+// summary.json (`normal_gait_criteria`, core/gait/walk_summary.h) and set as markdown into docs/results.md.
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/gait/gait_metrics.h"
 #include "core/gait/walk_comparison.h"
@@ -13,6 +11,7 @@
 namespace gaitapp {
 
 struct Criterion {
+  std::string key;      // stable name (summary.json's normal_gait_criteria), e.g. "knee_flexion_at_heel_strike"
   std::string id;       // the issue's criterion number ("2"); "-" for a measure without a goal
   std::string what;     // e.g. "knee flexion at heel strike (worse leg)"
   std::string unit;     // e.g. "deg"
@@ -31,7 +30,5 @@ std::vector<Criterion> normalGaitCriteria(const WalkMetrics& m, const WalkCompar
 /// A plain-text table (value, goal, met), or a markdown one.
 std::string formatCriteria(const std::vector<Criterion>& rows, bool markdown);
 
-/// what -> {criterion, value, unit, goal, met} (unmeasured ones left out).
-nlohmann::ordered_json criteriaJson(const std::vector<Criterion>& rows);
 
 }  // namespace gaitapp

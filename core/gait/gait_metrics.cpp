@@ -268,33 +268,4 @@ WalkRecord walkRecordOf(const Model& model, const GaitResult& r) {
   return w;
 }
 
-nlohmann::ordered_json walkMetricsJson(const WalkRecord& r, const WalkMetrics& m) {
-  nlohmann::ordered_json j;
-  const GaitEvents& e = m.events;
-  auto pair = [](const std::array<double, 2>& v) { return nlohmann::ordered_json{{"right", v[0]}, {"left", v[1]}}; };
-  j["cycle_start_s"] = e.cycleStart;
-  j["cycle_time_s"] = m.cycleTime;
-  j["cadence_steps_per_min"] = m.cadence;
-  j["speed_m_s"] = m.speed;
-  j["stride_length_m"] = m.strideLength;
-  j["step_length_m"] = m.stepLength;
-  j["stance_fraction"] = pair(m.stanceFraction);
-  j["knee_flexion_at_heel_strike_deg"] = pair(m.kneeFlexionAtHeelStrike);
-  j["knee_flexion_stance_min_deg"] = pair(m.kneeFlexionStanceMin);
-  j["knee_flexion_swing_peak_deg"] = pair(m.kneeFlexionSwingPeak);
-  j["pelvis_list_range_deg"] = m.pelvisListRange;
-  j["pelvis_tilt_range_deg"] = m.pelvisTiltRange;
-  j["pelvis_rotation_range_deg"] = m.pelvisRotationRange;
-  j["frontal_angular_momentum_p2p"] = m.frontalAngularMomentumP2P;
-  j["vertical_angular_momentum_p2p"] = m.verticalAngularMomentumP2P;
-  j["early_swing_hip_flexion_moment_nm_per_kg"] = pair(m.earlySwingHipFlexionMoment);
-  j["so_force_jump"] = {{"fraction_of_peak", m.forceJump}, {"muscle", m.forceJumpMuscle},
-                        {"time_s", m.forceJumpTime},       {"percent_of_cycle", m.forceJumpPercent},
-                        {"peak_n", m.forceJumpPeak}};
-  nlohmann::ordered_json closure;
-  for (size_t c = 0; c < m.closure.size(); ++c) closure[r.coordinates[c]] = m.closure[c];
-  j["closure"] = {{"worst", m.closureWorst}, {"worst_coordinate", m.closureWorstCoordinate}, {"per_coordinate", closure}};
-  return j;
-}
-
 }  // namespace gaitapp

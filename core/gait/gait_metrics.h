@@ -11,7 +11,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include "core/gait/gait_result.h"
 #include "core/model/model.h"
@@ -114,8 +113,5 @@ WalkMetrics measureWalk(const WalkRecord& r, const WalkMetricsOptions& o = {});
 
 /// The record of a generated gait (its reported cycle; periodic).
 WalkRecord walkRecordOf(const Model& model, const GaitResult& r);
-
-/// summary.json's `metrics` block of a gait (docs/study.md).
-nlohmann::ordered_json walkMetricsJson(const WalkRecord& r, const WalkMetrics& m);
 
 }  // namespace gaitapp

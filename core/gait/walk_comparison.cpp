@@ -145,36 +145,4 @@ WalkComparison compareWalks(const WalkRecord& walk, const WalkMetrics& m, const 
   return c;
 }
 
-nlohmann::ordered_json walkComparisonJson(const WalkComparison& c) {
-  nlohmann::ordered_json j;
-  if (c.hasReference) {
-    nlohmann::ordered_json curves;
-    for (const CurveComparison& cc : c.curves)
-      curves[cc.coordinate] = {{"rms_deg", cc.rms},       {"r", cc.r},
-                               {"min_deg", cc.min},       {"max_deg", cc.max},
-                               {"reference_min_deg", cc.refMin}, {"reference_max_deg", cc.refMax}};
-    j["curves"] = curves;
-    const WalkMetrics& r = c.reference;
-    j["reference"] = {{"cycle_start_s", r.events.cycleStart},
-                      {"cycle_time_s", r.cycleTime},
-                      {"cadence_steps_per_min", r.cadence},
-                      {"speed_m_s", r.speed},
-                      {"pelvis_list_range_deg", r.pelvisListRange},
-                      {"pelvis_tilt_range_deg", r.pelvisTiltRange},
-                      {"pelvis_rotation_range_deg", r.pelvisRotationRange},
-                      {"frontal_angular_momentum_p2p", r.frontalAngularMomentumP2P},
-                      {"vertical_angular_momentum_p2p", r.verticalAngularMomentumP2P}};
-    j["pelvis_list_range_ratio"] = c.pelvisListRatio;
-    j["pelvis_tilt_range_ratio"] = c.pelvisTiltRatio;
-    j["pelvis_rotation_range_ratio"] = c.pelvisRotationRatio;
-    j["frontal_angular_momentum_p2p_ratio"] = c.frontalAngularMomentumRatio;
-  }
-  if (c.emgAgreementMean >= 0) {
-    nlohmann::ordered_json groups;
-    for (const auto& [g, v] : c.emgAgreement) groups[g] = v;
-    j["emg_timing_agreement"] = {{"mean", c.emgAgreementMean}, {"groups", groups}};
-  }
-  return j;
-}
-
 }  // namespace gaitapp

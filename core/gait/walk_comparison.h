@@ -8,7 +8,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include "core/gait/gait_metrics.h"
 
@@ -66,8 +65,5 @@ struct WalkComparison {
 /// null), and with the EMG table when `emg` is not empty.
 WalkComparison compareWalks(const WalkRecord& walk, const WalkMetrics& metrics, const WalkRecord* reference,
                             const std::vector<EmgGroup>& emg);
-
-/// summary.json's `comparison` block (docs/study.md).
-nlohmann::ordered_json walkComparisonJson(const WalkComparison& c);
 
 }  // namespace gaitapp

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 
 #include "core/common/error.h"
 #include "core/dynamics/kinematics_input.h"
@@ -36,24 +35,6 @@ Eigen::MatrixXd columnsAt(const Table& t, const std::vector<std::string>& labels
   return out;
 }
 
-// The period and advance of a study's gait from ../summary.json (false when absent).
-bool readCycleFromSummary(const fs::path& dir, double& period, double& advance) {
-  const fs::path summary = dir.parent_path() / "summary.json";
-  std::ifstream in(summary);
-  if (!in) return false;
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const std::exception& e) {
-    throw InputError(SourceLoc{summary.string(), 0, ""}, std::string("not valid JSON: ") + e.what());
-  }
-  const std::string gait = dir.filename().string();
-  if (!j.contains(gait) || !j[gait].contains("cycle_time_s") || !j[gait].contains("speed_m_s")) return false;
-  period = j[gait]["cycle_time_s"].get<double>();
-  advance = j[gait]["speed_m_s"].get<double>() * period;
-  return period > 0;
-}
-
 // Velocity along ground x of the ground under the stance foot: the median, over the frames of
 // single support, of the stance foot's calcaneus origin velocity (about 0 overground, the
 // belt's speed on a treadmill). 0 when the model has no calcn_r / calcn_l.
@@ -78,7 +59,7 @@ double stanceGroundSpeed(const Model& model, const Motion& m, const WalkRecord& 
 
 }  // namespace
 
-WalkRecord readGaitFolder(const Model& model, const std::string& folder) {
+WalkRecord readGaitFolder(const Model& model, const std::string& folder, double period, double advance) {
   fs::path dir = fs::path(folder).lexically_normal();
   if (dir.filename().empty()) dir = dir.parent_path();
   if (!fs::is_directory(dir)) throw InputError(SourceLoc{folder, 0, ""}, "not a gait folder (no such directory)");
@@ -106,7 +87,8 @@ WalkRecord readGaitFolder(const Model& model, const std::string& folder) {
     if (fs::exists(file("activations.sto"))) w.activation = columnsAt(readStorage(file("activations.sto")), w.muscles, w.time);
   }
   w.mass = model.totalMass();
-  readCycleFromSummary(dir, w.period, w.advance);
+  w.period = period;
+  w.advance = advance;
   return w;
 }
 

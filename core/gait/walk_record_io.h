@@ -1,8 +1,7 @@
 #pragma once
 // WalkRecords (core/gait/gait_metrics.h) from files: a gait folder that gaitapp wrote
 // (normal/ or pathological/ of a study: motion.mot, com.sto, angular_momentum.sto,
-// joint_torques.sto, muscle_forces.sto, activations.sto; the cycle time and speed from the
-// study's summary.json one level up), and a measured walk (an IK motion and its ground
+// joint_torques.sto, muscle_forces.sto, activations.sto), and a measured walk (an IK motion and its ground
 // forces as OpenSim ExternalLoads), whose angular momentum comes from its model.
 #include <string>
 
@@ -11,11 +10,11 @@
 
 namespace gaitapp {
 
-/// Reads a gait folder. The coordinates are matched to the model (degrees per the header);
-/// the period and advance come from ../summary.json's entry for the folder's name (normal,
-/// pathological); without it the folder is read as a measured trial (it then needs two
-/// right heel strikes). Throws InputError naming the file for a missing file or column.
-WalkRecord readGaitFolder(const Model& model, const std::string& dir);
+/// Reads a gait folder. The coordinates are matched to the model (degrees per the header).
+/// `period` and `advance` (the study summary's cycle_time_s and speed x cycle time) make it
+/// one periodic cycle; period 0 reads it as a measured trial (it then needs two right heel
+/// strikes). Throws InputError naming the file for a missing file or column.
+WalkRecord readGaitFolder(const Model& model, const std::string& dir, double period, double advance);
 
 /// Reads a measured walk: the coordinates (raw, as written), the vertical ground force per
 /// side (the ExternalLoads' forces on bodies whose names end in _r / _l, summed) and the

@@ -22,12 +22,11 @@ namespace fs = std::filesystem;
 
 nlohmann::json readJson(const std::string& path) { return nlohmann::json::parse(test::slurp(path)); }
 
-// The criterion row whose measure starts with `what`.
-const nlohmann::json& criterion(const nlohmann::json& rows, const std::string& what) {
-  for (const auto& r : rows)
-    if (r["measure"].get<std::string>().rfind(what, 0) == 0) return r;
+// The criterion row of that key.
+const nlohmann::json& criterion(const nlohmann::json& rows, const std::string& key) {
   static const nlohmann::json none;
-  ADD_FAILURE() << "no criterion '" << what << "'";
+  if (rows.contains(key)) return rows[key];
+  ADD_FAILURE() << "no criterion '" << key << "' in " << rows.dump();
   return none;
 }
 
@@ -79,8 +78,8 @@ void expectExampleCriteria(const std::string& gold) {
   EXPECT_NEAR(m["closure"]["worst"].get<double>(), s["closure"]["worst"].get<double>(), 1e-6);
   // Criteria met on main today (session 5): swing peak knee flexion 55-70 deg, speed 1.1-1.4 m/s.
   const nlohmann::json& rows = j["criteria"];
-  EXPECT_TRUE(criterion(rows, "swing peak knee flexion, right")["met"].get<bool>());
-  EXPECT_TRUE(criterion(rows, "swing peak knee flexion, left")["met"].get<bool>());
+  EXPECT_TRUE(criterion(rows, "knee_flexion_swing_peak_right")["met"].get<bool>());
+  EXPECT_TRUE(criterion(rows, "knee_flexion_swing_peak_left")["met"].get<bool>());
   EXPECT_TRUE(criterion(rows, "speed")["met"].get<bool>());
 }
 
@@ -103,7 +102,7 @@ TEST(CompareCommand, NormalGaitBesideSubject01AndPerry) {
     EXPECT_GT(c["reference"]["speed_m_s"].get<double>(), 1.0);
     EXPECT_LT(c["reference"]["speed_m_s"].get<double>(), 1.4);
     // Met today: the hip flexion curve's shape (r 0.95).
-    EXPECT_TRUE(criterion(j["criteria"], "hip_flexion_r r vs reference")["met"].get<bool>());
+    EXPECT_TRUE(criterion(j["criteria"], "hip_flexion_r_r")["met"].get<bool>());
     // Agreement is a fraction of the cycle for every group of the table.
     const double emg = c["emg_timing_agreement"]["mean"].get<double>();
     EXPECT_GT(emg, 0.0);
