@@ -109,7 +109,8 @@ def test_run_study_reads_typed_results(tmp_path):
         pytest.skip("GAITAPP_EXE not set")
     study = os.path.join(SOURCE, "examples", "normal_gait", "study.xml")
     r = gaitapp.run_study(study, out=str(tmp_path / "normal"), threads=1)
-    assert r.summary["schema_version"] == 1
+    assert r.summary["schema_version"] == 2  # 2: each gait has its issue-17 `metrics` block
+    assert r.summary["normal"]["metrics"]["cycle_time_s"] > 0
     assert r.summary["gaitapp_version"] == gaitapp.__version__
     assert r.pathological is None
     f = r.normal.muscle_forces
