@@ -61,7 +61,9 @@ TEST(LegLength, LongestNearStraightAndShorterWithFlexion) {
   size_t longest = 0;
   for (size_t i = 1; i < leg.length.size(); ++i) {
     if (leg.length[i] > leg.length[longest]) longest = i;
-    if (leg.flexion[i] > 3 * kDeg) EXPECT_LT(leg.length[i], leg.length[i - 1]) << i;
+    if (leg.flexion[i] > 3 * kDeg) {
+      EXPECT_LT(leg.length[i], leg.length[i - 1]) << i;
+    }
   }
   EXPECT_LE(leg.flexion[longest], 3 * kDeg);
   // Near extension the length hardly changes (why the stance knee is a task of its own).
