@@ -35,8 +35,78 @@ std::string num(double v) {
                      " m, step_length = " + num(p.stepLength) + " m, pivot_height = " + num(p.pivotHeight) + " m");
 }
 
-// Every setting finite, positive where it must be, foot points in order.
-void checkSettings(const EipmParams& p) {
+// The boundary postures of docs/eipm.md 3.1-3.2 (x_MS = zmp_MS = 0 still unknown, a_MS = 0)
+// and the single-support part of the velocity-periodicity sum of 3.3,
+// K = (x_hr - x_oto)(a_oto + a_hr) + (x_oic - x_hr)(a_hr + a_oic).
+struct Postures {
+  std::array<double, 5> x{}, z{}, a{};  // COG x, ZMP x (m), acceleration (m/s^2) at the events
+  double kv = 0;                        // g / (H + r), 1/s^2
+  double known = 0;                     // K, m^2/s^2
+};
+
+Postures boundaryPostures(const EipmParams& p) {
+  const double L = p.stepLength;
+  Postures b;
+  b.kv = p.gravity / (p.height + p.pivotHeight);
+  // Known postures: ZMP under heel, metatarsals, toe; TO is OTO one step ahead.
+  b.x = {p.xOto, p.xHr, p.xOic, 0.0, p.xOto + L};
+  b.z = {p.heel, p.metatarsal, p.toe, 0.0, L + p.heel};
+  for (int i : {0, 1, 2, 4}) b.a[i] = b.kv * (b.x[i] - b.z[i]);
+  b.known = (b.x[1] - b.x[0]) * (b.a[0] + b.a[1]) + (b.x[2] - b.x[1]) * (b.a[1] + b.a[2]);
+  return b;
+}
+
+// The sagittal feasibility rules (docs/eipm.md 3.5-3.6), stated once: each is a margin that is
+// > 0 exactly where the rule holds. eipmMargins hands them to the optimizer as g(p) >= 0, and
+// planEipm refuses p at the first rule whose margin is not > 0 (checkSettings, planSagittal).
+// The MS margins divide by k_v max(accel_drop, dropFloor) (0: unfloored, for the planner,
+// which reads them only after the acceleration rule held).
+struct SagittalRules {
+  Postures b;
+  EipmMargins m;
+  double toAfterOic = 0;                 // x_TO - x_OIC, m (implied by the two MS margins)
+  double accelDropRate = 0;              // a_OIC - a_TO (= k_v accel_drop), m/s^2
+  std::array<double, 4> stageSpeedSq{};  // per stage: smallest v^2 less the standstill threshold, m^2/s^2
+};
+
+// The acceleration rule: a_OIC - a_TO above this (m/s^2), i.e. accel_drop > 1e-12 / k_v.
+constexpr double kMinAccelDropRate = 1e-12;
+
+SagittalRules sagittalRules(const EipmParams& p, double dropFloor) {
+  SagittalRules r;
+  r.b = boundaryPostures(p);
+  const auto& x = r.b.x;
+  const auto& a = r.b.a;
+  EipmMargins& m = r.m;
+  m.hrAfterOto = x[1] - x[0];
+  m.oicAfterHr = x[2] - x[1];
+  r.toAfterOic = x[4] - x[2];
+  r.accelDropRate = a[2] - a[4];
+  m.accelDrop = r.accelDropRate / r.b.kv;
+  // x_MS - x_OIC = ((x_OIC - x_TO) a_TO - K) / (a_OIC - a_TO), x_TO - x_MS = ((x_TO - x_OIC) a_OIC + K) / (...),
+  // with the denominator floored so that both stay finite and keep their sign through a_OIC = a_TO.
+  const double den = r.b.kv * std::max(m.accelDrop, dropFloor);
+  m.msAfterOic = ((x[2] - x[4]) * a[4] - r.b.known) / den;
+  m.msBeforeTo = ((x[4] - x[2]) * a[2] + r.b.known) / den;
+  // v^2 along the four stages (trapezoid rule on a linear in x), from v_oto^2, any sign.
+  const double xs[5] = {x[0], x[1], x[2], x[2] + m.msAfterOic, x[4]};
+  const double stopped = kStopFractionSq * p.vOto * p.vOto;
+  double w = p.vOto * p.vOto;
+  m.minSpeedSq = w;
+  for (int i = 0; i < 4; ++i) {
+    const double dx = xs[i + 1] - xs[i];
+    const double stageMin = stageMinSquaredVelocity(dx, w, a[i], a[i + 1]);
+    r.stageSpeedSq[i] = stageMin - stopped;
+    m.minSpeedSq = std::min(m.minSpeedSq, stageMin);
+    w += dx * (a[i] + a[i + 1]);
+  }
+  m.minSpeedSq -= stopped;
+  return r;
+}
+
+// Every setting finite, positive where it must be, foot points in order, and the postures of
+// the single support in order (the rules' first margins).
+void checkSettings(const EipmParams& p, const SagittalRules& rules) {
   const std::pair<const char*, double> all[] = {
       {"mass", p.mass},   {"gravity", p.gravity}, {"height", p.height},
       {"step_length", p.stepLength}, {"heel", p.heel}, {"metatarsal", p.metatarsal},
@@ -59,9 +129,9 @@ void checkSettings(const EipmParams& p) {
   if (p.height + p.pivotHeight <= 0)
     fail("pivot_height", "the pivot must stay above the ground (H + r > 0), got r = " +
                              num(p.pivotHeight));
-  if (!(p.xOto < p.xHr)) fail("x_hr", "COG at HR (" + num(p.xHr) + ") must lie ahead of the COG at OTO (" + num(p.xOto) + ")");
-  if (!(p.xHr < p.xOic)) fail("x_oic", "COG at OIC (" + num(p.xOic) + ") must lie ahead of the COG at HR (" + num(p.xHr) + ")");
-  if (!(p.xOic < p.xOto + p.stepLength))
+  if (!(rules.m.hrAfterOto > 0)) fail("x_hr", "COG at HR (" + num(p.xHr) + ") must lie ahead of the COG at OTO (" + num(p.xOto) + ")");
+  if (!(rules.m.oicAfterHr > 0)) fail("x_oic", "COG at OIC (" + num(p.xOic) + ") must lie ahead of the COG at HR (" + num(p.xHr) + ")");
+  if (!(rules.toAfterOic > 0))
     fail("x_oic", "COG at OIC (" + num(p.xOic) + ") must lie behind the COG at TO, x_oto + step_length = " +
                       num(p.xOto + p.stepLength));
   if (p.vOto <= 0) fail("v_oto", "forward COG velocity at OTO must be > 0 m/s, got " + num(p.vOto));
@@ -70,31 +140,10 @@ void checkSettings(const EipmParams& p) {
     fail("c_y", "must be > 0 so that the COG approaches the stance foot and returns, got " + num(p.cY));
 }
 
-// The boundary postures of docs/eipm.md 3.1-3.2 (x_MS = zmp_MS = 0 still unknown, a_MS = 0)
-// and the single-support part of the velocity-periodicity sum of 3.3,
-// K = (x_hr - x_oto)(a_oto + a_hr) + (x_oic - x_hr)(a_hr + a_oic).
-struct Postures {
-  std::array<double, 5> x{}, z{}, a{};  // COG x, ZMP x (m), acceleration (m/s^2) at the events
-  double kv = 0;                        // g / (H + r), 1/s^2
-  double known = 0;                     // K, m^2/s^2
-};
-
-Postures boundaryPostures(const EipmParams& p) {
-  const double L = p.stepLength;
-  Postures b;
-  b.kv = p.gravity / (p.height + p.pivotHeight);
-  // Known postures: ZMP under heel, metatarsals, toe; TO is OTO one step ahead.
-  b.x = {p.xOto, p.xHr, p.xOic, 0.0, p.xOto + L};
-  b.z = {p.heel, p.metatarsal, p.toe, 0.0, L + p.heel};
-  for (int i : {0, 1, 2, 4}) b.a[i] = b.kv * (b.x[i] - b.z[i]);
-  b.known = (b.x[1] - b.x[0]) * (b.a[0] + b.a[1]) + (b.x[2] - b.x[1]) * (b.a[1] + b.a[2]);
-  return b;
-}
-
 // Sagittal half cycle (docs/eipm.md section 3): boundary postures, stages, durations.
-void planSagittal(const EipmParams& p, EipmPlan& plan) {
+void planSagittal(const EipmParams& p, const SagittalRules& rules, EipmPlan& plan) {
   const double H = p.height, g = p.gravity;
-  const Postures b = boundaryPostures(p);
+  const Postures& b = rules.b;
   auto& x = plan.xEvents;
   auto& z = plan.zmpEvents;
   auto& a = plan.aEvents;
@@ -103,12 +152,12 @@ void planSagittal(const EipmParams& p, EipmPlan& plan) {
   a = b.a;
   // MS: horizontal force zero (a = 0, ZMP under the COG); x_MS from v(TO) = v(OTO).
   const double known = b.known;
-  if (!(a[2] - a[4] > 1e-12))
+  if (!(rules.accelDropRate > kMinAccelDropRate))
     fail("x_oic", "the forward acceleration at OIC (" + num(a[2]) + " m/s^2) must exceed the one at TO (" +
                       num(a[4]) + " m/s^2) for a mid double-support posture to exist");
   x[3] = (x[2] * a[2] - x[4] * a[4] - known) / (a[2] - a[4]);
   z[3] = x[3];
-  if (!(x[3] > x[2] && x[3] < x[4]))
+  if (!(rules.m.msAfterOic > 0 && rules.m.msBeforeTo > 0))
     fail("x_oic", "no periodic solution: the COG at MS (" + num(x[3]) + " m) would lie outside the double support [" +
                       num(x[2]) + ", " + num(x[4]) + "]; the single support gains or loses too much speed");
   // Stages: coefficients (paper eqs. 11-13 corrected), end velocity, duration.
@@ -130,7 +179,7 @@ void planSagittal(const EipmParams& p, EipmPlan& plan) {
     st.zmpOffset = (x[i + 1] * z[i] - x[i] * z[i + 1]) / dx;
     st.sigma = 1.0;
     const std::string where = std::string("stage ") + kStageNames[i];
-    if (stageMinSquaredVelocity(dx, v[i] * v[i], a[i], a[i + 1]) <= kStopFractionSq * v[0] * v[0])
+    if (!(rules.stageSpeedSq[i] > 0))
       fail(i == 0 ? "v_oto" : "x_hr", "the COG stops before reaching " + std::string(kEventNames[i + 1]) +
                                           " (" + where + "); raise v_oto or move the postures");
     v[i + 1] = std::sqrt(v[i] * v[i] + dx * (a[i] + a[i + 1]));
@@ -219,10 +268,11 @@ void planFrontal(const EipmParams& p, EipmPlan& plan) {
 }  // namespace
 
 EipmPlan planEipm(const EipmParams& p) {
-  checkSettings(p);
+  const SagittalRules rules = sagittalRules(p, 0.0);
+  checkSettings(p, rules);
   EipmPlan plan;
   plan.params = p;
-  planSagittal(p, plan);
+  planSagittal(p, rules, plan);
   planFrontal(p, plan);
   // Derived timing: stance = one half cycle plus the preceding double support.
   const double tDs = plan.halfCycle - plan.events[2];
@@ -233,31 +283,7 @@ EipmPlan planEipm(const EipmParams& p) {
   return plan;
 }
 
-EipmMargins eipmMargins(const EipmParams& p, double dropFloor) {
-  const Postures b = boundaryPostures(p);
-  const auto& x = b.x;
-  const auto& a = b.a;
-  EipmMargins m;
-  m.hrAfterOto = x[1] - x[0];
-  m.oicAfterHr = x[2] - x[1];
-  m.accelDrop = (a[2] - a[4]) / b.kv;
-  // x_MS - x_OIC = ((x_OIC - x_TO) a_TO - K) / (a_OIC - a_TO), x_TO - x_MS = ((x_TO - x_OIC) a_OIC + K) / (...),
-  // with the denominator floored so that both stay finite and keep their sign through a_OIC = a_TO.
-  const double den = b.kv * std::max(m.accelDrop, dropFloor);
-  m.msAfterOic = ((x[2] - x[4]) * a[4] - b.known) / den;
-  m.msBeforeTo = ((x[4] - x[2]) * a[2] + b.known) / den;
-  // v^2 along the four stages (trapezoid rule on a linear in x), from v_oto^2, any sign.
-  const double xs[5] = {x[0], x[1], x[2], x[2] + m.msAfterOic, x[4]};
-  double w = p.vOto * p.vOto;
-  m.minSpeedSq = w;
-  for (int i = 0; i < 4; ++i) {
-    const double dx = xs[i + 1] - xs[i];
-    m.minSpeedSq = std::min(m.minSpeedSq, stageMinSquaredVelocity(dx, w, a[i], a[i + 1]));
-    w += dx * (a[i] + a[i + 1]);
-  }
-  m.minSpeedSq -= kStopFractionSq * p.vOto * p.vOto;
-  return m;
-}
+EipmMargins eipmMargins(const EipmParams& p, double dropFloor) { return sagittalRules(p, dropFloor).m; }
 
 EipmSample sampleEipm(const EipmPlan& plan, double t) {
   const EipmParams& p = plan.params;

@@ -91,9 +91,10 @@ struct EipmSample {
 EipmPlan planEipm(const EipmParams& p);
 
 /// The closed-form feasibility margins of the sagittal half cycle (docs/eipm.md, section 3.6):
-/// finite and continuous for every finite p, never throws. For settings that planEipm accepts
-/// and v_oto, s, c_y > 0, planEipm(p) succeeds exactly when every margin is > 0 (the accel
-/// margin > 1e-12 / k_v). The two MS margins divide by k_v max(accelDrop, dropFloor): they are
+/// finite and continuous for every finite p, never throws. They are the planner's own rules:
+/// planEipm refuses p at the first of them that is not > 0 (the accel margin: > 1e-12 / k_v),
+/// computed by the same function (core/plan/eipm.cpp, sagittalRules), so for settings that
+/// planEipm accepts and v_oto, s, c_y > 0, planEipm(p) succeeds exactly when every margin is > 0. The two MS margins divide by k_v max(accelDrop, dropFloor): they are
 /// the plan's x_MS - x_OIC and x_TO - x_MS wherever accelDrop >= dropFloor, with the same
 /// sign everywhere.
 struct EipmMargins {

@@ -94,6 +94,69 @@ TEST(EipmMargins, AreFiniteAndPositiveExactlyWherePlanEipmSucceeds) {
   std::printf("2000 random p: %d fail to plan, sign of the smallest margin agrees for %d\n", fail, agree);
 }
 
+// Rule by rule (the margins are the planner's rules, core/plan/eipm.cpp sagittalRules): on
+// random p in a box wide enough that each rule is the first to fail for many of them,
+// planEipm plans exactly where every margin is > 0, and otherwise refuses p with the message
+// of the first rule, in its order, whose margin is not > 0.
+TEST(EipmMargins, EachRulesSignIsThePlannersAcceptOrRefuse) {
+  struct Rule {
+    const char* name;
+    double EipmMargins::*margin;
+    const char* words;  // in planEipm's message when this rule refuses p
+  };
+  const Rule rules[] = {
+      {"hr_after_oto", &EipmMargins::hrAfterOto, "must lie ahead of the COG at OTO"},
+      {"oic_after_hr", &EipmMargins::oicAfterHr, "must lie ahead of the COG at HR"},
+      {"accel_drop", &EipmMargins::accelDrop, "must exceed the one at TO"},
+      {"ms_after_oic", &EipmMargins::msAfterOic, "no periodic solution"},
+      {"ms_before_to", &EipmMargins::msBeforeTo, "no periodic solution"},
+      {"min_speed_sq", &EipmMargins::minSpeedSq, "stops before reaching"},
+  };
+  constexpr int kRules = 6;
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int firstFails[kRules] = {}, planned = 0, behindTo = 0;
+  for (int n = 0; n < 4000; ++n) {
+    EipmParams p;
+    p.xOto = -0.3 + 0.2 * u(rng);
+    p.xHr = -0.25 + 0.5 * u(rng);
+    p.xOic = 0.05 + 0.45 * u(rng);
+    p.vOto = 0.05 + 1.75 * u(rng);
+    const EipmMargins m = eipmMargins(p, kFloor);
+    int first = 0;
+    while (first < kRules && m.*rules[first].margin > 0) ++first;
+    std::string error;
+    try {
+      planEipm(p);
+    } catch (const InputError& e) {
+      error = e.what();
+    }
+    const std::string where = "x_oto " + std::to_string(p.xOto) + " x_hr " + std::to_string(p.xHr) + " x_oic " +
+                              std::to_string(p.xOic) + " v_oto " + std::to_string(p.vOto) + ": " + error;
+    if (first == kRules) {
+      EXPECT_EQ(error, "") << where;
+      ++planned;
+      continue;
+    }
+    ++firstFails[first];
+    ASSERT_NE(error, "") << rules[first].name << " " << m.*rules[first].margin << " but it plans: " << where;
+    // x_oic >= x_oto + L: refused before the acceleration rule; then the acceleration or an MS
+    // margin is the first that fails (the two MS margins sum to (x_TO - x_OIC) k_v accel_drop / D).
+    if (error.find("must lie behind the COG at TO") != std::string::npos) {
+      EXPECT_TRUE(first >= 2 && first <= 4) << rules[first].name << ": " << where;
+      ++behindTo;
+      continue;
+    }
+    EXPECT_NE(error.find(rules[first].words), std::string::npos) << rules[first].name << ": " << where;
+  }
+  for (int r = 0; r < kRules; ++r) {
+    std::printf("%-13s first to fail for %4d of 4000 p\n", rules[r].name, firstFails[r]);
+    EXPECT_GE(firstFails[r], 20) << rules[r].name;
+  }
+  std::printf("%d plan, %d refused as x_oic behind the COG at TO\n", planned, behindTo);
+  EXPECT_GE(planned, 100);
+}
+
 // Along a line in p, the first p where planEipm throws (bisection) is where the margin that
 // names it crosses zero (bisection on the margin), to 1e-12 of the line.
 void expectSameBoundary(EipmParams p0, double EipmParams::*field, double from, double to,
