@@ -80,10 +80,8 @@ int editDistance(const std::string& a, const std::string& b) {
 
 // Parses one numeric field; NaN, infinities and junk are located errors.
 double parseField(const std::string& tok, const std::string& path, int line, const std::string& column) {
-  const char* s = tok.c_str();
-  char* end = nullptr;
-  double v = std::strtod(s, &end);
-  if (end == s || *end != '\0') {
+  double v = 0;
+  if (!parseDouble(tok, v)) {
     throw InputError(SourceLoc{path, line, ""},
                      "not a number '" + tok + "' in column " + column + " at line " + std::to_string(line));
   }
@@ -276,11 +274,13 @@ Table readTsv(const std::string& path, bool requireIncreasing) {
 
 std::string formatDouble(double value) {
   char buf[40];
+  char* end = buf;
   for (int prec = 15; prec <= 17; ++prec) {
-    std::snprintf(buf, sizeof buf, "%.*g", prec, value);
-    if (std::strtod(buf, nullptr) == value) break;
+    end = formatG(buf, value, prec);
+    double back = 0;
+    if (parseDouble(std::string(buf, end), back) && back == value) break;
   }
-  return buf;
+  return std::string(buf, end);
 }
 
 void requireRows(const Table& table, int minRows, const std::string& what) {
@@ -335,16 +335,17 @@ void writeStorage(const Table& table, const std::string& path) {
     os << table.firstLabel;
     for (const auto& l : table.labels) os << "\t" << l;
     os << "\n";
-    // Rows with 17 significant digits.
+    // Rows with 17 significant digits ("%.17g"), one write per row.
+    std::string row;
     char buf[40];
     for (int r = 0; r < table.nrow(); ++r) {
-      std::snprintf(buf, sizeof buf, "%.17g", table.time[r]);
-      os << buf;
+      row.assign(buf, formatG(buf, table.time[r], 17));
       for (int c = 0; c < table.ncol(); ++c) {
-        std::snprintf(buf, sizeof buf, "\t%.17g", table.data(r, c));
-        os << buf;
+        row += '\t';
+        row.append(buf, formatG(buf, table.data(r, c), 17));
       }
-      os << "\n";
+      row += '\n';
+      os.write(row.data(), static_cast<std::streamsize>(row.size()));
     }
   });
 }

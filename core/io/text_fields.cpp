@@ -1,5 +1,8 @@
 #include "core/io/text_fields.h"
 
+#include <charconv>
+#include <cstdlib>
+
 namespace gaitapp {
 
 std::string trimBlanks(const std::string& s) {
@@ -20,6 +23,20 @@ std::vector<std::string> splitTabs(std::string line) {
     b = e + 1;
   }
   return out;
+}
+
+bool parseDouble(const std::string& field, double& v) {
+  const char* b = field.data();
+  const char* e = b + field.size();
+  const auto r = std::from_chars(b, e, v);
+  if (r.ec == std::errc() && r.ptr == e && !field.empty()) return true;
+  char* end = nullptr;
+  v = std::strtod(b, &end);
+  return end != b && *end == '\0';
+}
+
+char* formatG(char* buf, double v, int digits) {
+  return std::to_chars(buf, buf + 32, v, std::chars_format::general, digits).ptr;
 }
 
 }  // namespace gaitapp

@@ -28,10 +28,8 @@ std::vector<std::string> nonEmpty(const std::vector<std::string>& v) {
 }
 
 double number(const std::string& tok, const std::string& path, int line, const std::string& what) {
-  const char* s = tok.c_str();
-  char* end = nullptr;
-  double v = std::strtod(s, &end);
-  if (end == s || *end != '\0' || !std::isfinite(v))
+  double v = 0;
+  if (!parseDouble(tok, v) || !std::isfinite(v))
     throw InputError(SourceLoc{path, line, what}, "not a finite number '" + tok + "'");
   return v;
 }
