@@ -22,7 +22,7 @@ install(TARGETS gaitapp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The libraries gaitapp loads at run time beside libgaitapp_core (app/main.cpp,
 # core/plugin/module_loader.h).
 set_target_properties(gaitapp_commands PROPERTIES INSTALL_RPATH "$ORIGIN")
-install(TARGETS gaitapp_commands gaitapp_report LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS gaitapp_commands gaitapp_report gaitapp_optimize LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 if(TARGET gaitapp_mpi)
   install(TARGETS gaitapp_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()

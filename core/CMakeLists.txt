@@ -1,15 +1,18 @@
-# Three libraries along the layers (docs/architecture.md). Sources are globbed per folder so
+# Libraries along the layers (docs/architecture.md). Sources are globbed per folder so
 # that adding a file pair in a stage folder needs no CMake edit.
 #  * gaitapp_core: model, muscle, dynamics, SO, plan, kinematics, gait, objective, optimize,
-#    study, sweep, io, signal, plugin (Simbody, SUNDIALS, Ipopt, tinyxml2). No GL, libav,
+#    study, sweep, io, signal, plugin (Simbody, SUNDIALS, tinyxml2). No GL, libav,
 #    PLplot, FreeType or MPI: tests/CMakeLists.txt's layers.core_links_no_heavy_library fails
 #    if it does.
 #  * gaitapp_report: render + report (OSMesa, FreeType, libav, libpng, PLplot), dlopen'ed by
 #    core/plugin/module_loader.cpp when a command writes a video, a figure or a report.
 #  * gaitapp_mpi: the MPI sweep (core/sweep/sweep_mpi.cpp), dlopen'ed under mpirun.
+#  * gaitapp_optimize: the Ipopt driver (core/optimize/ipopt_optimizer.cpp), dlopen'ed by the
+#    first optimizeGait call.
 file(GLOB_RECURSE GAITAPP_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER GAITAPP_CORE_SOURCES EXCLUDE REGEX "/core/(render|report)/")
 list(FILTER GAITAPP_CORE_SOURCES EXCLUDE REGEX "/sweep/sweep_mpi\\.cpp$")
+list(FILTER GAITAPP_CORE_SOURCES EXCLUDE REGEX "/optimize/ipopt_optimizer\\.cpp$")
 file(GLOB GAITAPP_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
 # Sweeps across machines (core/sweep/sweep_mpi.cpp) only when MPI is found (Debian:
@@ -25,6 +28,7 @@ target_include_directories(gaitapp_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/gaitapp>)
 target_compile_features(gaitapp_core PUBLIC cxx_std_17)
+target_link_options(gaitapp_core PRIVATE "LINKER:-Bsymbolic-functions")
 target_link_libraries(gaitapp_core PUBLIC gaitapp_simbody Eigen3::Eigen
   PRIVATE tinyxml2::tinyxml2 Threads::Threads ${CMAKE_DL_LIBS})
 # Where the bundled model is found when a study names none: an absolute path, so it is defined
@@ -61,8 +65,11 @@ target_link_libraries(gaitapp_report PUBLIC gaitapp_core PRIVATE PkgConfig::OSME
 # our calls and CVODE's internal ones to this copy at link time.
 target_link_libraries(gaitapp_core PRIVATE SUNDIALS::cvode_static)
 target_link_options(gaitapp_core PRIVATE "LINKER:--exclude-libs,libsundials_cvode.a")
-# Outer optimization (core/optimize): Ipopt through its TNLP interface.
-target_link_libraries(gaitapp_core PRIVATE PkgConfig::IPOPT)
+# Outer optimization (core/optimize/ipopt_optimizer.cpp): Ipopt through its TNLP interface, in
+# a library of its own that optimizeGait dlopens on first use (core/optimize/optimizer_module.h):
+# the commands that do not optimize do not load Ipopt, MUMPS and SCOTCH.
+add_library(gaitapp_optimize SHARED ${CMAKE_CURRENT_SOURCE_DIR}/optimize/ipopt_optimizer.cpp)
+target_link_libraries(gaitapp_optimize PRIVATE gaitapp_core PkgConfig::IPOPT)
 # Report plots (core/report): PLplot with its cairo driver (memcairo, svgcairo).
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 target_link_libraries(gaitapp_report PRIVATE PkgConfig::PLPLOT)

@@ -11,6 +11,8 @@ pybind11_add_module(gaitapp_python MODULE gaitapp_module.cpp)
 set_target_properties(gaitapp_python PROPERTIES OUTPUT_NAME _gaitapp
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/gaitapp)
 target_link_libraries(gaitapp_python PRIVATE gaitapp_core gaitapp_builtins)
+# Its studies optimize through libgaitapp_optimize.so, loaded beside libgaitapp_core.so.
+add_dependencies(gaitapp_python gaitapp_optimize)
 # The pure-Python part next to the extension, so build/python is importable as is.
 add_custom_command(TARGET gaitapp_python POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/gaitapp/__init__.py

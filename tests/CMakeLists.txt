@@ -19,7 +19,7 @@ target_compile_definitions(gaitapp_tests PRIVATE
   GAITAPP_BINARY_DIR="${PROJECT_BINARY_DIR}"
   GAITAPP_FIXTURE_GOOD_DIR="${GAITAPP_FIXTURE_GOOD_DIR}"
   GAITAPP_FIXTURE_BAD_DIR="${GAITAPP_FIXTURE_BAD_DIR}")
-add_dependencies(gaitapp_tests ${GAITAPP_PLUGIN_FIXTURES} gaitapp)
+add_dependencies(gaitapp_tests ${GAITAPP_PLUGIN_FIXTURES} gaitapp gaitapp_optimize)
 gtest_discover_tests(gaitapp_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-GmedReport.*"
   PROPERTIES ENVIRONMENT "GAITAPP_EXE=$<TARGET_FILE:gaitapp>")
 

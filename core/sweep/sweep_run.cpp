@@ -12,6 +12,7 @@
 
 #include "core/common/error.h"
 #include "core/optimize/worker_pool.h"
+#include "core/optimize/optimizer_module.h"
 #include "core/plugin/module_loader.h"
 #include "core/sweep/sweep_mpi.h"
 #include "core/study/study_main.h"
@@ -56,6 +57,10 @@ double nowSeconds() {
 }  // namespace
 
 MpiSweepFunction mpiSweepModule() {
+  // The optimizer library first, as when libgaitapp_core.so linked Ipopt: libdmumps_seq
+  // exports MPI_Init, MPI_Comm_rank, ... stubs of its own, and loaded after Open MPI its calls
+  // to them would bind to Open MPI's (docs/architecture.md).
+  optimizerModule();
   try {
     using Entry = MpiSweepFunction (*)();
     return reinterpret_cast<Entry>(loadModuleSymbol("libgaitapp_mpi.so", "gaitapp_mpi_sweep"))();

@@ -3,7 +3,9 @@
 # gaitapp executable load no GL, libav, PLplot, FreeType or MPI library, directly or through
 # their dependencies (ldd lists the whole load closure); the report library does link the
 # render stack (a check that the pattern finds what it should). Fails naming the offender.
-# The gaitapp launcher itself loads no gaitapp library (app/main.cpp).
+# The gaitapp launcher itself loads no gaitapp library (app/main.cpp). Neither the core nor the
+# commands library loads Ipopt or MUMPS (libgaitapp_optimize.so, loaded by the first
+# optimizeGait call).
 # usage: check_links.sh CORE_LIB COMMANDS_LIB REPORT_LIB GAITAPP_EXE
 set -u
 heavy='lib(OSMesa|GL|GLX|EGL|LLVM|avcodec|avformat|avutil|swscale|plplot|freetype|png16|mpi|open-pal|open-rte|pmix)[.-]'
@@ -16,6 +18,15 @@ for f in "$1" "$2"; do
     status=1
   else
     echo "ok: $f loads $(ldd "$f" | wc -l) libraries, none of GL/libav/PLplot/FreeType/MPI"
+  fi
+done
+for f in "$1" "$2"; do
+  if ldd "$f" | grep -qE "lib(ipopt|dmumps)"; then
+    echo "FAIL: $f loads the optimizer's libraries (Ipopt, MUMPS):"
+    ldd "$f" | grep -E "lib(ipopt|dmumps)"
+    status=1
+  else
+    echo "ok: $f loads no Ipopt or MUMPS"
   fi
 done
 for lib in OSMesa avcodec plplot freetype; do
