@@ -3,9 +3,9 @@
 #include <algorithm>
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
-#include <sstream>
 
 namespace gaitapp {
 
@@ -32,10 +32,22 @@ double parseDouble(const std::string& text, const SourceLoc& loc) {
 }
 
 std::vector<double> parseDoubles(const std::string& text, const SourceLoc& loc) {
+  // Tokens as `istream >> string` splits them (C-locale white space); each read by
+  // std::from_chars when it takes the whole token as a finite number (the same double as
+  // strtod), else by parseDouble (its strtod and its messages).
+  auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r'; };
   std::vector<double> out;
-  std::istringstream is(text);
-  std::string tok;
-  while (is >> tok) out.push_back(parseDouble(tok, loc));
+  const char* p = text.data();
+  const char* end = p + text.size();
+  while (true) {
+    while (p < end && space(*p)) ++p;
+    if (p == end) break;
+    const char* b = p;
+    while (p < end && !space(*p)) ++p;
+    double v = 0;
+    const auto r = std::from_chars(b, p, v);
+    out.push_back(r.ec == std::errc() && r.ptr == p && std::isfinite(v) ? v : parseDouble(std::string(b, p), loc));
+  }
   return out;
 }
 

@@ -78,10 +78,11 @@ int editDistance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
-// Parses one numeric field; NaN, infinities and junk are located errors.
-double parseField(const std::string& tok, const std::string& path, int line, const std::string& column) {
+// Parses one numeric field [b, e) of a line; NaN, infinities and junk are located errors.
+double parseField(const char* b, const char* e, const std::string& path, int line, const std::string& column) {
   double v = 0;
-  if (!parseDouble(tok, v)) {
+  if (!parseDouble(b, e, v)) {
+    const std::string tok(b, e);
     throw InputError(SourceLoc{path, line, ""},
                      "not a number '" + tok + "' in column " + column + " at line " + std::to_string(line));
   }
@@ -115,23 +116,46 @@ void setLabels(Table& t, const std::vector<std::string>& all, const std::string&
   }
 }
 
+// The [begin, end) offsets of the fields of a line, split as splitWhitespace splits it.
+void whitespaceFields(const std::string& line, std::vector<std::pair<size_t, size_t>>& out) {
+  out.clear();
+  size_t i = 0, n = line.size();
+  while (i < n) {
+    while (i < n && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    size_t b = i;
+    while (i < n && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
+    if (i > b) out.emplace_back(b, i);
+  }
+}
+
 // Parses data rows lines[first..] into the table, checking field counts and time order.
 void parseRows(Table& t, const std::vector<std::string>& lines, size_t first, bool tabs,
                bool requireIncreasing, const std::string& path) {
   const size_t nfield = t.labels.size() + 1;
   std::vector<double> values;
   std::vector<int> rowLines;
+  std::vector<std::pair<size_t, size_t>> spans;  // whitespace-separated: fields in place
+  std::vector<std::string> f;                    // tab-separated: trimmed copies
+  values.reserve(lines.size() > first ? (lines.size() - first) * nfield : 0);
   for (size_t i = first; i < lines.size(); ++i) {
     if (trimBlanks(lines[i]).empty()) continue;
     const int lineNo = static_cast<int>(i) + 1;
-    std::vector<std::string> f = tabs ? splitTabs(lines[i]) : splitWhitespace(lines[i]);
-    if (f.size() != nfield) {
+    if (tabs) {
+      f = splitTabs(lines[i]);
+    } else {
+      whitespaceFields(lines[i], spans);
+    }
+    const size_t nf = tabs ? f.size() : spans.size();
+    if (nf != nfield) {
       throw InputError(SourceLoc{path, lineNo, ""},
-                       "row has " + std::to_string(f.size()) + " fields, expected " + std::to_string(nfield) +
+                       "row has " + std::to_string(nf) + " fields, expected " + std::to_string(nfield) +
                            " (one per column label)");
     }
+    const char* text = lines[i].data();
     for (size_t c = 0; c < nfield; ++c) {
-      values.push_back(parseField(f[c], path, lineNo, c == 0 ? t.firstLabel : t.labels[c - 1]));
+      const char* b = tabs ? f[c].data() : text + spans[c].first;
+      const char* e = tabs ? b + f[c].size() : text + spans[c].second;
+      values.push_back(parseField(b, e, path, lineNo, c == 0 ? t.firstLabel : t.labels[c - 1]));
     }
     // Time must increase strictly.
     if (requireIncreasing && !rowLines.empty()) {

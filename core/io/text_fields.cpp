@@ -35,6 +35,12 @@ bool parseDouble(const std::string& field, double& v) {
   return end != b && *end == '\0';
 }
 
+bool parseDouble(const char* b, const char* e, double& v) {
+  const auto r = std::from_chars(b, e, v);
+  if (r.ec == std::errc() && r.ptr == e && b != e) return true;
+  return parseDouble(std::string(b, e), v);  // strtod needs the terminator
+}
+
 char* formatG(char* buf, double v, int digits) {
   return std::to_chars(buf, buf + 32, v, std::chars_format::general, digits).ptr;
 }

@@ -19,6 +19,8 @@ std::vector<std::string> splitTabs(std::string line);
 /// before. False when the field is not one number (empty, or junk after it); NaN and
 /// infinities read as such.
 bool parseDouble(const std::string& field, double& v);
+/// The same for the field [b, e) of a longer text.
+bool parseDouble(const char* b, const char* e, double& v);
 
 /// v with `digits` significant digits into buf (no terminator), exactly as printf's "%.<digits>g"
 /// writes it (std::to_chars, several times faster); returns the end. buf needs 32 chars.
