@@ -14,7 +14,13 @@ add_executable(gaitapp_tests ${GAITAPP_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(gaitapp_tests PRIVATE gaitapp_builtins gaitapp_core gaitapp_report GTest::gtest GTest::gtest_main
   tinyxml2::tinyxml2)
 target_include_directories(gaitapp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(gaitapp_tests PRIVATE
+# The tree's absolute paths, only on the files that use them (on every test source they made
+# each worktree's objects differ for ccache). Elsewhere: test::sourceDir() (test_support.h).
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/app/run_tool_command_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/app/gmed_study_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/app/plugins_command_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/core/plugin/plugin_loader_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/examples/zajac_rigid_tendon_muscle_test.cpp
+  APPEND PROPERTY COMPILE_DEFINITIONS
   GAITAPP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GAITAPP_BINARY_DIR="${PROJECT_BINARY_DIR}"
   GAITAPP_FIXTURE_GOOD_DIR="${GAITAPP_FIXTURE_GOOD_DIR}"
