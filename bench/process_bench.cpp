@@ -26,6 +26,7 @@ namespace {
 
 struct ProcessTime {
   double wall = -1, cpu = -1;  // s; wall < 0: the run failed
+  double bestWall = -1;        // s: the fastest run (OpenSim's baseline is its best of 3)
 };
 
 // Wall and CPU (user + system) time of one run of argv (stdout and stderr to /dev/null).
@@ -64,7 +65,7 @@ ProcessTime median(const std::vector<std::string>& argv, int n) {
   }
   std::sort(wall.begin(), wall.end());
   std::sort(cpu.begin(), cpu.end());
-  return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
+  return {wall[wall.size() / 2], cpu[cpu.size() / 2], wall.front()};
 }
 
 void line(const char* what, const ProcessTime& t, const char* goal, bool met) {
@@ -96,9 +97,9 @@ void benchProcesses(const std::string& ref, const std::map<std::string, double>&
   } else if (lb != base.end()) {
     const double ratio = lb->second / inspect.wall;
     std::printf("%-44s %10.2f ms (cpu %6.2f ms)   OpenSim load+initSystem %8.2f ms (in-process)   ratio %5.2fx   "
-                "goal >= 3x %s\n",
+                "goal >= 3x %s   (best run %.2f ms: %.2fx)\n",
                 "gaitapp inspect gait2392 (whole process)", inspect.wall * 1e3, inspect.cpu * 1e3, lb->second * 1e3,
-                ratio, ratio >= 3 ? "met" : "MISSED");
+                ratio, ratio >= 3 ? "met" : "MISSED", inspect.bestWall * 1e3, lb->second / inspect.bestWall);
   } else {
     line("gaitapp inspect gait2392 (whole process)", inspect, "(no OpenSim)", true);
   }
@@ -117,9 +118,10 @@ void benchProcesses(const std::string& ref, const std::map<std::string, double>&
     std::printf("gaitapp so subject01: FAILED to run\n");
   } else if (at != base.end()) {
     const double ratio = at->second / so.wall;
-    std::printf("%-44s %10.2f ms (cpu %6.2f ms)   OpenSim AnalyzeTool %10.1f ms   ratio %6.1fx   goal >= 300x %s\n",
+    std::printf("%-44s %10.2f ms (cpu %6.2f ms)   OpenSim AnalyzeTool %10.1f ms   ratio %6.1fx   goal >= 300x %s"
+                "   (best run %.2f ms: %.1fx)\n",
                 "gaitapp so subject01 (whole process)", so.wall * 1e3, so.cpu * 1e3, at->second * 1e3, ratio,
-                ratio >= 300 ? "met" : "MISSED");
+                ratio >= 300 ? "met" : "MISSED", so.bestWall * 1e3, at->second / so.bestWall);
     auto all = base.find("so_analyze_tool_with_load");
     if (all != base.end())
       std::printf("%-44s %10s      OpenSim AnalyzeTool incl. its model load %8.1f ms   ratio %6.1fx\n", "", "",
