@@ -40,12 +40,15 @@ const char* const kSweepHelp =
     "Exit status 0 all studies ok, 3 some failed (see sweep.tsv), 130 after Ctrl-C.\n";
 
 const char* const kRunToolHelp =
-    "usage: gaitapp run-tool SETUP.xml [--model MODEL.osim]\n\n"
+    "usage: gaitapp run-tool SETUP.xml [SETUP2.xml ...] [--model MODEL.osim]\n\n"
     "Runs an OpenSim 4.x setup file as `opensim-cmd run-tool` does: InverseKinematicsTool (marker IK\n"
     "from a .trc), InverseDynamicsTool, AnalyzeTool with StaticOptimization, Kinematics and\n"
     "MuscleAnalysis (lengths, moment arms). Relative paths are relative to the setup file; results go\n"
     "to its results_directory with OpenSim's file names and columns. Every element is honoured or\n"
     "refused with one line naming file, line and element (docs/run_tool.md).\n"
+    "Several setups run in order in one process, each whole before the next is read (a chain: IK,\n"
+    "then ID and AnalyzeTool on its .mot), as `run-tool A && run-tool B` would; the first that fails\n"
+    "ends the run.\n"
     "  --model FILE   use this model instead of the setup's model_file\n"
     "Exit status 3 when static optimization could not meet some frames (listed).\n";
 const char* const kPrintSetupHelp =
@@ -115,12 +118,15 @@ const std::map<std::string, CommandHelp>& commandHelp() {
       {"render",
        {"offscreen MP4 of any motion on a model (frontal and sagittal views)",
         "usage: gaitapp render --model M --motion FILE.mot [--forces FILE.sto] --out FILE.mp4\n"
-        "                      [--width 1280] [--height 720] [--fps 30] [--samples 1]\n\n"
+        "                      [--geometry DIR] [--width 1280] [--height 720] [--fps 30] [--samples 1]\n\n"
         "Renders the motion (an OpenSim .mot/.sto of coordinates, degrees or radians per its\n"
         "header) offscreen (OSMesa), frontal and sagittal views, to an H.264 MP4 (in-process\n"
         "libavcodec). --forces colours each muscle by force / F0 (e.g. muscle_forces.sto or an\n"
         "OpenSim StaticOptimization force file). Edges are antialiased by FXAA; --samples 4\n"
-        "uses 4x MSAA instead (slower).\n"}},
+        "uses 4x MSAA instead (slower). --geometry DIR draws the bones as the model's .vtp meshes\n"
+        "from DIR (e.g. OpenSim's Geometry folder; VTK XML PolyData, ascii or binary, zlib\n"
+        "compressed or not); without it, analytic shapes. Progress goes to stderr: one line\n"
+        "rewritten in place on a terminal, a plain line per tenth of the frames otherwise.\n"}},
   };
   return table;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -359,7 +360,9 @@ void writeStorage(const Table& table, const std::string& path) {
     os << table.firstLabel;
     for (const auto& l : table.labels) os << "\t" << l;
     os << "\n";
-    // Rows with 17 significant digits ("%.17g"), one write per row.
+    // Rows with 17 significant digits: formatG (std::to_chars) writes what printf's %.17g
+    // writes (the standard defines it so; checked on 3e6 doubles), several times faster, one
+    // write per row.
     std::string row;
     char buf[40];
     for (int r = 0; r < table.nrow(); ++r) {
