@@ -10,6 +10,7 @@ namespace gaitapp {
 
 struct ProcessTime {
   double wall = -1, cpu = -1;  // s; wall < 0: the run failed
+  double bestWall = -1;        // s: the fastest of several runs (OpenSim's baseline is its best of 3)
 };
 
 /// Wall (spawn to exit) and CPU (user + system) time of one run of argv, stdout and stderr to

@@ -79,12 +79,11 @@ int editDistance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
-// Parses one numeric field; NaN, infinities and junk are located errors.
-double parseField(const std::string& tok, const std::string& path, int line, const std::string& column) {
-  const char* s = tok.c_str();
-  char* end = nullptr;
-  double v = std::strtod(s, &end);
-  if (end == s || *end != '\0') {
+// Parses one numeric field [b, e) of a line; NaN, infinities and junk are located errors.
+double parseField(const char* b, const char* e, const std::string& path, int line, const std::string& column) {
+  double v = 0;
+  if (!parseDouble(b, e, v)) {
+    const std::string tok(b, e);
     throw InputError(SourceLoc{path, line, ""},
                      "not a number '" + tok + "' in column " + column + " at line " + std::to_string(line));
   }
@@ -118,23 +117,46 @@ void setLabels(Table& t, const std::vector<std::string>& all, const std::string&
   }
 }
 
+// The [begin, end) offsets of the fields of a line, split as splitWhitespace splits it.
+void whitespaceFields(const std::string& line, std::vector<std::pair<size_t, size_t>>& out) {
+  out.clear();
+  size_t i = 0, n = line.size();
+  while (i < n) {
+    while (i < n && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    size_t b = i;
+    while (i < n && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
+    if (i > b) out.emplace_back(b, i);
+  }
+}
+
 // Parses data rows lines[first..] into the table, checking field counts and time order.
 void parseRows(Table& t, const std::vector<std::string>& lines, size_t first, bool tabs,
                bool requireIncreasing, const std::string& path) {
   const size_t nfield = t.labels.size() + 1;
   std::vector<double> values;
   std::vector<int> rowLines;
+  std::vector<std::pair<size_t, size_t>> spans;  // whitespace-separated: fields in place
+  std::vector<std::string> f;                    // tab-separated: trimmed copies
+  values.reserve(lines.size() > first ? (lines.size() - first) * nfield : 0);
   for (size_t i = first; i < lines.size(); ++i) {
     if (trimBlanks(lines[i]).empty()) continue;
     const int lineNo = static_cast<int>(i) + 1;
-    std::vector<std::string> f = tabs ? splitTabs(lines[i]) : splitWhitespace(lines[i]);
-    if (f.size() != nfield) {
+    if (tabs) {
+      f = splitTabs(lines[i]);
+    } else {
+      whitespaceFields(lines[i], spans);
+    }
+    const size_t nf = tabs ? f.size() : spans.size();
+    if (nf != nfield) {
       throw InputError(SourceLoc{path, lineNo, ""},
-                       "row has " + std::to_string(f.size()) + " fields, expected " + std::to_string(nfield) +
+                       "row has " + std::to_string(nf) + " fields, expected " + std::to_string(nfield) +
                            " (one per column label)");
     }
+    const char* text = lines[i].data();
     for (size_t c = 0; c < nfield; ++c) {
-      values.push_back(parseField(f[c], path, lineNo, c == 0 ? t.firstLabel : t.labels[c - 1]));
+      const char* b = tabs ? f[c].data() : text + spans[c].first;
+      const char* e = tabs ? b + f[c].size() : text + spans[c].second;
+      values.push_back(parseField(b, e, path, lineNo, c == 0 ? t.firstLabel : t.labels[c - 1]));
     }
     // Time must increase strictly.
     if (requireIncreasing && !rowLines.empty()) {
@@ -277,11 +299,13 @@ Table readTsv(const std::string& path, bool requireIncreasing) {
 
 std::string formatDouble(double value) {
   char buf[40];
+  char* end = buf;
   for (int prec = 15; prec <= 17; ++prec) {
-    std::snprintf(buf, sizeof buf, "%.*g", prec, value);
-    if (std::strtod(buf, nullptr) == value) break;
+    end = formatG(buf, value, prec);
+    double back = 0;
+    if (parseDouble(std::string(buf, end), back) && back == value) break;
   }
-  return buf;
+  return std::string(buf, end);
 }
 
 void requireRows(const Table& table, int minRows, const std::string& what) {
@@ -336,20 +360,16 @@ void writeStorage(const Table& table, const std::string& path) {
     os << table.firstLabel;
     for (const auto& l : table.labels) os << "\t" << l;
     os << "\n";
-    // Rows with 17 significant digits: std::to_chars writes what printf's %.17g writes (the
-    // standard defines it so; checked on 3e6 doubles), several times faster, one write per row.
+    // Rows with 17 significant digits: formatG (std::to_chars) writes what printf's %.17g
+    // writes (the standard defines it so; checked on 3e6 doubles), several times faster, one
+    // write per row.
     std::string row;
     char buf[40];
-    auto append = [&](double v) {
-      const auto end = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17).ptr;
-      row.append(buf, end);
-    };
     for (int r = 0; r < table.nrow(); ++r) {
-      row.clear();
-      append(table.time[r]);
+      row.assign(buf, formatG(buf, table.time[r], 17));
       for (int c = 0; c < table.ncol(); ++c) {
         row += '\t';
-        append(table.data(r, c));
+        row.append(buf, formatG(buf, table.data(r, c), 17));
       }
       row += '\n';
       os.write(row.data(), static_cast<std::streamsize>(row.size()));
