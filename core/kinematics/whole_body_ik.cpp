@@ -74,6 +74,8 @@ WholeBodyIkData::WholeBodyIkData(const Model& model, const WholeBodyIkSettings& 
     kStiff[i] = s.posture_k;
     dDamp[i] = s.posture_d;
   }
+  q0[posture[3]] = s.trunk_pitch;  // lumbar_extension
+  q0[posture[4]] = s.trunk_roll;   // lumbar_bending
   // Pelvis translations are fully set by the tasks: no spring towards the default.
   for (const char* name : {"pelvis_tx", "pelvis_ty", "pelvis_tz"}) {
     const int i = model.coordinateIndex(name);

@@ -55,6 +55,9 @@ struct WholeBodyIkSettings {
   // Upright posture (pelvis tilt/list/rotation, lumbar extension/bending/rotation), eq. 21:
   // udot_des = -k (q - q0) - d u with q0 = 0, weight 1.
   double posture_k = 100.0, posture_d = 20.0;  // 1/s^2, 1/s
+  // Targets of the trunk in that posture: lumbar_extension = trunk_pitch (+: leaning back),
+  // lumbar_bending = trunk_roll; the others 0 (rad). Optimization variables (docs/study.md).
+  double trunk_pitch = 0.0, trunk_roll = 0.0;
   // Every other coordinate: udot_des = -k (q - q_default) - d u, with a small weight.
   double reg_k = 25.0, reg_d = 10.0, reg_weight = 0.2;
   // Vertical (ground y) angular momentum: a hard task when true, otherwise a soft task of

@@ -6,6 +6,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -88,6 +89,16 @@ class Planner {
   virtual void constraintValues(const Eigen::VectorXd& p, Eigen::VectorXd& g) const {
     (void)p;
     g.resize(0);
+  }
+  /// The settings (beyond p) that a study may hand to the outer optimization as variables
+  /// (docs/study.md, "Variable settings"): name, meaning, unit, the current value, and the
+  /// range [lower, upper] that any value must stay in. Default: none.
+  virtual std::vector<PlanParameter> variableSettings() const { return {}; }
+  /// A copy of this planner with some of its variableSettings() changed (names from that
+  /// list, values inside their ranges); the same p, bounds and constraints otherwise. Never
+  /// plans (so it does not throw for a p that has no plan with the new settings).
+  virtual std::unique_ptr<Planner> withSettings(const std::vector<std::pair<std::string, double>>& values) const {
+    throw InputError("planner: no variable setting '" + (values.empty() ? std::string() : values.front().first) + "'");
   }
 };
 

@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "core/common/error.h"
+#include "core/gait/weakness_signature.h"
 #include "core/report/gait_series.h"
 
 namespace gaitapp {
@@ -141,12 +142,20 @@ Figure supportLegForcesFigure(const GaitPair& g) {
   return f;
 }
 
-Figure gmedFigure(const GaitPair& g) {
+Figure weakenedGroupFigure(const GaitPair& g, const std::vector<std::string>& weakMuscles) {
   checkPair(g);
+  const WeaknessSignature sig = weaknessSignature(weakMuscles);
+  // The weakened group's right-leg force (GMED without a weakness: the paper's Fig. 7), then
+  // its signature quantities.
+  const std::vector<std::string> muscles =
+      !sig.rightMuscles.empty() ? sig.rightMuscles : weakMuscles.empty() ? supportLegGroups()[4].muscles : weakMuscles;
+  const std::string label = !sig.label.empty() ? sig.label : muscleSetLabel(muscles);
   Figure f;
-  f.panels.push_back(cyclePanel(g, "GMED force (glut_med1-3_r)", "force (N)", [](const GaitResult& r) {
-    return groupForce(r, supportLegGroups()[4].muscles);
-  }));
+  f.panels.push_back(cyclePanel(g, label + " force (" + muscleSetLabel(muscles) + (sig.label.empty() ? "" : ", right") + ")",
+                                "force (N)", [&](const GaitResult& r) { return groupForce(r, muscles); }));
+  for (const SignatureQuantity& q : sig.quantities)
+    if (q.series) f.panels.push_back(cyclePanel(g, q.title, q.unit, q.series));
+  f.columns = static_cast<int>(std::min<size_t>(f.panels.size(), 3));
   return f;
 }
 
@@ -174,7 +183,7 @@ Figure videoPanelsFigure(const GaitPair& g, const std::vector<std::string>& weak
   return f;
 }
 
-std::vector<ReportFigure> reportFigures(const GaitPair& g) {
+std::vector<ReportFigure> reportFigures(const GaitPair& g, const std::vector<std::string>& weakMuscles) {
   std::vector<ReportFigure> out;
   out.push_back({"fig4_cog_zmp", "COG and planned ZMP paths with the footprints, top view (cf. Fig. 4)",
                  cogZmpFigure(g), 1000, g.pathological ? 700 : 400});
@@ -183,7 +192,15 @@ std::vector<ReportFigure> reportFigures(const GaitPair& g) {
                  angularMomentumFigure(g), 900, 520});
   out.push_back({"fig6_support_leg_forces", "Support-leg (right) muscle-group forces over the cycle (cf. Fig. 6)",
                  supportLegForcesFigure(g), 1400, 720, 0.8});
-  out.push_back({"fig7_gmed", "Gluteus medius force, normal vs weak (cf. Fig. 7)", gmedFigure(g), 900, 520});
+  // Fig. 7 follows the study: the weakened group and its signature (gluteus medius without one).
+  const WeaknessSignature sig = weaknessSignature(weakMuscles);
+  std::string caption = sig.group.empty() ? (weakMuscles.empty() ? "Gluteus medius" : "Weakened muscles' (" + muscleSetLabel(weakMuscles) + ")")
+                                          : "Weakened " + sig.group + " (" + sig.label + ")";
+  caption += " force, normal vs weak (cf. Fig. 7)";
+  for (size_t i = 0; i < sig.quantities.size(); ++i)
+    if (sig.quantities[i].series) caption += (i == 0 ? "; signature: " : ", ") + sig.quantities[i].title;
+  Figure f7 = weakenedGroupFigure(g, weakMuscles);
+  out.push_back({"fig7_weakened", caption, f7, 600 * f7.columns, 520});
   out.push_back({"trunk_tilt", "Trunk lateral tilt over the cycle", trunkTiltFigure(g), 900, 520});
   return out;
 }

@@ -30,8 +30,10 @@ Figure angularMomentumFigure(const GaitPair& gaits);
 /// Fig. 6: summed forces of the eight support-leg groups (supportLegGroups()) vs % of
 /// cycle, 4 x 2 panels.
 Figure supportLegForcesFigure(const GaitPair& gaits);
-/// Fig. 7: GMED (glut_med1..3_r) force, normal vs weak.
-Figure gmedFigure(const GaitPair& gaits);
+/// Fig. 7, following the study: the weakened group's right-leg force (weaknessSignature;
+/// GMED, glut_med1..3_r, without a weakness) and the group's signature quantities (trunk tilt
+/// and hip abduction moment for the hip abductors, ...), normal vs weak.
+Figure weakenedGroupFigure(const GaitPair& gaits, const std::vector<std::string>& weakMuscles);
 /// Trunk lateral tilt (thoraxTilt, deg) vs % of cycle.
 Figure trunkTiltFigure(const GaitPair& gaits);
 
@@ -48,7 +50,8 @@ struct ReportFigure {
   int width = 900, height = 560;  // PNG pixels / SVG points
   double textScale = 1.0;         // PLplot character height factor
 };
-/// Every figure of the report, in the order of the paper.
-std::vector<ReportFigure> reportFigures(const GaitPair& gaits);
+/// Every figure of the report, in the order of the paper; `weakMuscles` (model names, may be
+/// empty) choose Fig. 7's group and caption.
+std::vector<ReportFigure> reportFigures(const GaitPair& gaits, const std::vector<std::string>& weakMuscles = {});
 
 }  // namespace gaitapp

@@ -77,6 +77,13 @@ std::string reportHtml(const ReportInput& in, const std::vector<std::array<std::
     for (const std::string& m : in.weakenedMuscles) names += (names.empty() ? "" : ", ") + m;
     h << "<p>Normal gait vs pathological gait" << (names.empty() ? "" : " with weakened " + esc(names)) << ".</p>\n";
   }
+  // An infeasible result says so first (docs/study.md, "Feasibility").
+  if (!in.infeasibility.empty()) {
+    h << "<div class=\"infeasible\" style=\"border:2px solid #c0392b;padding:.5em 1em;color:#c0392b\">\n"
+         "<strong>Status: infeasible</strong> - the muscles or the ground cannot supply this gait:\n<ul>\n";
+    for (const std::string& line : in.infeasibility) h << "<li>" << esc(line) << "</li>\n";
+    h << "</ul>\n</div>\n";
+  }
   // Headline table.
   h << "<h2>Headline</h2>\n<table>\n<tr><th></th><th>normal</th>" << (both ? "<th>pathological</th>" : "")
     << "</tr>\n";
@@ -129,7 +136,7 @@ ReportStats writeReport(const ReportInput& in, const std::string& outDir) {
   gaits.pathological = in.pathological;
   auto t0 = Clock::now();
   std::vector<std::array<std::string, 2>> captions;
-  for (const ReportFigure& f : reportFigures(gaits)) {
+  for (const ReportFigure& f : reportFigures(gaits, in.weakenedMuscles)) {
     writeFigurePng(file(f.stem + ".png"), f.figure, f.width, f.height, f.textScale);
     stats.files.push_back(f.stem + ".png");
     if (in.options.svg) {

@@ -29,6 +29,8 @@ struct ReportInput {
   std::vector<std::string> weakenedMuscles; // muscle names (video panel, title, index.html)
   /// Headline rows: label, normal value, pathological value (already formatted).
   std::vector<std::array<std::string, 3>> headline;
+  /// Why the reported gait is infeasible, one line per limit it exceeds (empty: feasible).
+  std::vector<std::string> infeasibility;
   /// Data files to link from index.html, relative to outDir (e.g. "normal/so_forces.sto").
   std::vector<std::string> dataFiles;
   ReportOptions options;

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "core/gait/gait_summary.h"
+#include "core/gait/weakness_signature.h"
 
 namespace gaitapp {
 
@@ -38,6 +39,13 @@ ReportStats writeStudyReport(const Study& study, const StudyResult& res, const s
     if (patho) r[2] = fmt(res.weakForceIntegralPathological, "%.1f");
     in.headline.push_back(r);
   }
+  // The weakened group's signature numbers (core/gait/weakness_signature.h).
+  for (const SignatureQuantity& q : weaknessSignature(study.weakness.names).quantities) {
+    std::array<std::string, 3> r{q.key, fmt(q.value(res.normal), "%.3g"), ""};
+    if (patho) r[2] = fmt(q.value(*patho), "%.3g");
+    in.headline.push_back(r);
+  }
+  for (const FeasibilityViolation& v : res.feasibility.violations) in.infeasibility.push_back(describeViolation(v));
   in.dataFiles = {"summary.json", "normal/motion.mot", "normal/muscle_forces.sto", "normal/joint_torques.sto",
                   "normal/com.sto", "normal/angular_momentum.sto"};
   if (patho)

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 
+#include "core/gait/pipeline_settings_table.h"
 #include "core/gait/plan_targets.h"
 #include "core/io/table.h"
 #include "core/plugin/plugin_loader.h"
+#include "core/study/setting_variables.h"
 
 namespace gaitapp {
 
@@ -61,7 +63,10 @@ std::unique_ptr<Planner> makeStudyPlanner(const StudySpec& study, const Model& m
   std::vector<std::string> known;
   for (const ParamDoc& d : declared) known.push_back(d.name);
   for (const PlanParameter& p : planner->parameters()) known.push_back("bounds." + p.name);
-  rejectUnknownKeys(study.planner, known, "<planner type=\"" + study.plannerType + "\">");
+  for (const PlanParameter& v : planner->variableSettings()) known.push_back("bounds." + v.name);
+  const std::string owner = "<planner type=\"" + study.plannerType + "\">";
+  rejectUnknownBounds(study.planner, known, owner);
+  rejectUnknownKeys(study.planner, known, owner);
   return planner;
 }
 
@@ -72,23 +77,20 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
   s.reserveOptimalForce = study.reserveOptimalForce;
   s.muscleForceScale = forceScale;
   const PropertyMap& p = study.pipeline;
-  // Every <pipeline> setting, once: its key and the field it sets (defaults: PipelineSettings).
-  const std::pair<const char*, double*> numbers[] = {
-      {"foot.clearance", &s.foot.clearance}, {"foot.pitch_ic", &s.foot.pitch_ic},     {"foot.pitch_to", &s.foot.pitch_to},
-      {"foot.mtp_to", &s.foot.mtp_to},       {"foot.tip_roll", &s.foot.tip_roll},     {"foot.mtp_return", &s.foot.mtp_return},
-      {"foot.l_s", &s.foot.l_s},             {"foot.apex_time", &s.foot.apex_time},   {"foot.half_width", &s.footHalfWidth},
-      {"ik.kp", &s.ik.kp},                   {"ik.kd", &s.ik.kd},                     {"ik.posture_k", &s.ik.posture_k},
-      {"ik.posture_d", &s.ik.posture_d},     {"ik.reg_weight", &s.ik.reg_weight},
-      {"ik.vertical_momentum_weight", &s.ik.vertical_momentum_weight}};
+  // Every <pipeline> setting: the numbers declared once (core/gait/pipeline_settings_table.h),
+  // the flags here (defaults: PipelineSettings); bounds of the variable ones (setting_variables.h).
   const std::pair<const char*, bool*> flags[] = {{"foot.toe_clearance", &s.foot.toe_clearance},
                                                  {"include_passive", &s.includePassive},
                                                  {"ik.vertical_momentum_hard", &s.ik.vertical_momentum_hard},
                                                  {"ik.adapt_sagittal_momentum", &s.adaptSagittalMomentum}};
   std::vector<std::string> known;
-  for (const auto& [key, field] : numbers) known.push_back(key);
+  for (const PipelineSettingDef& d : pipelineSettingTable()) known.push_back(d.key);
   for (const auto& [key, field] : flags) known.push_back(key);
+  for (const PipelineSettingDef& d : pipelineSettingTable())
+    if (d.variable) known.push_back(std::string("bounds.") + d.key);
+  rejectUnknownBounds(p, known, "<pipeline>");
   rejectUnknownKeys(p, known, "<pipeline>");
-  for (const auto& [key, field] : numbers) *field = p.getDouble(key, *field);
+  for (const PipelineSettingDef& d : pipelineSettingTable()) d.field(s) = p.getDouble(d.key, d.field(s));
   for (const auto& [key, field] : flags) *field = p.getBool(key, *field);
   if (!(s.footHalfWidth > 0)) throw InputError(p.locOf("foot.half_width"), "foot.half_width must be > 0 m");
   try {
@@ -141,6 +143,7 @@ std::unique_ptr<const Study> compileStudy(const StudySpec& spec, const Registry&
   study->model = std::move(model);
   study->healthy = std::make_unique<GaitPipeline>(*study->model, *study->planner, std::move(healthy));
   study->weakened = std::make_unique<GaitPipeline>(*study->model, *study->planner, std::move(weakened));
+  study->variables = settingVariables(spec, *study->planner, study->healthy->settings());
   return study;
 }
 

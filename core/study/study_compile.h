@@ -14,6 +14,7 @@
 #include "core/optimize/composite_objective.h"
 #include "core/optimize/outer_optimizer.h"
 #include "core/study/study_spec.h"
+#include "core/study/setting_variables.h"
 #include "core/study/weakness.h"
 
 namespace gaitapp {
@@ -28,6 +29,9 @@ struct Study {
   std::unique_ptr<const GaitPipeline> weakened;  // F0 x weakness.forceScale (mode weaken)
   std::unique_ptr<const CompositeObjective> objective;  // null without <optimizer>
   OuterOptions outer;                            // the <optimizer> settings
+  // Settings the optimizer varies besides p (<bounds> of planner and pipeline settings;
+  // core/study/setting_variables.h): x = (p, their values).
+  std::vector<SettingVariable> variables;
 
   bool optimizes() const { return objective != nullptr; }
   /// The planner's initial parameters p (np).

@@ -53,6 +53,11 @@ int runStudyFile(Registry& registry, const std::string& file, const StudyFileOpt
   }
   folder->commit();
   std::printf("wrote %s\n", out.finalPath().c_str());
+  // Infeasible is a result, not an error (exit status 0; docs/errors.md): said on stdout.
+  if (!result.feasibility.feasible) {
+    std::printf("status: infeasible (%s gait)\n", result.optimization ? "pathological" : "normal");
+    for (const FeasibilityViolation& v : result.feasibility.violations) std::printf("  %s\n", describeViolation(v).c_str());
+  }
   if (result.interrupted()) {
     // Ctrl-C: the optimization stopped after the running iteration; what is written is complete
     // (the best gait found so far) and summary.json says so. Exit status 130 (128 + SIGINT).

@@ -5,6 +5,7 @@
 #include "core/common/version.h"
 #include "core/gait/gait_outputs.h"
 #include "core/gait/gait_summary.h"
+#include "core/gait/weakness_signature.h"
 #include "core/io/json_file.h"
 #include "core/io/atomic_file.h"
 #include "core/io/table.h"
@@ -81,6 +82,34 @@ nlohmann::ordered_json studySummaryJson(const Study& study, const StudyResult& r
     oj["wall_s"] = opt->wallSeconds;
     summary["optimization"] = oj;
   }
+  // The weakened group's clinical signature, for each gait (core/gait/weakness_signature.h).
+  const WeaknessSignature sig = weaknessSignature(study.weakness.names);
+  if (!sig.group.empty()) {
+    nlohmann::ordered_json sj;
+    sj["group"] = sig.group;
+    sj["label"] = sig.label;
+    for (const auto& [name, gait] : {std::pair<const char*, const GaitResult*>{"normal", &res.normal},
+                                     {"pathological", res.pathological()}}) {
+      if (!gait) continue;
+      nlohmann::ordered_json q;
+      for (const SignatureQuantity& k : sig.quantities) q[k.key] = k.value(*gait);
+      sj[name] = q;
+    }
+    summary["signature"] = sj;
+  }
+  // The reported gait's feasibility (docs/study.md, "Feasibility").
+  summary["status"] = res.feasibility.feasible ? "feasible" : "infeasible";
+  nlohmann::ordered_json fj;
+  fj["gait"] = res.optimization ? "pathological" : "normal";
+  nlohmann::ordered_json vj = nlohmann::ordered_json::array();
+  for (const FeasibilityViolation& v : res.feasibility.violations) {
+    nlohmann::ordered_json e{{"quantity", v.quantity}, {"joint", v.joint}, {"amount", v.amount},
+                             {"limit", v.limit}, {"unit", v.unit}};
+    if (v.quantity == "reserve_fraction") e["peak_torque_nm"] = v.peakTorque;
+    vj.push_back(e);
+  }
+  fj["violations"] = vj;
+  summary["feasibility"] = fj;
   summary["wall_s"] = res.wallSeconds;
   summary["schema_version"] = kSummarySchemaVersion;  // which gaitapp wrote it (docs/study.md)
   summary["gaitapp_version"] = version();

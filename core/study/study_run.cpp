@@ -44,19 +44,26 @@ StudyResult runStudy(const Study& study, const StudyRunOptions& options) {
     if (options.threads > 0) outer.threads = options.threads;
     if (options.progress) outer.progress = options.progress;
     const int threads = outer.threads > 0 ? outer.threads : std::max(1u, std::thread::hardware_concurrency());
+    // The variables: p and the settings the study bounds (core/study/setting_variables.h).
+    const std::vector<PlanParameter> variables = optimizationParameters(*study.planner, study.variables);
+    const OuterConstraints constraints = settingConstraints(*study.planner, study.variables);
     std::vector<std::unique_ptr<PipelineWorkspace>> ws;
-    for (int t = 0; t < std::min(threads, static_cast<int>(p0.size()) + 1); ++t)
+    for (int t = 0; t < std::min(threads, static_cast<int>(variables.size()) + 1); ++t)
       ws.push_back(std::make_unique<PipelineWorkspace>(*study.weakened));
     const GaitPipeline& weakened = *study.weakened;
     res.optimization = optimizeGait(
-        study.planner->parameters(), *study.objective,
-        [&](const Eigen::VectorXd& p, int thread) { return weakened.evaluate(p, *ws[thread]); }, outer,
-        OuterConstraints::of(*study.planner));
+        variables, *study.objective,
+        [&](const Eigen::VectorXd& x, int thread) { return evaluateWithSettings(weakened, study.variables, x, *ws[thread]); },
+        outer, constraints);
     const GaitResult& patho = res.optimization->best;
     for (const auto& w : patho.warnings) std::fprintf(stderr, "gaitapp: warning: pathological gait: %s\n", w.c_str());
-    if (!res.optimization->constraintNames.empty()) study.planner->constraintValues(patho.p, res.constraintsFinal);
+    if (!res.optimization->constraintNames.empty()) constraints.values(patho.p, res.constraintsFinal);
     res.weakForceIntegralPathological = forceIntegralOf(patho, study.weakness.muscles);
   }
+  // Feasibility is a result (docs/study.md): the reported gait against the limits.
+  FeasibilityLimits limits;
+  limits.reserveFraction = study.spec.reserveLimitFraction;
+  res.feasibility = assessFeasibility(*study.model, res.reported(), limits);
   res.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
 }

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "core/gait/gait_feasibility.h"
 #include "core/gait/gait_result.h"
 #include "core/optimize/outer_optimizer.h"
 #include "core/study/study_compile.h"
@@ -26,6 +27,10 @@ struct StudyResult {
   double weakForceIntegralNormal = 0;             // N s: the weakened muscles' force integral
   double weakForceIntegralPathological = 0;       // N s (with <optimizer>)
   double wallSeconds = 0;                         // s: the whole study (set by the caller that timed it)
+  Feasibility feasibility;                        // of the reported gait (pathological if any, else normal)
+
+  /// The reported gait: the pathological one when the study optimized, else the normal one.
+  const GaitResult& reported() const { return optimization ? optimization->best : normal; }
 
   const GaitResult* pathological() const { return optimization ? &optimization->best : nullptr; }
   /// Ctrl-C stopped the optimization: the results are the best so far.

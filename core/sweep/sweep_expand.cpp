@@ -139,19 +139,34 @@ std::string seededStudyXml(const std::string& studyXml, const NamedParameters& p
   if (p.empty()) return studyXml;
   XMLDocument doc;
   xml::parseText(doc, studyXml, "a sweep study");
-  XMLElement* planner = doc.RootElement()->FirstChildElement("planner");
-  GAITAPP_DEMAND(planner != nullptr, "a study with an optimum p has a planner");
-  const XMLElement* bounds = planner->FirstChildElement("bounds");
+  XMLElement* root = doc.RootElement();
+  GAITAPP_DEMAND(root->FirstChildElement("planner") != nullptr, "a study with an optimum p has a planner");
+  // A name is the planner's (x_oto, step_length) or, dotted, a pipeline setting's
+  // (foot.pitch_to: <pipeline><foot><pitch_to>; docs/study.md, "Variable settings").
+  auto split = [](const std::string& name) {
+    std::vector<std::string> parts;
+    size_t a = 0;
+    for (size_t b; (b = name.find('.', a)) != std::string::npos; a = b + 1) parts.push_back(name.substr(a, b - a));
+    parts.push_back(name.substr(a));
+    return parts;
+  };
   for (const auto& [name, value] : p) {
+    const std::vector<std::string> parts = split(name);
+    XMLElement* owner = root->FirstChildElement(parts.size() > 1 ? "pipeline" : "planner");
+    if (!owner) owner = root->InsertNewChildElement("pipeline");
     double v = value;
     // Clamp into the study's own bounds (the planner rejects an initial value outside them).
-    if (const XMLElement* b = bounds ? bounds->FirstChildElement(name.c_str()) : nullptr) {
+    const XMLElement* b = owner->FirstChildElement("bounds");
+    for (const std::string& part : parts) b = b ? b->FirstChildElement(part.c_str()) : nullptr;
+    if (b) {
       double lo = 0, hi = 0;
       if (std::sscanf(xml::text(b).c_str(), "%lf %lf", &lo, &hi) == 2) v = std::min(std::max(v, lo), hi);
     }
     char text[40];
     std::snprintf(text, sizeof text, "%.17g", v);
-    setText(childOrNew(planner, name.c_str()), text);
+    XMLElement* e = owner;
+    for (const std::string& part : parts) e = childOrNew(e, part.c_str());
+    setText(e, text);
   }
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);

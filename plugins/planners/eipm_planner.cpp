@@ -182,6 +182,33 @@ const SettingDef kSettings[] = {
      &EipmParams::pivot_height},
 };
 
+// The settings a study may vary in the outer optimization (docs/study.md, "Variable
+// settings"), one line each: name, meaning, unit, the range every value must stay in, the
+// vertical profile it belongs to (kConstant: any), and the field it sets.
+using Kind = VerticalProfile::Kind;
+struct VariableDef {
+  const char* name;
+  const char* meaning;
+  const char* unit;
+  double lower, upper;
+  Kind profile;
+  double& (*field)(EipmParams&, VerticalProfile&);
+};
+const VariableDef kVariables[] = {
+    {"height", "COG height H (the top of the vertical profile)", "m", 0.6, 1.3, Kind::kConstant,
+     [](EipmParams& e, VerticalProfile&) -> double& { return e.height; }},
+    {"step_length", "ankle-to-ankle step", "m", 0.2, 1.2, Kind::kConstant,
+     [](EipmParams& e, VerticalProfile&) -> double& { return e.step_length; }},
+    {"pivot_height", "pivot of the sagittal ground force above the COG", "m", 0.0, 0.6, Kind::kConstant,
+     [](EipmParams& e, VerticalProfile&) -> double& { return e.pivot_height; }},
+    {"vertical_amplitude", "cosine profile's excursion about H", "m", 0.0, 0.099, Kind::kCosine,
+     [](EipmParams&, VerticalProfile& v) -> double& { return v.amplitude; }},
+    {"vertical_radius", "arc profile's vault radius", "m", 0.5, 5.0, Kind::kArc,
+     [](EipmParams&, VerticalProfile& v) -> double& { return v.radius; }},
+    {"vertical_apex", "arc profile's apex, COG x from the stance ankle", "m", -0.3, 0.3, Kind::kArc,
+     [](EipmParams&, VerticalProfile& v) -> double& { return v.apex; }},
+};
+
 // The constraints g(p) >= 0 (docs/eipm.md 3.6-3.7); g = margin - clearance. Clearances: 1 cm
 // between the single-support postures and for the acceleration drop (also the floor of the
 // MS margins' denominator), 5 mm for MS inside the double support, v >= 0.1 m/s, and the 1 cm
@@ -247,6 +274,31 @@ class EipmPlanner : public Planner {
   }
 
   const std::vector<PlanConstraint>& constraints() const override { return constraints_; }
+
+  std::vector<PlanParameter> variableSettings() const override {
+    std::vector<PlanParameter> out;
+    EipmParams e = base_;
+    VerticalProfile v = vertical_;
+    for (const VariableDef& d : kVariables)
+      if (d.profile == Kind::kConstant || d.profile == vertical_.kind)
+        out.push_back({d.name, d.meaning, d.unit, d.field(e, v), d.lower, d.upper});
+    return out;
+  }
+
+  std::unique_ptr<Planner> withSettings(const std::vector<std::pair<std::string, double>>& values) const override {
+    auto copy = std::make_unique<EipmPlanner>(*this);
+    for (const auto& [name, value] : values) {
+      const VariableDef* d = nullptr;
+      for (const VariableDef& k : kVariables)
+        if (name == k.name && (k.profile == Kind::kConstant || k.profile == vertical_.kind)) d = &k;
+      if (!d) throw InputError("eipm: '" + name + "' is not a variable setting");
+      if (!(value >= d->lower && value <= d->upper))
+        throw InputError("eipm: " + name + " = " + std::to_string(value) + " is outside [" + std::to_string(d->lower) +
+                         ", " + std::to_string(d->upper) + "] " + d->unit);
+      d->field(copy->base_, copy->vertical_) = value;
+    }
+    return copy;
+  }
 
   void constraintValues(const Eigen::VectorXd& p, Eigen::VectorXd& g) const override {
     const EipmParams e = paramsOf(p);

@@ -79,7 +79,7 @@ TEST(Report, SmallReportHasVideoPlotsAndIndex) {
   EXPECT_EQ(stats.video.titleFrames, 4);
 
   // Plots: PNG and SVG of each figure, non-trivial, SVG parses as XML.
-  const std::vector<std::string> stems{"fig4_cog_zmp", "fig5_angular_momentum", "fig6_support_leg_forces", "fig7_gmed",
+  const std::vector<std::string> stems{"fig4_cog_zmp", "fig5_angular_momentum", "fig6_support_leg_forces", "fig7_weakened",
                                        "trunk_tilt"};
   const std::string html = test::slurp(dir + "/index.html");
   for (const std::string& s : stems) {
@@ -156,10 +156,10 @@ TEST(Report, NormalGaitAloneMakesATwoViewReport) {
   in.options.titleSeconds = 0;
   const ReportStats stats = writeReport(in, out);
   EXPECT_EQ(probeVideo(out + "/report/gait.mp4").frames, 8);
-  EXPECT_FALSE(fs::exists(out + "/report/fig7_gmed.svg"));
+  EXPECT_FALSE(fs::exists(out + "/report/fig7_weakened.svg"));
   const std::string html = test::slurp(out + "/report/index.html");
   EXPECT_EQ(html.find("pathological"), std::string::npos);
-  EXPECT_NE(html.find("src=\"fig7_gmed.png\""), std::string::npos);
+  EXPECT_NE(html.find("src=\"fig7_weakened.png\""), std::string::npos);
   EXPECT_EQ(stats.video.titleFrames, 0);
 }
 

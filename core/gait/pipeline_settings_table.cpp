@@ -1,0 +1,52 @@
+#include "core/gait/pipeline_settings_table.h"
+
+namespace gaitapp {
+
+namespace {
+using S = PipelineSettings;
+constexpr bool kVar = true, kFixed = false;
+}  // namespace
+
+const std::vector<PipelineSettingDef>& pipelineSettingTable() {
+  // key, meaning, unit, range, variable, field (defaults: PipelineSettings, docs/whole_body_ik.md).
+  static const std::vector<PipelineSettingDef> table = {
+      {"foot.clearance", "swing foot clearance at the heel's apex", "m", 0.0, 0.2, kVar,
+       [](S& s) -> double& { return s.foot.clearance; }},
+      {"foot.pitch_ic", "foot pitch (toes up) at initial contact", "rad", 0.01, 0.8, kVar,
+       [](S& s) -> double& { return s.foot.pitch_ic; }},
+      {"foot.pitch_to", "foot pitch (heel up) at toe off", "rad", -1.5, -0.05, kVar,
+       [](S& s) -> double& { return s.foot.pitch_to; }},
+      {"foot.mtp_to", "mtp dorsiflexion at toe off", "rad", 0.0, 1.0, kVar, [](S& s) -> double& { return s.foot.mtp_to; }},
+      {"foot.tip_roll", "fraction of HR->TO rolled about the toe tip", "-", 0.05, 0.95, kVar,
+       [](S& s) -> double& { return s.foot.tip_roll; }},
+      {"foot.mtp_return", "fraction of the swing in which the mtp returns", "-", 0.05, 1.0, kVar,
+       [](S& s) -> double& { return s.foot.mtp_return; }},
+      {"foot.l_s", "lift-off length (heel speed at TO x swing time)", "m", 0.01, 0.6, kVar,
+       [](S& s) -> double& { return s.foot.l_s; }},
+      {"foot.apex_time", "heel apex, fraction of the swing", "-", 0.05, 0.95, kVar,
+       [](S& s) -> double& { return s.foot.apex_time; }},
+      {"foot.half_width", "half width of the feet's contact corners", "m", 0.01, 0.2, kFixed,
+       [](S& s) -> double& { return s.footHalfWidth; }},
+      {"ik.kp", "task-space position gain", "1/s^2", 1.0, 1e4, kFixed, [](S& s) -> double& { return s.ik.kp; }},
+      {"ik.kd", "task-space velocity gain", "1/s", 0.1, 1e3, kFixed, [](S& s) -> double& { return s.ik.kd; }},
+      {"ik.posture_k", "upright posture stiffness", "1/s^2", 0.0, 1e4, kVar, [](S& s) -> double& { return s.ik.posture_k; }},
+      {"ik.posture_d", "upright posture damping", "1/s", 0.0, 1e3, kVar, [](S& s) -> double& { return s.ik.posture_d; }},
+      {"ik.trunk_pitch", "trunk (lumbar extension) target, + leaning back", "rad", -0.5, 0.5, kVar,
+       [](S& s) -> double& { return s.ik.trunk_pitch; }},
+      {"ik.trunk_roll", "trunk (lumbar bending) target", "rad", -0.5, 0.5, kVar,
+       [](S& s) -> double& { return s.ik.trunk_roll; }},
+      {"ik.reg_weight", "weight of the other coordinates' regularisation", "-", 0.0, 100.0, kFixed,
+       [](S& s) -> double& { return s.ik.reg_weight; }},
+      {"ik.vertical_momentum_weight", "soft vertical angular momentum task weight", "-", 0.0, 100.0, kFixed,
+       [](S& s) -> double& { return s.ik.vertical_momentum_weight; }},
+  };
+  return table;
+}
+
+const PipelineSettingDef* findPipelineSetting(const std::string& key) {
+  for (const PipelineSettingDef& d : pipelineSettingTable())
+    if (key == d.key) return &d;
+  return nullptr;
+}
+
+}  // namespace gaitapp
