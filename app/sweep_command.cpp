@@ -10,10 +10,13 @@
 
 #include "app/commands.h"
 #include "app/options.h"
+#include "core/io/atomic_file.h"
 #include "core/io/output_folder.h"
+#include "core/io/table.h"
 #include "core/optimize/worker_pool.h"
 #include "core/study/study_spec.h"
 #include "core/report/report_module.h"
+#include "core/sweep/feasibility_thresholds.h"
 #include "core/sweep/sweep_mpi.h"
 
 namespace gaitapp::app {
@@ -114,6 +117,20 @@ int runSweep(Registry& registry, const std::vector<std::string>& args) {
   std::printf("\nwrote %s\n", tsv.c_str());
   if (!s.stopped && hasStrengthAxis(spec) && reportModule().writeStrengthPlot(tsv, (fs::path(outDir) / "strength.png").string()))
     std::printf("wrote %s\n", (fs::path(outDir) / "strength.png").string().c_str());
+  // Robustness to weakness: per group, the strength below which no feasible gait was found.
+  if (!s.stopped && hasStrengthAxis(spec)) {
+    const std::vector<FeasibilityThreshold> t = feasibilityThresholds((std::ostringstream() << std::ifstream(tsv).rdbuf()).str());
+    if (!t.empty()) {
+      const std::string out = (fs::path(outDir) / "thresholds.tsv").string();
+      writeTextAtomically(out, thresholdsTsv(t));
+      for (const FeasibilityThreshold& g : t)
+        std::printf("  %s: %s\n", g.group.empty() ? "-" : g.group.c_str(),
+                    g.feasible ? ("feasible down to k = " + formatDouble(g.threshold)).c_str() : "no feasible gait");
+      std::printf("wrote %s\n", out.c_str());
+      if (reportModule().writeThresholdPlot(tsv, (fs::path(outDir) / "thresholds.png").string()))
+        std::printf("wrote %s\n", (fs::path(outDir) / "thresholds.png").string().c_str());
+    }
+  }
   if (s.stopped) {
     std::fprintf(stderr, "gaitapp: interrupted: %d studies not finished; rerun the same command to complete them\n",
                  s.interrupted);

@@ -85,3 +85,18 @@ bool allocationCounterAvailable();
 #define GAITAPP_REQUIRE_ALLOCATION_COUNTER()                                                   \
   if (!::gaitapp::test::allocationCounterAvailable())                                          \
   GTEST_SKIP() << "allocation counting is not available in a sanitizer build"
+
+#include "core/common/error.h"
+
+namespace gaitapp::test {
+/// The message of the InputError that fn throws ("" if it throws none).
+template <class F>
+std::string inputErrorOf(F fn) {
+  try {
+    fn();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace gaitapp::test

@@ -18,7 +18,7 @@ int coord(const GaitResult& r, const std::string& name) {
 // sign x the torque (N m) or the angle (deg) of a coordinate; zeros when the model lacks it.
 Eigen::VectorXd torque(const GaitResult& r, const char* name, double sign) {
   const int c = coord(r, name);
-  return c < 0 ? Eigen::VectorXd::Zero(r.nframe()) : Eigen::VectorXd(sign * r.tau.col(c));
+  return c < 0 || c >= r.tau.cols() ? Eigen::VectorXd::Zero(r.nframe()) : Eigen::VectorXd(sign * r.tau.col(c));
 }
 Eigen::VectorXd angle(const GaitResult& r, const char* name, double sign) {
   const int c = coord(r, name);

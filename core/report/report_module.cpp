@@ -20,6 +20,7 @@ extern "C" const gaitapp::ReportModule* gaitapp_report_module() {
     m.version = gaitapp::kReportModuleVersion;
     m.writeStudyReport = gaitapp::studyReport;
     m.writeStrengthPlot = gaitapp::writeStrengthPlot;
+    m.writeThresholdPlot = gaitapp::writeThresholdPlot;
     m.renderMotionVideo = gaitapp::renderMotionVideo;
     return m;
   }();

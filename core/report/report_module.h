@@ -22,12 +22,14 @@ struct ReportModule {
   double (*writeStudyReport)(const Study& study, const StudyResult& result, const std::string& outDir) = nullptr;
   /// core/report/sweep_plot.h.
   bool (*writeStrengthPlot)(const std::string& sweepTsv, const std::string& pngPath) = nullptr;
+  /// core/report/sweep_plot.h: the feasibility thresholds per group.
+  bool (*writeThresholdPlot)(const std::string& sweepTsv, const std::string& pngPath) = nullptr;
   /// core/report/motion_video.h.
   MotionVideoInfo (*renderMotionVideo)(const Model& model, const Motion& motion, const Table* forces,
                                        const MotionVideoSettings& settings) = nullptr;
 };
 
-constexpr int kReportModuleVersion = 1;
+constexpr int kReportModuleVersion = 2;
 
 /// The report library's entry points, loaded on first use from the folder of
 /// libgaitapp_core.so (then the loader's search path). Throws InternalError naming the

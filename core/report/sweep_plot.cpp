@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/report/plots.h"
+#include "core/sweep/feasibility_thresholds.h"
 
 namespace gaitapp {
 
@@ -24,6 +25,15 @@ std::vector<std::string> splitTabs(const std::string& line) {
 
 const Rgba kColors[] = {{0.85f, 0.15f, 0.12f, 1}, {0.10f, 0.25f, 0.60f, 1}, {0.15f, 0.55f, 0.20f, 1},
                         {0.55f, 0.30f, 0.65f, 1}, {0.90f, 0.55f, 0.10f, 1}, {0.30f, 0.30f, 0.30f, 1}};
+
+// The figure as pngPath and as the .svg beside it.
+void writePngAndSvg(const std::string& pngPath, const Figure& fig, int width, int height, double textScale) {
+  writeFigurePng(pngPath, fig, width, height, textScale);
+  std::string svg = pngPath;
+  if (svg.size() > 4 && svg.compare(svg.size() - 4, 4, ".png") == 0) svg.replace(svg.size() - 4, 4, ".svg");
+  else svg += ".svg";
+  writeFigureSvg(svg, fig, width, height, textScale);
+}
 
 }  // namespace
 
@@ -93,11 +103,55 @@ bool writeStrengthPlot(const std::string& sweepTsv, const std::string& pngPath) 
     }
     fig.panels.push_back(p);
   }
-  writeFigurePng(pngPath, fig, 1800, 520, 0.8);
-  std::string svg = pngPath;
-  if (svg.size() > 4 && svg.compare(svg.size() - 4, 4, ".png") == 0) svg.replace(svg.size() - 4, 4, ".svg");
-  else svg += ".svg";
-  writeFigureSvg(svg, fig, 1800, 520, 0.8);
+  writePngAndSvg(pngPath, fig, 1800, 520, 0.8);
+  return true;
+}
+
+bool writeThresholdPlot(const std::string& sweepTsv, const std::string& pngPath) {
+  std::ifstream in(sweepTsv);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::vector<FeasibilityThreshold> groups = feasibilityThresholds(text.str());
+  if (groups.empty()) return false;
+  PlotPanel p;
+  p.title = "Strength below which no feasible gait is found";
+  for (size_t g = 0; g < groups.size(); ++g)
+    p.xLabel += (g ? "   " : "") + std::to_string(g + 1) + " " + (groups[g].group.empty() ? "-" : groups[g].group);
+  p.yLabel = "strength k";
+  p.range = std::array<double, 4>{0.4, groups.size() + 0.6, 0, 1.05};
+  p.xTick = 1;
+  // Each study a small square: failed black, infeasible red, feasible green.
+  const Rgba dotColor[3] = {{0, 0, 0, 1}, {0.85f, 0.15f, 0.12f, 1}, {0.15f, 0.55f, 0.20f, 1}};
+  for (size_t g = 0; g < groups.size(); ++g) {
+    const FeasibilityThreshold& t = groups[g];
+    const double x = static_cast<double>(g + 1);
+    PlotPolygon bar;
+    bar.color = t.feasible ? kColors[g % 6] : Rgba{0.6f, 0.6f, 0.6f, 1};
+    bar.color.a = 0.45f;
+    const double top = t.feasible ? t.threshold : 1.0;
+    bar.x = {x - 0.3, x + 0.3, x + 0.3, x - 0.3};
+    bar.y = {0, 0, top, top};
+    p.polygons.push_back(bar);
+    for (const auto& [k, state] : t.studies) {
+      PlotPolygon dot;
+      dot.color = dotColor[state + 1];
+      dot.x = {x - 0.05, x + 0.05, x + 0.05, x - 0.05};
+      dot.y = {k - 0.012, k - 0.012, k + 0.012, k + 0.012};
+      p.polygons.push_back(dot);
+    }
+  }
+  // The healthy end, k = 1, as a line (a panel needs a series).
+  PlotSeries one;
+  one.x = {0.4, groups.size() + 0.6};
+  one.y = {1, 1};
+  one.color = {0.4f, 0.4f, 0.4f, 1};
+  one.lineStyle = 2;
+  one.width = 1;
+  p.series.push_back(one);
+  p.legend = false;
+  Figure fig;
+  fig.panels.push_back(p);
+  writePngAndSvg(pngPath, fig, 900, 560, 0.9);
   return true;
 }
 

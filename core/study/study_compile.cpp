@@ -138,12 +138,12 @@ std::unique_ptr<const Study> compileStudy(const StudySpec& spec, const Registry&
   }
   PipelineSettings healthy = makePipelineSettings(spec, {});
   healthy.footMeasures = foot;
+  study->variables = settingVariables(spec, *study->planner, healthy);  // before any run-in is computed
   PipelineSettings weakened = makePipelineSettings(spec, study->weakness.soForceScale());
   weakened.footMeasures = foot;
   study->model = std::move(model);
   study->healthy = std::make_unique<GaitPipeline>(*study->model, *study->planner, std::move(healthy));
   study->weakened = std::make_unique<GaitPipeline>(*study->model, *study->planner, std::move(weakened));
-  study->variables = settingVariables(spec, *study->planner, study->healthy->settings());
   return study;
 }
 

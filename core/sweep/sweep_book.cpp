@@ -123,7 +123,8 @@ std::vector<std::string> sweepColumns(const SweepSpec& spec) {
   for (const char* f : kGaitFields) c.push_back(std::string("normal_") + f);
   c.push_back("normal_weak_force_integral_ns");
   for (const char* f : kGaitFields) c.push_back(std::string("gait_") + f);
-  for (const char* f : {"gait_weak_force_integral_ns", "objective_final", "iterations", "error", "wall_s"}) c.push_back(f);
+  for (const char* f : {"gait_weak_force_integral_ns", "objective_final", "iterations", "feasibility", "error", "wall_s"})
+    c.push_back(f);
   return c;
 }
 
@@ -144,6 +145,8 @@ std::string sweepRow(const SweepSpec& spec, const SweepStudy& study, const Study
   const json& opt = j.is_object() && j.contains("optimization") ? j["optimization"] : none;
   cells.push_back(num(opt, "objective_final"));
   cells.push_back(num(opt, "iterations"));
+  // summary.json's status of the resulting gait (docs/study.md, "Feasibility").
+  cells.push_back(j.is_object() && j.contains("status") && j["status"].is_string() ? j["status"].get<std::string>() : "-");
   cells.push_back(o.status == "ok" ? "-" : oneLine(o.error));
   cells.push_back(o.status.empty() ? "-" : num(o.wallSeconds));
   std::string row;

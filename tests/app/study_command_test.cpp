@@ -121,8 +121,8 @@ TEST(StudyBadInput, UnknownPlannerSetting) {
 }
 
 TEST(StudyBadInput, BoundsOfAPlannerSettingThatIsNoParameter) {
-  expectStudyError(badStudy("s_pbounds", "<height>", "<bounds><height>0.9 1.0</height></bounds>\n    <height>"),
-                   "unknown element <bounds.height>");
+  expectStudyError(badStudy("s_pbounds", "<height>", "<bounds><mass>70 80</mass></bounds>\n    <height>"),
+                   "names 'mass', which is not a variable; variables: x_oto, x_hr, x_oic, v_oto, s, c_y, height");
 }
 
 TEST(StudyBadInput, UnknownPipelineSetting) {

@@ -24,17 +24,6 @@ const char* const kPlanner =
     "<height>0.94</height><step_length>0.52</step_length><pivot_height>0.15</pivot_height>\n"
     "<x_oto>-0.14</x_oto><x_hr>0.14</x_hr><x_oic>0.28</x_oic><v_oto>1.2</v_oto><s>0.065</s><c_y>1.0</c_y>\n";
 
-// The message of the InputError that fn throws ("" if none).
-template <class F>
-std::string errorOf(F fn) {
-  try {
-    fn();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 const std::string kFile = "/tmp/gaitapp_study_spec_test.xml";
 
 TEST(StudySpec, ValuesKeepTheirLines) {
@@ -49,14 +38,14 @@ TEST(StudySpec, ValuesKeepTheirLines) {
 }
 
 TEST(StudySpec, RefusesASecondSingletonElementAtItsLine) {
-  const std::string planner = errorOf([&] { parseStudy(study(kPlanner, "<planner type=\"eipm\"/>\n"), kFile); });
+  const std::string planner = test::inputErrorOf([&] { parseStudy(study(kPlanner, "<planner type=\"eipm\"/>\n"), kFile); });
   EXPECT_NE(planner.find(kFile + ":6: <planner>: duplicate <planner> (the first is at line 2)"), std::string::npos)
       << planner;
-  const std::string model = errorOf([&] {
+  const std::string model = test::inputErrorOf([&] {
     parseStudy("<GaitStudy>\n<model>a.osim</model>\n<model>b.osim</model>\n</GaitStudy>\n", kFile);
   });
   EXPECT_NE(model.find(kFile + ":3: <model>: duplicate <model>"), std::string::npos) << model;
-  const std::string mode = errorOf([&] {
+  const std::string mode = test::inputErrorOf([&] {
     parseStudy(study(kPlanner, "<weakness><muscles>glut_med1_r</muscles>\n<mode>weaken</mode>\n<mode>deactivate</mode>"
                                "</weakness>\n"),
                kFile);
@@ -65,12 +54,12 @@ TEST(StudySpec, RefusesASecondSingletonElementAtItsLine) {
 }
 
 TEST(StudySpec, RefusesDuplicatedBoundsAndSettings) {
-  const std::string bounds = errorOf([&] {
+  const std::string bounds = test::inputErrorOf([&] {
     parseStudy(study(std::string(kPlanner) + "<bounds><x_oto>-0.3 0</x_oto>\n<x_oto>-0.2 0</x_oto></bounds>\n", ""), kFile);
   });
   EXPECT_NE(bounds.find(kFile + ":6: <x_oto>: duplicate <bounds.x_oto> (the first is at line 5)"), std::string::npos)
       << bounds;
-  const std::string foot = errorOf([&] {
+  const std::string foot = test::inputErrorOf([&] {
     parseStudy(study(kPlanner, "<pipeline><foot><l_s>0.3</l_s>\n<l_s>0.2</l_s></foot></pipeline>\n"), kFile);
   });
   EXPECT_NE(foot.find(kFile + ":7: <l_s>: duplicate <foot.l_s>"), std::string::npos) << foot;
@@ -85,12 +74,12 @@ TEST(StudySpec, ObjectivesAndPluginLibrariesMayRepeat) {
 }
 
 TEST(StudyCompile, FootSettingOutOfRangeNamesItsStudyLine) {
-  const std::string apex = errorOf([&] {
+  const std::string apex = test::inputErrorOf([&] {
     compileStudy(parseStudy(study(kPlanner, "<pipeline><foot>\n<apex_time>1.5</apex_time></foot></pipeline>\n"), kFile),
                  test::builtinRegistry());
   });
   EXPECT_NE(apex.find(kFile + ":7: <foot.apex_time>: apex_time must lie in (0, 1), got 1.5"), std::string::npos) << apex;
-  const std::string ls = errorOf([&] {
+  const std::string ls = test::inputErrorOf([&] {
     compileStudy(parseStudy(study(kPlanner, "<pipeline><foot>\n\n<l_s>-0.1</l_s></foot></pipeline>\n"), kFile),
                  test::builtinRegistry());
   });
@@ -100,7 +89,7 @@ TEST(StudyCompile, FootSettingOutOfRangeNamesItsStudyLine) {
 TEST(StudyCompile, StepLengthOutOfRangeNamesItsStudyLine) {
   std::string planner = kPlanner;
   planner.replace(planner.find("0.52"), 4, "-0.5");
-  const std::string e = errorOf([&] { compileStudy(parseStudy(study(planner, ""), kFile), test::builtinRegistry()); });
+  const std::string e = test::inputErrorOf([&] { compileStudy(parseStudy(study(planner, ""), kFile), test::builtinRegistry()); });
   EXPECT_NE(e.find(kFile + ":3: <step_length>:"), std::string::npos) << e;
   EXPECT_NE(e.find("step_length"), std::string::npos) << e;
 }

@@ -102,5 +102,23 @@ TEST(SweepContinuation, SeedingSetsExactValuesClampedToTheBounds) {
   EXPECT_TRUE(finalParameters(R"({"normal":{}})").empty());
 }
 
+// Setting variables (docs/study.md, "Variable settings"): a planner setting goes to
+// <planner>, a dotted pipeline one to <pipeline><group><name>, clamped into its
+// <pipeline><bounds><group><name>.
+TEST(SweepContinuation, SeedingSetsPlannerAndPipelineSettingVariables) {
+  const auto studies =
+      expandSweep(readSweep(writeSweep("sweep_cont_settings", "<strength continuation=\"true\">1 0.5</strength>")));
+  std::string base = studies[1].studyXml;
+  const std::string close = "</GaitStudy>";
+  base.insert(base.rfind(close), "<pipeline><bounds><ik><trunk_pitch>-0.1 0.2</trunk_pitch></ik></bounds></pipeline>\n");
+  const std::string xml =
+      seededStudyXml(base, {{"step_length", 0.55}, {"ik.trunk_pitch", 0.5}, {"foot.pitch_to", -0.7}});
+  StudySpec spec = readText(xml, "sweep_cont_settings");
+  EXPECT_EQ(spec.planner.getDouble("step_length", 0), 0.55);
+  EXPECT_EQ(spec.pipeline.getDouble("ik.trunk_pitch", 0), 0.2);  // clamped into its bounds
+  EXPECT_EQ(spec.pipeline.getDouble("foot.pitch_to", 0), -0.7);
+  EXPECT_EQ(spec.pipeline.getString("bounds.ik.trunk_pitch", ""), "-0.1 0.2");
+}
+
 }  // namespace
 }  // namespace gaitapp

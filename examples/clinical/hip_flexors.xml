@@ -1,0 +1,48 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Issue 18, point 3: hip flexors (iliacus, psoas) at 30 %. Effort objective of examples/gmed_sweep (all-muscle stress +
+     capacity penalty + reserve penalty); the optimizer varies the EIPM's p, the step length and
+     the pipeline settings in <pipeline><bounds> (docs/study.md, "Variable settings").
+     Clinical expectation: a feasible gait; its changes reported; dynamically consistent (pelvis residual <= 2 N m, 7.4 N) and
+     muscle-feasible (reserves <= 5 % of each joint's peak): summary.json status, signature.
+     gaitapp examples/clinical/hip_flexors.xml  ->  out/clinical/hip_flexors/ -->
+<GaitStudy name="clinical_hip_flexors">
+  <output>../../out/clinical/hip_flexors</output>
+  <planner type="eipm">
+    <height>0.94</height>
+    <vertical_amplitude>0.02</vertical_amplitude>
+    <step_length>0.52</step_length>
+    <pivot_height>0.15</pivot_height>
+    <x_oto>-0.14</x_oto>
+    <x_hr>0.14</x_hr>
+    <x_oic>0.28</x_oic>
+    <v_oto>1.2</v_oto>
+    <s>0.065</s>
+    <c_y>1.0</c_y>
+    <bounds>
+      <x_oto>-0.22 -0.10</x_oto>
+      <x_hr>0.08 0.16</x_hr>
+      <x_oic>0.22 0.30</x_oic>
+      <v_oto>1.05 1.35</v_oto>
+      <s>0.03 0.12</s>
+      <c_y>0.5 2.5</c_y>
+      <step_length>0.42 0.62</step_length>
+    </bounds>
+  </planner>
+  <sample_rate>100</sample_rate>
+  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot><bounds><foot><l_s>0.1 0.4</l_s><clearance>0.005 0.03</clearance></foot></bounds></pipeline>
+  <weakness>
+    <muscles>iliacus_r iliacus_l psoas_r psoas_l</muscles>
+    <mode>weaken</mode>
+    <strength>0.3</strength>
+  </weakness>
+  <objectives>
+    <objective type="muscle_stress" weight="1"/>
+    <objective type="muscle_capacity_penalty" weight="1"/>
+    <objective type="reserve_penalty" weight="0.1"/>
+  </objectives>
+  <optimizer>
+    <max_iterations>25</max_iterations>
+    <tolerance>1e-5</tolerance>
+    <finite_difference_step>0.02</finite_difference_step>
+  </optimizer>
+</GaitStudy>
