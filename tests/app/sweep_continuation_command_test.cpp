@@ -77,6 +77,29 @@ TEST(SweepContinuationCommand, EachStudyStartsFromThePreviousOptimum) {
   EXPECT_TRUE(s1.contains("pathological"));
 }
 
+// A strength sweep ends with the robustness table and figure (docs/sweep.md, "Feasibility
+// thresholds"): the group's smallest feasible k, from each row's summary.json status.
+TEST(SweepContinuationCommand, ThresholdsFollowEachStudysFeasibility) {
+  const Reference& ref = reference();
+  const auto dirs = studyDirs(ref.out);
+  ASSERT_EQ(dirs.size(), 3u);
+  // The chain's k, in order, as thresholds.tsv prints them; the smallest feasible one.
+  const char* const labels[3] = {"1", "0.5", "0"};
+  int feasible = 0, infeasible = 0;
+  std::string threshold = "none";
+  for (int i = 0; i < 3; ++i) {
+    const std::string status = summary(dirs[i])["status"];
+    EXPECT_NE(ref.rows.find("\t" + status + "\t"), std::string::npos) << status;  // the feasibility column
+    if (status == "feasible") ++feasible, threshold = labels[i];
+    else ++infeasible;
+  }
+  const std::string t = test::slurp(ref.out + "/thresholds.tsv");
+  EXPECT_EQ(t, "group\tthreshold_k\tfeasible\tinfeasible\tfailed\n-\t" + threshold + "\t" + std::to_string(feasible) +
+                   "\t" + std::to_string(infeasible) + "\t0\n");
+  EXPECT_TRUE(fs::exists(ref.out + "/thresholds.png"));
+  EXPECT_TRUE(fs::exists(ref.out + "/thresholds.svg"));
+}
+
 TEST(SweepContinuationCommand, MpiRanksGiveTheSameRows) {
   GAITAPP_SKIP_UNLESS(test::mpirunAvailable(), "mpirun is not installed (Debian: openmpi-bin)");
   const std::string dir = chainSweep("sweep_chain_mpi");
