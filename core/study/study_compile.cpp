@@ -79,9 +79,9 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
   const PropertyMap& p = study.pipeline;
   // Every <pipeline> setting: the numbers declared once (core/gait/pipeline_settings_table.h),
   // the flags here (defaults: PipelineSettings); bounds of the variable ones (setting_variables.h).
-  const std::pair<const char*, bool*> flags[] = {{"foot.toe_clearance", &s.foot.toe_clearance},
+  const std::pair<const char*, bool*> flags[] = {{"foot.toe_clearance", &s.foot.toeClearance},
                                                  {"include_passive", &s.includePassive},
-                                                 {"ik.vertical_momentum_hard", &s.ik.vertical_momentum_hard},
+                                                 {"ik.vertical_momentum_hard", &s.ik.verticalMomentumHard},
                                                  {"ik.adapt_sagittal_momentum", &s.adaptSagittalMomentum}};
   std::vector<std::string> known;
   for (const PipelineSettingDef& d : pipelineSettingTable()) known.push_back(d.key);

@@ -79,11 +79,14 @@ TEST(SettingVariablesCommand, AnInfeasibleGaitIsAResultWithItsJointsAndExitStatu
   EXPECT_EQ(s["status"], "infeasible");
   EXPECT_EQ(s["feasibility"]["gait"], "pathological");
   bool knee = false;
-  for (const auto& v : s["feasibility"]["violations"]) {
+  // Keyed by the joint (reserves) or the quantity (pelvis residuals).
+  for (const auto& [key, v] : s["feasibility"]["violations"].items()) {
     EXPECT_GT(v["amount"].get<double>(), v["limit"].get<double>());
     if (v["quantity"] == "reserve_fraction" && v["joint"].get<std::string>().rfind("knee_angle", 0) == 0) {
       knee = true;
-      EXPECT_NE(r.out.find(v["joint"].get<std::string>() + ": reserves"), std::string::npos) << r.out;
+      EXPECT_EQ(key, v["joint"]);
+      EXPECT_GT(v["peak_torque_nm"].get<double>(), 0);
+      EXPECT_NE(r.out.find(key + ": reserves"), std::string::npos) << r.out;
     }
   }
   EXPECT_TRUE(knee) << s["feasibility"].dump();

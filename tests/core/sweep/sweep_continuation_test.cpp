@@ -96,10 +96,13 @@ TEST(SweepContinuation, SeedingSetsExactValuesClampedToTheBounds) {
   EXPECT_EQ(spec.planner.getDouble("c_y", 0), 2.5);
   EXPECT_EQ(spec.planner.getDouble("v_oto", 0), 1.2);  // not in p: the base value
   EXPECT_EQ(seededStudyXml(studies[1].studyXml, {}), studies[1].studyXml);
-  // p_final as summary.json writes it.
-  const NamedParameters p = finalParameters(R"({"optimization":{"p_final":{"x_oto":-0.1,"s":0.05}}})");
-  ASSERT_EQ(p.size(), 2u);
-  EXPECT_TRUE(finalParameters(R"({"normal":{}})").empty());
+  // p_final of the predecessor's summary; none without an optimization or a summary.
+  StudySummary done;
+  done.optimization.emplace().pFinal = {{"x_oto", -0.1}, {"s", 0.05}};
+  EXPECT_EQ(finalParameters(done), done.optimization->pFinal);
+  done.optimization.reset();
+  EXPECT_TRUE(finalParameters(done).empty());
+  EXPECT_TRUE(finalParameters(std::nullopt).empty());
 }
 
 // Setting variables (docs/study.md, "Variable settings"): a planner setting goes to
@@ -109,8 +112,8 @@ TEST(SweepContinuation, SeedingSetsPlannerAndPipelineSettingVariables) {
   const auto studies =
       expandSweep(readSweep(writeSweep("sweep_cont_settings", "<strength continuation=\"true\">1 0.5</strength>")));
   std::string base = studies[1].studyXml;
-  const std::string close = "</GaitStudy>";
-  base.insert(base.rfind(close), "<pipeline><bounds><ik><trunk_pitch>-0.1 0.2</trunk_pitch></ik></bounds></pipeline>\n");
+  ASSERT_NE(base.find("</pipeline>"), std::string::npos);
+  base.insert(base.find("</pipeline>"), "<bounds><ik><trunk_pitch>-0.1 0.2</trunk_pitch></ik></bounds>");
   const std::string xml =
       seededStudyXml(base, {{"step_length", 0.55}, {"ik.trunk_pitch", 0.5}, {"foot.pitch_to", -0.7}});
   StudySpec spec = readText(xml, "sweep_cont_settings");
