@@ -65,7 +65,8 @@ def main():
         for label, v, ok, normal in rows(name, s):
             nv = "" if normal is None else f"{normal:.3g}"
             print(f"| {name} | {label} | {v:.3g} | {'yes' if ok else 'no'} | {nv} |")
-        worst = s["feasibility"]["violations"][:1]
+        v = s["feasibility"]["violations"]
+        worst = list(v.values() if isinstance(v, dict) else v)[:1]  # keyed by joint (largest reserve first)
         w = f"{worst[0]['joint']} {worst[0]['amount']:.3g}" if worst else "-"
         print(f"| {name} | status | {s['status']} (worst: {w}) | | |")
 
