@@ -40,18 +40,42 @@ const char* const kSweepHelp =
     "Exit status 0 all studies ok, 3 some failed (see sweep.tsv), 130 after Ctrl-C.\n";
 
 const char* const kRunToolHelp =
-    "usage: gaitapp run-tool SETUP.xml [--model MODEL.osim]\n\n"
+    "usage: gaitapp run-tool SETUP.xml [SETUP2.xml ...] [--model MODEL.osim]\n\n"
     "Runs an OpenSim 4.x setup file as `opensim-cmd run-tool` does: InverseKinematicsTool (marker IK\n"
     "from a .trc), InverseDynamicsTool, AnalyzeTool with StaticOptimization, Kinematics and\n"
     "MuscleAnalysis (lengths, moment arms). Relative paths are relative to the setup file; results go\n"
     "to its results_directory with OpenSim's file names and columns. Every element is honoured or\n"
     "refused with one line naming file, line and element (docs/run_tool.md).\n"
+    "Several setups run in order in one process, each whole before the next is read (a chain: IK,\n"
+    "then ID and AnalyzeTool on its .mot), as `run-tool A && run-tool B` would; the first that fails\n"
+    "ends the run.\n"
     "  --model FILE   use this model instead of the setup's model_file\n"
     "Exit status 3 when static optimization could not meet some frames (listed).\n";
 const char* const kPrintSetupHelp =
     "usage: gaitapp print-setup TOOL\n\n"
     "Writes a template setup file (every element run-tool honours, with comments) to stdout, as\n"
     "`opensim-cmd print-xml` does. TOOL: InverseKinematicsTool, InverseDynamicsTool, AnalyzeTool.\n";
+
+const char* const kCompareHelp =
+    "usage: gaitapp compare GAITFOLDER [--model M] [--reference IK.mot --reference-loads GRF.xml\n"
+    "                       [--reference-model M.osim]] [--emg TIMING.tsv] [--markdown] [--json FILE]\n"
+    "                       [--curves FILE.tsv] [--figure FILE.png]\n\n"
+    "Measures a gait folder of a study (normal/ or pathological/: motion.mot, com.sto,\n"
+    "angular_momentum.sto, joint_torques.sto, muscle_forces.sto, activations.sto; the cycle time\n"
+    "and speed from ../summary.json) over its right-heel-strike cycle, the events taken from the\n"
+    "vertical ground forces (20 N), and prints the criteria of a human normal gait (issue 17:\n"
+    "cycle closure, knee flexion, cadence, speed, curves against a measured walk, pelvis ranges,\n"
+    "angular momentum, SO force smoothness, EMG timing, early-swing hip moment) with value, goal\n"
+    "and whether it is met (docs/gait_metrics.md).\n"
+    "  --model FILE            the gait's model (default: the study's, from ../summary.json)\n"
+    "  --reference FILE        a measured walk's coordinates (e.g. OpenSim IK .mot)\n"
+    "  --reference-loads XML   its ground forces (OpenSim ExternalLoads; forces on *_r / *_l bodies)\n"
+    "  --reference-model FILE  the measured subject's model (angular momentum; default --model)\n"
+    "  --emg FILE              EMG on/off table (group, muscles, bursts in %; docs/gait_metrics.md)\n"
+    "  --markdown              the table as markdown (docs/results.md)\n"
+    "  --curves FILE.tsv       both cycles' hip, knee, ankle and pelvis curves, 0-100 % (needs --reference)\n"
+    "  --figure FILE.png       the same as a figure (and FILE.svg; needs --reference)\n"
+    "  --json FILE             also write the measures, the comparison and the criteria\n";
 
 struct CommandHelp {
   std::string summary;
@@ -110,17 +134,21 @@ const std::map<std::string, CommandHelp>& commandHelp() {
         "for each frame, e.g. of a measured walk to compare with a planned gait.\n"}},
       {"run-tool", {"run an OpenSim setup file (IK, ID, AnalyzeTool: SO, Kinematics, MuscleAnalysis)", kRunToolHelp}},
       {"print-setup", {"write a template OpenSim setup file for run-tool", kPrintSetupHelp}},
+      {"compare", {"measure a gait folder against the criteria of a human normal gait", kCompareHelp}},
       {"sweep", {"run many studies: the product of a sweep file's axes (threads or MPI)", kSweepHelp}},
       {"plugins", {"list muscle models, objectives and planners", kPluginsHelp}},
       {"render",
        {"offscreen MP4 of any motion on a model (frontal and sagittal views)",
         "usage: gaitapp render --model M --motion FILE.mot [--forces FILE.sto] --out FILE.mp4\n"
-        "                      [--width 1280] [--height 720] [--fps 30] [--samples 1]\n\n"
+        "                      [--geometry DIR] [--width 1280] [--height 720] [--fps 30] [--samples 1]\n\n"
         "Renders the motion (an OpenSim .mot/.sto of coordinates, degrees or radians per its\n"
         "header) offscreen (OSMesa), frontal and sagittal views, to an H.264 MP4 (in-process\n"
         "libavcodec). --forces colours each muscle by force / F0 (e.g. muscle_forces.sto or an\n"
         "OpenSim StaticOptimization force file). Edges are antialiased by FXAA; --samples 4\n"
-        "uses 4x MSAA instead (slower).\n"}},
+        "uses 4x MSAA instead (slower). --geometry DIR draws the bones as the model's .vtp meshes\n"
+        "from DIR (e.g. OpenSim's Geometry folder; VTK XML PolyData, ascii or binary, zlib\n"
+        "compressed or not); without it, analytic shapes. Progress goes to stderr: one line\n"
+        "rewritten in place on a terminal, a plain line per tenth of the frames otherwise.\n"}},
   };
   return table;
 }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/gait/gait_metrics.h"
+
 namespace gaitapp {
 
 namespace {
@@ -20,6 +22,16 @@ double forceIntegral(const GaitResult& r, int m) {
   for (int i = 0; i + 1 < r.nframe(); ++i)
     s += 0.5 * (r.muscleForce(i, m) + r.muscleForce(i + 1, m)) * (r.motion.time[i + 1] - r.motion.time[i]);
   return s;
+}
+
+void addWalkMetrics(const Model& model, const GaitResult& r, GaitSummary& s) {
+  // A gait without a complete step on its ground forces has no measures; the study still runs.
+  try {
+    const WalkRecord w = walkRecordOf(model, r);
+    s.metrics = summarizeWalkMetrics(w, measureWalk(w));
+  } catch (const InputError& e) {
+    s.metricsError = e.message();
+  }
 }
 
 double frontalAngularMomentumP2P(const GaitResult& r) { return r.nframe() ? range(r.angMom.col(0)) : 0.0; }
@@ -70,6 +82,7 @@ GaitSummary summarizeGait(const Model& model, const GaitResult& r) {
   }
   j.maxReserveFractionOfPeakTorque = worstRel;
   for (int m = 0; m < static_cast<int>(r.muscleNames.size()); ++m) j.muscleForceIntegral.emplace_back(r.muscleNames[m], forceIntegral(r, m));
+  addWalkMetrics(model, r, j);
   j.warnings = static_cast<int>(r.warnings.size());
   j.wallSeconds = r.wallSeconds;
   return j;

@@ -3,6 +3,7 @@
 // every field is documented in docs/study.md). One field list (GaitSummary::fields) serves
 // the JSON writer and the reader (core/io/json_fields.h).
 #include "core/gait/gait_result.h"
+#include "core/gait/walk_summary.h"
 #include "core/io/json_fields.h"
 #include "core/model/model.h"
 
@@ -31,6 +32,12 @@ struct GaitSummary {
   double maxReserveTorque = 0;               // N m
   double maxReserveFractionOfPeakTorque = 0; // -
   KeyedList<double> muscleForceIntegral;     // nmuscle: name -> N s
+  // Issue 17's measures (docs/gait_metrics.md): absent, with metricsError, for a gait without
+  // a complete step; with a study's <reference>, the comparison and the criteria.
+  std::optional<WalkMetricsSummary> metrics;
+  std::optional<std::string> metricsError;
+  std::optional<WalkComparisonSummary> comparison;
+  std::optional<KeyedList<CriterionSummary>> normalGaitCriteria;
   int warnings = 0;                          // frame warnings
   double wallSeconds = 0;                    // s: this evaluation
 
@@ -58,6 +65,10 @@ struct GaitSummary {
     v("max_reserve_torque_nm", s.maxReserveTorque);
     v("max_reserve_fraction_of_peak_torque", s.maxReserveFractionOfPeakTorque);
     v("muscle_force_integral_ns", s.muscleForceIntegral);
+    v("metrics", s.metrics);
+    v("metrics_error", s.metricsError);
+    v("comparison", s.comparison);
+    v("normal_gait_criteria", s.normalGaitCriteria);
     v("warnings", s.warnings);
     v("wall_s", s.wallSeconds);
   }
@@ -65,6 +76,10 @@ struct GaitSummary {
 
 /// The summary of a gait.
 GaitSummary summarizeGait(const Model& model, const GaitResult& r);
+
+/// Sets s.metrics (core/gait/gait_metrics.h, docs/gait_metrics.md): the measures of the
+/// reported cycle from its ground forces, or s.metricsError when it has no complete step.
+void addWalkMetrics(const Model& model, const GaitResult& r, GaitSummary& s);
 
 /// Integral over the cycle of a muscle's force (trapezoid), N s.
 double forceIntegral(const GaitResult& r, int muscle);

@@ -27,9 +27,12 @@ struct ReportModule {
   /// core/report/motion_video.h.
   MotionVideoInfo (*renderMotionVideo)(const Model& model, const Motion& motion, const Table* forces,
                                        const MotionVideoSettings& settings) = nullptr;
+  /// core/report/cycle_curves_plot.h.
+  void (*writeCycleCurvesPlot)(const Table& curves, const std::string& gaitLabel, const std::string& referenceLabel,
+                               const std::string& pngPath) = nullptr;
 };
 
-constexpr int kReportModuleVersion = 2;
+constexpr int kReportModuleVersion = 4;  // 2: MotionVideoSettings::geometryDir; 3: writeCycleCurvesPlot; 4: writeThresholdPlot
 
 /// The report library's entry points, loaded on first use from the folder of
 /// libgaitapp_core.so (then the loader's search path). Throws InternalError naming the

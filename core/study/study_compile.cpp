@@ -1,9 +1,12 @@
 #include "core/study/study_compile.h"
 
 #include <algorithm>
+#include <cmath>
+#include <tuple>
 
 #include "core/gait/pipeline_settings_table.h"
 #include "core/gait/plan_targets.h"
+#include "core/gait/walk_record_io.h"
 #include "core/io/table.h"
 #include "core/plugin/plugin_loader.h"
 #include "core/study/setting_variables.h"
@@ -77,21 +80,46 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
   s.reserveOptimalForce = study.reserveOptimalForce;
   s.muscleForceScale = forceScale;
   const PropertyMap& p = study.pipeline;
-  // Every <pipeline> setting: the numbers declared once (core/gait/pipeline_settings_table.h),
-  // the flags here (defaults: PipelineSettings); bounds of the variable ones (setting_variables.h).
+  StanceKnee knee;
+  bool heightFromLegs = false;
+  // Every <pipeline> setting, once: the numbers of PipelineSettings declared in
+  // core/gait/pipeline_settings_table.h (with the variable ones, whose bounds
+  // setting_variables.h reads), the height-from-legs ones and the flags here.
+  const std::pair<const char*, double*> heightNumbers[] = {
+      {"height.knee_ic", &knee.ic},          {"height.knee_peak", &knee.peak},        {"height.knee_min", &knee.min},
+      {"height.knee_to", &knee.to},          {"height.peak_at", &knee.peakAt},        {"height.min_at", &knee.minAt},
+      {"height.blend", &knee.blend},         {"height.softness", &knee.softness},    {"height.relaxation", &knee.relaxation}};
   const std::pair<const char*, bool*> flags[] = {{"foot.toe_clearance", &s.foot.toeClearance},
                                                  {"include_passive", &s.includePassive},
                                                  {"ik.vertical_momentum_hard", &s.ik.verticalMomentumHard},
-                                                 {"ik.adapt_sagittal_momentum", &s.adaptSagittalMomentum}};
+                                                 {"ik.adapt_sagittal_momentum", &s.adaptSagittalMomentum},
+                                                 {"height.from_legs", &heightFromLegs}};
   std::vector<std::string> known;
   for (const PipelineSettingDef& d : pipelineSettingTable()) known.push_back(d.key);
+  for (const auto& [key, field] : heightNumbers) known.push_back(key);
   for (const auto& [key, field] : flags) known.push_back(key);
+  for (const char* key : {"height.iterations", "height.harmonics"}) known.push_back(key);
   for (const PipelineSettingDef& d : pipelineSettingTable())
     if (d.variable) known.push_back(std::string("bounds.") + d.key);
   rejectUnknownBounds(p, known, "<pipeline>");
   rejectUnknownKeys(p, known, "<pipeline>");
   for (const PipelineSettingDef& d : pipelineSettingTable()) d.field(s) = p.getDouble(d.key, d.field(s));
+  for (const auto& [key, field] : heightNumbers) *field = p.getDouble(key, *field);
   for (const auto& [key, field] : flags) *field = p.getBool(key, *field);
+  if (!(knee.peakAt > 0 && knee.peakAt < knee.minAt && knee.minAt < 1))
+    throw InputError(p.locOf(p.has("height.min_at") ? "height.min_at" : "height.peak_at"),
+                     "height: 0 < peak_at < min_at < 1 is needed");
+  if (!(knee.blend > 0 && knee.blend < 0.2)) throw InputError(p.locOf("height.blend"), "height.blend must be in (0, 0.2) s");
+  // Whole numbers, each in its range.
+  for (auto [key, field, lo, hi] : {std::tuple<const char*, int*, int, int>{"height.iterations", &knee.iterations, 1, 10},
+                                    {"height.harmonics", &knee.harmonics, 1, 30}}) {
+    const double v = p.getDouble(key, *field);
+    if (!(v >= lo && v <= hi && v == std::floor(v)))
+      throw InputError(p.locOf(key), std::string(key) + " must be a whole number in [" + std::to_string(lo) + ", " +
+                                         std::to_string(hi) + "]");
+    *field = static_cast<int>(v);
+  }
+  if (heightFromLegs) s.heightFromLegs = knee;
   if (!(s.footHalfWidth > 0)) throw InputError(p.locOf("foot.half_width"), "foot.half_width must be > 0 m");
   try {
     checkFootMotionParams(s.foot);
@@ -141,6 +169,24 @@ std::unique_ptr<const Study> compileStudy(const StudySpec& spec, const Registry&
   study->variables = settingVariables(spec, *study->planner, healthy);  // before any run-in is computed
   PipelineSettings weakened = makePipelineSettings(spec, study->weakness.soForceScale());
   weakened.footMeasures = foot;
+  if (spec.reference.present) {
+    if (!spec.reference.modelFile.empty()) study->referenceModel = loadModel(spec.reference.modelFile, registry);
+    const Model& refModel = study->referenceModel ? *study->referenceModel : *model;
+    study->reference = std::make_unique<const WalkRecord>(
+        readMeasuredWalk(refModel, spec.reference.motionFile, spec.reference.loadsFile));
+    // A reference without a complete cycle is refused here, not after the study has run.
+    try {
+      findGaitEvents(*study->reference);
+    } catch (const InputError& e) {
+      throw InputError(spec.reference.loc, e.message());
+    }
+    if (!spec.reference.emgFile.empty()) study->emg = readEmgTiming(spec.reference.emgFile);
+    for (const EmgGroup& g : study->emg)
+      for (const std::string& m : g.muscles)
+        if (model->muscleIndex(m) < 0)
+          throw InputError(SourceLoc{spec.reference.emgFile, g.line, g.name},
+                           "EMG group '" + g.name + "': the model has no muscle '" + m + "'");
+  }
   study->model = std::move(model);
   study->healthy = std::make_unique<GaitPipeline>(*study->model, *study->planner, std::move(healthy));
   study->weakened = std::make_unique<GaitPipeline>(*study->model, *study->planner, std::move(weakened));

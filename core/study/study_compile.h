@@ -9,6 +9,7 @@
 
 #include "core/common/registry.h"
 #include "core/gait/gait_pipeline.h"
+#include "core/gait/walk_comparison.h"
 #include "core/gait/plan_targets.h"
 #include "core/model/model.h"
 #include "core/optimize/composite_objective.h"
@@ -32,6 +33,10 @@ struct Study {
   // Settings the optimizer varies besides p (<bounds> of planner and pipeline settings;
   // core/study/setting_variables.h): x = (p, their values).
   std::vector<SettingVariable> variables;
+  // <reference>: the measured walk (read once) and the EMG timing table (empty without).
+  std::unique_ptr<const Model> referenceModel;   // its <model>, else null (the study's model)
+  std::unique_ptr<const WalkRecord> reference;   // null without <reference>
+  std::vector<EmgGroup> emg;
 
   bool optimizes() const { return objective != nullptr; }
   /// The planner's initial parameters p (np).

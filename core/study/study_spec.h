@@ -44,6 +44,18 @@ struct OptimizerSpec {
   SourceLoc loc;
 };
 
+/// A measured walk the study's gaits are compared with (issue 17 criteria 3-4;
+/// docs/gait_metrics.md): its coordinates, ground forces and, optionally, its subject's
+/// model and an EMG on/off table. Paths resolved, files checked to exist.
+struct ReferenceSpec {
+  bool present = false;
+  std::string motionFile;   // <motion>: e.g. OpenSim IK .mot
+  std::string loadsFile;    // <loads>: OpenSim ExternalLoads .xml
+  std::string modelFile;    // <model>: optional ("" = the study's model)
+  std::string emgFile;      // <emg>: optional EMG timing table
+  SourceLoc loc;            // the <reference> element
+};
+
 struct StudySpec {
   std::string name;
   SourceLoc nameLoc;                // the root element, whose name attribute gives it
@@ -70,6 +82,7 @@ struct StudySpec {
   std::vector<ObjectiveSpec> objectives;
   bool optimize = false;            // true when <optimizer> is present
   OptimizerSpec optimizer;
+  ReferenceSpec reference;          // optional <reference>
 };
 
 /// Reads a study file. Throws InputError naming the file, line and element for malformed
@@ -81,8 +94,12 @@ StudySpec readStudy(const std::string& path);
 /// relative paths (model, output, plugins) the study gives. Used by the fuzz target.
 StudySpec parseStudy(const std::string& xmlText, const std::string& path);
 
-/// The bundled default model (models/osim/komura2004_29dof86.osim next to the executable's
-/// source tree or install prefix).
+/// The folder that holds the bundled models/ and examples/: <prefix>/share/gaitapp when
+/// gaitapp runs from an install (found from libgaitapp_core.so's location), else the source
+/// tree it was built from.
+std::string bundledDataFolder();
+
+/// The bundled default model: bundledDataFolder() + /models/osim/komura2004_29dof86.osim.
 std::string bundledModelPath();
 
 }  // namespace gaitapp

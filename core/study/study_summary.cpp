@@ -2,9 +2,25 @@
 
 #include "core/common/version.h"
 #include "core/gait/weakness_signature.h"
+#include "core/study/study_compile.h"
 #include "core/study/study_run.h"
 
 namespace gaitapp {
+
+namespace {
+
+// With <reference>: a gait beside the measured walk and the EMG table, and the criteria of a
+// human normal gait (docs/gait_metrics.md).
+void addComparison(const Study& study, const GaitResult& gait, GaitSummary& s) {
+  if (!study.reference || !s.metrics) return;
+  const WalkRecord w = walkRecordOf(*study.model, gait);
+  const WalkMetrics m = measureWalk(w);
+  const WalkComparison c = compareWalks(w, m, study.reference.get(), study.emg);
+  s.comparison = summarizeWalkComparison(c, study.reference.get());
+  s.normalGaitCriteria = summarizeCriteria(normalGaitCriteria(m, &c));
+}
+
+}  // namespace
 
 StudySummary summarizeStudy(const Study& study, const StudyResult& res) {
   const StudySpec& spec = study.spec;
@@ -14,9 +30,11 @@ StudySummary summarizeStudy(const Study& study, const StudyResult& res) {
   s.planner = spec.plannerType;
   if (spec.hasWeakness) s.weakness = study.weakness.describe();
   s.normal = summarizeGait(*study.model, res.normal);
+  addComparison(study, res.normal, s.normal);
   if (const OptimizationResult* opt = res.optimization ? &*res.optimization : nullptr) {
     const GaitResult& patho = opt->best;
     s.pathological = summarizeGait(*study.model, patho);
+    addComparison(study, patho, *s.pathological);
     OptimizationSummary& o = s.optimization.emplace();
     for (size_t i = 0; i < opt->parameterNames.size(); ++i) {
       o.pInitial.emplace_back(opt->parameterNames[i], opt->pInitial[i]);
