@@ -76,6 +76,8 @@ WholeBodyIkData::WholeBodyIkData(const Model& model, const WholeBodyIkSettings& 
     kStiff[i] = s.postureK;
     dDamp[i] = s.postureD;
   }
+  q0[posture[3]] = s.trunkPitch;  // lumbar_extension
+  q0[posture[4]] = s.trunkRoll;   // lumbar_bending
   // Pelvis translations are fully set by the tasks: no spring towards the default.
   for (const char* name : {"pelvis_tx", "pelvis_ty", "pelvis_tz"}) {
     const int i = model.coordinateIndex(name);

@@ -70,6 +70,9 @@ struct WholeBodyIkSettings {
   // Upright posture (pelvis tilt/list/rotation, lumbar extension/bending/rotation), eq. 21:
   // udot_des = -k (q - q0) - d u with q0 = 0, weight 1.
   double postureK = 100.0, postureD = 20.0;  // 1/s^2, 1/s
+  // Targets of the trunk in that posture: lumbar_extension = trunkPitch (+: leaning back),
+  // lumbar_bending = trunkRoll; the others 0 (rad). Optimization variables (docs/study.md).
+  double trunkPitch = 0.0, trunkRoll = 0.0;
   // Every other coordinate: udot_des = -k (q - q_default) - d u, with a small weight.
   double regK = 25.0, regD = 10.0, regWeight = 0.2;
   // Vertical (ground y) angular momentum: a hard task when true, otherwise a soft task of

@@ -22,6 +22,8 @@ struct ReportModule {
   double (*writeStudyReport)(const Study& study, const StudyResult& result, const std::string& outDir) = nullptr;
   /// core/report/sweep_plot.h.
   bool (*writeStrengthPlot)(const std::string& sweepTsv, const std::string& pngPath) = nullptr;
+  /// core/report/sweep_plot.h: the feasibility thresholds per group.
+  bool (*writeThresholdPlot)(const std::string& sweepTsv, const std::string& pngPath) = nullptr;
   /// core/report/motion_video.h.
   MotionVideoInfo (*renderMotionVideo)(const Model& model, const Motion& motion, const Table* forces,
                                        const MotionVideoSettings& settings) = nullptr;
@@ -30,7 +32,7 @@ struct ReportModule {
                                const std::string& pngPath) = nullptr;
 };
 
-constexpr int kReportModuleVersion = 3;  // 2: MotionVideoSettings::geometryDir; 3: writeCycleCurvesPlot
+constexpr int kReportModuleVersion = 4;  // 2: MotionVideoSettings::geometryDir; 3: writeCycleCurvesPlot; 4: writeThresholdPlot
 
 /// The report library's entry points, loaded on first use from the folder of
 /// libgaitapp_core.so (then the loader's search path). Throws InternalError naming the

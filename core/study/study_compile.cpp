@@ -4,10 +4,12 @@
 #include <cmath>
 #include <tuple>
 
+#include "core/gait/pipeline_settings_table.h"
 #include "core/gait/plan_targets.h"
 #include "core/gait/walk_record_io.h"
 #include "core/io/table.h"
 #include "core/plugin/plugin_loader.h"
+#include "core/study/setting_variables.h"
 
 namespace gaitapp {
 
@@ -64,7 +66,10 @@ std::unique_ptr<Planner> makeStudyPlanner(const StudySpec& study, const Model& m
   std::vector<std::string> known;
   for (const ParamDoc& d : declared) known.push_back(d.name);
   for (const PlanParameter& p : planner->parameters()) known.push_back("bounds." + p.name);
-  rejectUnknownKeys(study.planner, known, "<planner type=\"" + study.plannerType + "\">");
+  for (const PlanParameter& v : planner->variableSettings()) known.push_back("bounds." + v.name);
+  const std::string owner = "<planner type=\"" + study.plannerType + "\">";
+  rejectUnknownBounds(study.planner, known, owner);
+  rejectUnknownKeys(study.planner, known, owner);
   return planner;
 }
 
@@ -77,14 +82,10 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
   const PropertyMap& p = study.pipeline;
   StanceKnee knee;
   bool heightFromLegs = false;
-  // Every <pipeline> setting, once: its key and the field it sets (defaults: PipelineSettings).
-  const std::pair<const char*, double*> numbers[] = {
-      {"foot.clearance", &s.foot.clearance}, {"foot.pitch_ic", &s.foot.pitchIc},     {"foot.pitch_to", &s.foot.pitchTo},
-      {"foot.mtp_to", &s.foot.mtpTo},       {"foot.tip_roll", &s.foot.tipRoll},     {"foot.mtp_return", &s.foot.mtpReturn},
-      {"foot.l_s", &s.foot.lS},             {"foot.apex_time", &s.foot.apexTime},   {"foot.half_width", &s.footHalfWidth},
-      {"ik.kp", &s.ik.kp},                   {"ik.kd", &s.ik.kd},                     {"ik.posture_k", &s.ik.postureK},
-      {"ik.posture_d", &s.ik.postureD},     {"ik.reg_weight", &s.ik.regWeight},
-      {"ik.vertical_momentum_weight", &s.ik.verticalMomentumWeight},
+  // Every <pipeline> setting, once: the numbers of PipelineSettings declared in
+  // core/gait/pipeline_settings_table.h (with the variable ones, whose bounds
+  // setting_variables.h reads), the height-from-legs ones and the flags here.
+  const std::pair<const char*, double*> heightNumbers[] = {
       {"height.knee_ic", &knee.ic},          {"height.knee_peak", &knee.peak},        {"height.knee_min", &knee.min},
       {"height.knee_to", &knee.to},          {"height.peak_at", &knee.peakAt},        {"height.min_at", &knee.minAt},
       {"height.blend", &knee.blend},         {"height.softness", &knee.softness},    {"height.relaxation", &knee.relaxation}};
@@ -94,11 +95,16 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
                                                  {"ik.adapt_sagittal_momentum", &s.adaptSagittalMomentum},
                                                  {"height.from_legs", &heightFromLegs}};
   std::vector<std::string> known;
-  for (const auto& [key, field] : numbers) known.push_back(key);
+  for (const PipelineSettingDef& d : pipelineSettingTable()) known.push_back(d.key);
+  for (const auto& [key, field] : heightNumbers) known.push_back(key);
   for (const auto& [key, field] : flags) known.push_back(key);
   for (const char* key : {"height.iterations", "height.harmonics"}) known.push_back(key);
+  for (const PipelineSettingDef& d : pipelineSettingTable())
+    if (d.variable) known.push_back(std::string("bounds.") + d.key);
+  rejectUnknownBounds(p, known, "<pipeline>");
   rejectUnknownKeys(p, known, "<pipeline>");
-  for (const auto& [key, field] : numbers) *field = p.getDouble(key, *field);
+  for (const PipelineSettingDef& d : pipelineSettingTable()) d.field(s) = p.getDouble(d.key, d.field(s));
+  for (const auto& [key, field] : heightNumbers) *field = p.getDouble(key, *field);
   for (const auto& [key, field] : flags) *field = p.getBool(key, *field);
   if (!(knee.peakAt > 0 && knee.peakAt < knee.minAt && knee.minAt < 1))
     throw InputError(p.locOf(p.has("height.min_at") ? "height.min_at" : "height.peak_at"),
@@ -160,6 +166,7 @@ std::unique_ptr<const Study> compileStudy(const StudySpec& spec, const Registry&
   }
   PipelineSettings healthy = makePipelineSettings(spec, {});
   healthy.footMeasures = foot;
+  study->variables = settingVariables(spec, *study->planner, healthy);  // before any run-in is computed
   PipelineSettings weakened = makePipelineSettings(spec, study->weakness.soForceScale());
   weakened.footMeasures = foot;
   if (spec.reference.present) {

@@ -1,6 +1,7 @@
 #include "core/study/study_summary.h"
 
 #include "core/common/version.h"
+#include "core/gait/weakness_signature.h"
 #include "core/study/study_compile.h"
 #include "core/study/study_run.h"
 
@@ -59,6 +60,27 @@ StudySummary summarizeStudy(const Study& study, const StudyResult& res) {
     o.status = opt->status + (opt->thresholdReached ? " (threshold reached)" : "") + (opt->stalled ? " (stalled)" : "") +
                (opt->interrupted ? " (interrupted: results so far)" : "");
     o.wallSeconds = opt->wallSeconds;
+  }
+  // The weakened group's clinical signature, for each gait (core/gait/weakness_signature.h).
+  const WeaknessSignature sig = weaknessSignature(study.weakness.names);
+  if (!sig.group.empty()) {
+    SignatureSummary& g = s.signature.emplace();
+    g.group = sig.group;
+    g.label = sig.label;
+    for (const SignatureQuantity& q : sig.quantities) g.normal.emplace_back(q.key, q.value(res.normal));
+    if (const GaitResult* patho = res.pathological()) {
+      auto& p = g.pathological.emplace();
+      for (const SignatureQuantity& q : sig.quantities) p.emplace_back(q.key, q.value(*patho));
+    }
+  }
+  // The reported gait's feasibility (docs/study.md, "Feasibility").
+  s.status = res.feasibility.feasible ? "feasible" : "infeasible";
+  FeasibilitySummary& f = s.feasibility.emplace();
+  f.gait = res.optimization ? "pathological" : "normal";
+  for (const FeasibilityViolation& v : res.feasibility.violations) {
+    FeasibilityViolationSummary e{v.quantity, v.joint, v.amount, v.limit, v.unit, std::nullopt};
+    if (v.quantity == "reserve_fraction") e.peakTorque = v.peakTorque;
+    f.violations.emplace_back(v.quantity == "reserve_fraction" ? v.joint : v.quantity, e);
   }
   s.wallSeconds = res.wallSeconds;
   s.schemaVersion = kSummarySchemaVersion;  // which gaitapp wrote it (docs/study.md)

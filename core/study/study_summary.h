@@ -77,6 +77,53 @@ struct OptimizationSummary {
   bool interrupted() const { return status.find("interrupted") != std::string::npos; }
 };
 
+/// One limit the reported gait exceeds (docs/study.md, "Feasibility"); keyed in `violations`
+/// by the joint (reserves) or the quantity (pelvis residuals).
+struct FeasibilityViolationSummary {
+  std::string quantity;  // reserve_fraction, pelvis_residual_moment, pelvis_residual_force
+  std::string joint;     // driven coordinate or "pelvis"
+  double amount = 0, limit = 0;
+  std::string unit;
+  std::optional<double> peakTorque;  // reserves: the joint's peak |torque|, N m
+
+  template <class Self, class V>
+  static void fields(Self& s, V& v) {
+    v("quantity", s.quantity);
+    v("joint", s.joint);
+    v("amount", s.amount);
+    v("limit", s.limit);
+    v("unit", s.unit);
+    v("peak_torque_nm", s.peakTorque);
+  }
+};
+
+/// summary.json's `feasibility` object: which gait was judged and what it exceeds.
+struct FeasibilitySummary {
+  std::string gait;  // "pathological" when the study optimized, else "normal"
+  KeyedList<FeasibilityViolationSummary> violations;
+
+  template <class Self, class V>
+  static void fields(Self& s, V& v) {
+    v("gait", s.gait);
+    v("violations", s.violations);
+  }
+};
+
+/// summary.json's `signature` object (docs/study.md, "Signatures"; core/gait/weakness_signature.h).
+struct SignatureSummary {
+  std::string group, label;
+  KeyedList<double> normal;                   // criterion key -> value
+  std::optional<KeyedList<double>> pathological;
+
+  template <class Self, class V>
+  static void fields(Self& s, V& v) {
+    v("group", s.group);
+    v("label", s.label);
+    v("normal", s.normal);
+    v("pathological", s.pathological);
+  }
+};
+
 /// summary.json.
 struct StudySummary {
   std::string study, model, planner;
@@ -84,6 +131,9 @@ struct StudySummary {
   GaitSummary normal;
   std::optional<GaitSummary> pathological;    // with an <optimizer>
   std::optional<OptimizationSummary> optimization;
+  std::optional<SignatureSummary> signature;  // the weakened group's criteria, when it is one of the five
+  std::optional<std::string> status;          // "feasible" / "infeasible" (absent in files before issue 18)
+  std::optional<FeasibilitySummary> feasibility;
   double wallSeconds = 0;                     // s: the whole study
   // Which gaitapp wrote it; absent in files of schema 1 written before the stamp.
   std::optional<int> schemaVersion;
@@ -98,6 +148,9 @@ struct StudySummary {
     v("normal", s.normal);
     v("pathological", s.pathological);
     v("optimization", s.optimization);
+    v("signature", s.signature);
+    v("status", s.status);
+    v("feasibility", s.feasibility);
     v("wall_s", s.wallSeconds);
     v("schema_version", s.schemaVersion);
     v("gaitapp_version", s.gaitappVersion);

@@ -95,7 +95,8 @@ std::vector<std::string> sweepColumns(const SweepSpec& spec) {
   for (auto f : kGaitFields) c.push_back(std::string("normal_") + jsonKeyOf(f));
   c.push_back("normal_weak_force_integral_ns");
   for (auto f : kGaitFields) c.push_back(std::string("gait_") + jsonKeyOf(f));
-  for (const char* f : {"gait_weak_force_integral_ns", "objective_final", "iterations", "error", "wall_s"}) c.push_back(f);
+  for (const char* f : {"gait_weak_force_integral_ns", "objective_final", "iterations", "feasibility", "error", "wall_s"})
+    c.push_back(f);
   return c;
 }
 
@@ -112,6 +113,8 @@ std::string sweepRow(const SweepSpec& spec, const SweepStudy& study, const Study
   }
   cells.push_back(opt ? num(opt->objectiveFinal) : "-");
   cells.push_back(opt ? num(opt->iterations) : "-");
+  // summary.json's status of the resulting gait (docs/study.md, "Feasibility").
+  cells.push_back(sum && sum->status ? *sum->status : "-");
   cells.push_back(o.status == "ok" ? "-" : oneLine(o.error));
   cells.push_back(o.status.empty() ? "-" : num(o.wallSeconds));
   std::string row;
