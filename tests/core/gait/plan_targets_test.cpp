@@ -86,7 +86,7 @@ TEST_F(PlanTargetsTest, WholeBodyIkFollowsAnEipmCycle) {
     hPeak = std::max({hPeak, std::abs(w.targets.angMom.x()), std::abs(w.targets.angMom.z())});
   }
   std::printf("EIPM cycle %.3f s (%.2f m/s): cog %.3g m, feet %.3g m, h %.3g of peak %.3g; %.1f ms\n",
-              plan->cycleTime(), plan->speed(), cog, foot, h, hPeak, 1e3 * mo.wallSeconds);
+              plan->cycleTime(), plan->speed(), cog.value(), foot.value(), h.value(), hPeak, 1e3 * mo.wallSeconds);
   EXPECT_TRUE(cog.within(1e-3));
   EXPECT_TRUE(foot.within(1e-3));
   EXPECT_TRUE(h.within(0.01 * hPeak));

@@ -101,7 +101,7 @@ TEST_F(WholeBodyIkTest, FollowsSyntheticWalkingTargets) {
   }
   std::printf("whole-body IK, %.2f s: cog %.3g m, h %.3g (peak %.3g), stance foot %.3g m, swing foot %.3g m, "
               "foot rotation %.3g rad; %ld steps, %ld rhs, %.1f ms (%.1f ms per simulated s)\n",
-              t1, cogErr, hErr, hPeak, stanceErr, swingErr, rotErr, mo.steps, mo.rhsEvals,
+              t1, cogErr.value(), hErr.value(), hPeak, stanceErr.value(), swingErr.value(), rotErr.value(), mo.steps, mo.rhsEvals,
               1e3 * mo.wallSeconds, 1e3 * mo.wallSeconds / t1);
   EXPECT_GT(nStance, 0);
   EXPECT_GT(nSwing, 0);
@@ -155,7 +155,7 @@ TEST_F(WholeBodyIkTest, ToesStayFlatAndStillInPushOff) {
     if (std::abs(t - ph.tTo) < 1e-9) mtpAtTo = mo.q(k, g.mtp);
   }
   std::printf("push-off: toes flat phase %d samples, rotation %.3g rad, tip %.3g m; toe-tip roll %d samples, tip %.3g m; "
-              "mtp at toe off %.4f rad\n", nFlat, flatRot, flatPos, nRoll, rollPos, mtpAtTo);
+              "mtp at toe off %.4f rad\n", nFlat, flatRot.value(), flatPos.value(), nRoll, rollPos.value(), mtpAtTo);
   EXPECT_GT(nFlat, 5);
   EXPECT_GT(nRoll, 5);
   EXPECT_TRUE(flatRot.within(1e-3));

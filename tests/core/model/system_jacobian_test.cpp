@@ -98,7 +98,7 @@ void compareWithSimbody(const std::string& path) {
   std::printf("%s system Jacobian: max |J - Simbody| %.2e (max |J| %.2f), max |J u - V| %.2e; allocations "
               "ours %ld, calcSystemJacobian %ld (calcBiasForSystemJacobian %ld); per call ours %.2f us, "
               "calcSystemJacobian %.2f us, %d x multiplyBySystemJacobian %.2f us (bias %.2f us)\n",
-              model->name().c_str(), diff, scale, velDiff, nOurs, nSimbody, nBias, 1e6 * tOurs, 1e6 * tSimbody,
+              model->name().c_str(), diff.value(), scale, velDiff.value(), nOurs, nSimbody, nBias, 1e6 * tOurs, 1e6 * tSimbody,
               model->nu(), 1e6 * tColumns, 1e6 * tBias);
   EXPECT_TRUE(diff.within(1e-13 * std::max(1.0, scale)));
   EXPECT_TRUE(velDiff.within(1e-12));
