@@ -47,7 +47,9 @@ GaitPipeline::GaitPipeline(const Model& model, const Planner& planner, PipelineS
   torso_ = model.bodyIndex("torso");
   if (!settings_.footMeasures) settings_.footMeasures = measureFoot(model);
   settings_.ik.sampleRate = settings_.sampleRate;
-  if (settings_.heightFromLegs) {
+  if (settings_.heightFromLegs && settings_.measuredHeight) {
+    height_ = settings_.measuredHeight;
+  } else if (settings_.heightFromLegs) {
     Eigen::VectorXd p0(planner_.parameters().size());
     for (size_t i = 0; i < planner_.parameters().size(); ++i) p0[i] = planner_.parameters()[i].value;
     measureHeightFromLegs(p0);

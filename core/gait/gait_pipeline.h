@@ -37,6 +37,9 @@ struct PipelineSettings {
   // knee follows `knee` and the legs set the height; every evaluation then plans with that
   // height (PhaseHeight over the half cycle). Unset: the planner's own height profile.
   std::optional<StanceKnee> heightFromLegs;
+  // With heightFromLegs: a height already measured (a variant of a built pipeline reuses its
+  // base's, core/study/setting_variables.cpp) instead of measuring it again.
+  std::shared_ptr<const PhaseHeight> measuredHeight;
   FootMotionParams foot;                 // swing and heel/toe rocker shape
   WholeBodyIkSettings ik;
   ContactSplitSettings contact;

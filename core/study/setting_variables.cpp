@@ -90,6 +90,7 @@ GaitResult evaluateWithSettings(const GaitPipeline& base, const std::vector<Sett
   // The pipeline's settings of x on the base's (which hold the stored steady start: no new run-in).
   PipelineSettings s = base.settings();
   s.steadyStart = false;
+  s.measuredHeight = base.heightFromLegs();  // the height from the legs, measured once
   for (size_t i = 0; i < vars.size(); ++i)
     if (vars[i].owner == SettingVariable::Owner::kPipeline)
       findPipelineSetting(vars[i].key)->field(s) = x[np + static_cast<int>(i)];

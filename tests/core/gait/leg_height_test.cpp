@@ -83,6 +83,11 @@ TEST(HeightFromLegs, StanceKneeFollowsItsTargetInSingleSupport) {
   EXPECT_EQ(a.heightFromLegs()->mean, b.heightFromLegs()->mean);
   EXPECT_EQ(a.heightFromLegs()->cosines, b.heightFromLegs()->cosines);
   EXPECT_EQ(a.heightFromLegs()->sines, b.heightFromLegs()->sines);
+  // A variant given the measured height reuses it instead of measuring again.
+  PipelineSettings reuse = ps;
+  reuse.measuredHeight = a.heightFromLegs();
+  const GaitPipeline c(*e.model, *e.planner, reuse);
+  EXPECT_EQ(c.heightFromLegs().get(), a.heightFromLegs().get());
   PipelineWorkspace ws(a);
   const GaitResult r = a.evaluate(e.p0, ws);
   // In mid single support (the middle third between other-toe-off and opposite contact, where
