@@ -50,9 +50,7 @@ GaitPipeline::GaitPipeline(const Model& model, const Planner& planner, PipelineS
   if (settings_.heightFromLegs && settings_.measuredHeight) {
     height_ = settings_.measuredHeight;
   } else if (settings_.heightFromLegs) {
-    Eigen::VectorXd p0(planner_.parameters().size());
-    for (size_t i = 0; i < planner_.parameters().size(); ++i) p0[i] = planner_.parameters()[i].value;
-    measureHeightFromLegs(p0);
+    measureHeightFromLegs(initialParameters(planner_));
   }
   // A p0 whose run-in cannot be followed (e.g. a knee stretched in the second cycle) leaves
   // the evaluations starting from rest, with a warning in every result.
@@ -68,8 +66,25 @@ GaitPipeline::GaitPipeline(const Model& model, const Planner& planner, PipelineS
 std::unique_ptr<GaitPlan> GaitPipeline::planOf(const Eigen::VectorXd& p) const {
   if (!height_) return planner_.plan(p);
   std::unique_ptr<GaitPlan> plan = planner_.planWithHeight(p, height_);
-  GAITAPP_DEMAND(plan != nullptr, "measureHeightFromLegs checked that the planner takes a height");
+  if (!plan) throw InputError(SourceLoc{"", 0, "height.from_legs"}, "the planner does not take a COG height from the legs");
   return plan;
+}
+
+// The IK settings of a run-in over `cycles` cycles of T from `start` (seed state and sagittal
+// constant; empty seed: from rest), sampled at `rate`: the sagittal constant adapted every half
+// cycle, as in the run-in cycles of an evaluation.
+WholeBodyIkSettings GaitPipeline::runInSettings(double T, int cycles, double rate, const Eigen::VectorXd& seedQ,
+                                                const Eigen::VectorXd& seedU, double seedOffset) const {
+  WholeBodyIkSettings ik = settings_.ik;
+  ik.seedQ = seedQ;
+  ik.seedU = seedU;
+  ik.sagittalOffset = seedOffset;
+  ik.sampleRate = rate;
+  if (settings_.adaptSagittalMomentum) {
+    ik.sagittalPeriod = 0.5 * T;
+    ik.sagittalFreeze = cycles * T;
+  }
+  return ik;
 }
 
 // Two cycles from rest at p0, first with the planner's own height, then with the height the
@@ -78,8 +93,6 @@ std::unique_ptr<GaitPlan> GaitPipeline::planOf(const Eigen::VectorXd& p) const {
 void GaitPipeline::measureHeightFromLegs(const Eigen::VectorXd& p0) {
   constexpr int kRunIn = 2, kPerHalf = 64;
   const StanceKnee& knee = *settings_.heightFromLegs;
-  if (!planner_.planWithHeight(p0, std::make_shared<PhaseHeight>()))
-    throw InputError(SourceLoc{"", 0, "height.from_legs"}, "the planner does not take a COG height from the legs");
   const LegLength leg = measureLegLength(model_);
   Eigen::VectorXd seedQ, seedU;  // each pass starts where the previous one ended
   double seedOffset = settings_.ik.sagittalOffset;
@@ -87,16 +100,8 @@ void GaitPipeline::measureHeightFromLegs(const Eigen::VectorXd& p0) {
     std::unique_ptr<GaitPlan> plan = planOf(p0);
     const double T = plan->cycleTime();
     PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, kRunIn * T, stanceKnee());
-    WholeBodyIkSettings ik = settings_.ik;
-    ik.seedQ = seedQ;
-    ik.seedU = seedU;
-    ik.sagittalOffset = seedOffset;
+    WholeBodyIkSettings ik = runInSettings(T, kRunIn, 2 * kPerHalf / T, seedQ, seedU, seedOffset);
     ik.checkRanges = false;  // a knee past straight here only lowers the next pass's height
-    ik.sampleRate = 2 * kPerHalf / T;
-    if (settings_.adaptSagittalMomentum) {
-      ik.sagittalPeriod = 0.5 * T;
-      ik.sagittalFreeze = kRunIn * T;
-    }
     const WholeBodyMotion wm = solveWholeBodyMotion(model_, targets, 0.0, kRunIn * T, ik);
     LegHeights h = gaitapp::heightFromLegs(model_, *plan, wm, (kRunIn - 1) * T, kPerHalf, knee, leg);
     h.realized.relaxTowards(h.legs, knee.relaxation);
@@ -111,17 +116,12 @@ void GaitPipeline::measureHeightFromLegs(const Eigen::VectorXd& p0) {
 // every half cycle, as in run-in cycles): the state at their end seeds every evaluation.
 void GaitPipeline::storeSteadyStart() {
   constexpr int kRunIn = 2;
-  Eigen::VectorXd p0(planner_.parameters().size());
-  for (size_t i = 0; i < planner_.parameters().size(); ++i) p0[i] = planner_.parameters()[i].value;
-  std::unique_ptr<GaitPlan> plan = planOf(p0);
+  std::unique_ptr<GaitPlan> plan = planOf(initialParameters(planner_));
   const double T = plan->cycleTime();
   PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, kRunIn * T, stanceKnee());
-  WholeBodyIkSettings ik = settings_.ik;
-  ik.sampleRate = 1.0 / T;  // samples at 0, T, 2T
-  if (settings_.adaptSagittalMomentum) {
-    ik.sagittalPeriod = 0.5 * T;
-    ik.sagittalFreeze = kRunIn * T;
-  }
+  // Samples at 0, T, 2T; the seed the study's settings hold (from rest by default).
+  const WholeBodyIkSettings ik =
+      runInSettings(T, kRunIn, 1.0 / T, settings_.ik.seedQ, settings_.ik.seedU, settings_.ik.sagittalOffset);
   const WholeBodyMotion wm = solveWholeBodyMotion(model_, targets, 0.0, kRunIn * T, ik);
   const int last = wm.nframe() - 1;
   settings_.ik.seedQ = wm.q.row(last).transpose();

@@ -85,6 +85,8 @@ class GaitPipeline {
   void storeSteadyStart();  // settings_.ik.seedQ, seed_u, sagittal_offset
   void measureHeightFromLegs(const Eigen::VectorXd& p0);  // height_
   std::unique_ptr<GaitPlan> planOf(const Eigen::VectorXd& p) const;  // with height_ if set
+  WholeBodyIkSettings runInSettings(double T, int cycles, double rate, const Eigen::VectorXd& seedQ,
+                                    const Eigen::VectorXd& seedU, double seedOffset) const;
   std::shared_ptr<const PhaseHeight> height_;  // the height from the legs, or null
   const StanceKnee* stanceKnee() const { return settings_.heightFromLegs ? &*settings_.heightFromLegs : nullptr; }
   std::string steadyStartWarning_;  // why there is no steady start ("" if there is)

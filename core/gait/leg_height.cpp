@@ -37,9 +37,7 @@ LegLength measureLegLength(const Model& model) {
   const int knee = model.coordinateIndex("knee_angle_r");
   if (knee < 0)
     throw InputError(SourceLoc{model.spec().file, 0, "CoordinateSet"}, "height from the legs needs the coordinate knee_angle_r");
-  // Flexion is the knee coordinate's long side (gait2392: negative, Rajagopal: positive).
-  const CoordinateInfo& c = model.coordinates()[knee];
-  const double sign = c.rangeMax + c.rangeMin > 0 ? 1 : -1;
+  const double sign = kneeFlexionSign(model.coordinates()[knee]);
   ModelData d(model);
   Eigen::VectorXd q = model.defaultCoordinates();
   LegLength leg;

@@ -33,9 +33,8 @@ PlanTargets::PlanTargets(const Model& model, const GaitPlan& plan, const FootMot
     FootGeometry g = footGeometryFromModel(model, side[s]);
     std::vector<StancePhase> phases;
     stance_[s] = plan.stancePhases(s, t0, t1);
-    // Flexion is the knee coordinate's long side (gait2392: negative, Rajagopal: positive).
     const int ik = model.coordinateIndex(std::string("knee_angle_") + side[s]);
-    if (ik >= 0) kneeSign_[s] = model.coordinates()[ik].rangeMax + model.coordinates()[ik].rangeMin > 0 ? 1 : -1;
+    if (ik >= 0) kneeSign_[s] = kneeFlexionSign(model.coordinates()[ik]);
     for (const StanceKeyframes& k : stance_[s]) {
       StancePhase p;
       p.tIc = k.tIc;

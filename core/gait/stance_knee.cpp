@@ -5,23 +5,11 @@
 
 namespace gaitapp {
 
-double smoothStep(double x0, double y0, double x1, double y1, double x) {
-  const double s = std::clamp((x - x0) / (x1 - x0), 0.0, 1.0);
-  return y0 + (y1 - y0) * s * s * s * (10 - 15 * s + 6 * s * s);
-}
-
 void smoothStep(double x0, double y0, double x1, double y1, double x, double& y, double& yd, double& ydd) {
   const double L = x1 - x0, s = std::clamp((x - x0) / L, 0.0, 1.0), d = y1 - y0;
   y = y0 + d * s * s * s * (10 - 15 * s + 6 * s * s);
   yd = d * 30 * s * s * (1 - s) * (1 - s) / L;
   ydd = d * 60 * s * (1 - s) * (1 - 2 * s) / (L * L);
-}
-
-double StanceKnee::at(double sigma) const {
-  const double deg = M_PI / 180;
-  if (sigma <= peakAt) return deg * smoothStep(0, ic, peakAt, peak, sigma);
-  if (sigma <= minAt) return deg * smoothStep(peakAt, peak, minAt, min, sigma);
-  return deg * smoothStep(minAt, min, 1, to, sigma);
 }
 
 void StanceKnee::at(double sigma, double& th, double& thd, double& thdd) const {
@@ -34,5 +22,19 @@ void StanceKnee::at(double sigma, double& th, double& thd, double& thdd) const {
     smoothStep(minAt, min, 1, to, sigma, th, thd, thdd);
   th *= deg, thd *= deg, thdd *= deg;
 }
+
+double smoothStep(double x0, double y0, double x1, double y1, double x) {
+  double y, yd, ydd;
+  smoothStep(x0, y0, x1, y1, x, y, yd, ydd);
+  return y;
+}
+
+double StanceKnee::at(double sigma) const {
+  double th, thd, thdd;
+  at(sigma, th, thd, thdd);
+  return th;
+}
+
+double kneeFlexionSign(const CoordinateInfo& knee) { return knee.rangeMax + knee.rangeMin > 0 ? 1 : -1; }
 
 }  // namespace gaitapp

@@ -1,6 +1,8 @@
 #pragma once
 // The stance-knee target of the height from the legs (docs/eipm.md, "Height from the legs";
 // docs/whole_body_ik.md, "The stance knee in single support").
+#include "core/model/model.h"
+
 namespace gaitapp {
 
 /// The stance-knee target: knee flexion over a stance phase, sigma = (t - IC) / (TO - IC),
@@ -24,5 +26,8 @@ struct StanceKnee {
 /// clamped outside), and with its first two derivatives in x.
 double smoothStep(double x0, double y0, double x1, double y1, double x);
 void smoothStep(double x0, double y0, double x1, double y1, double x, double& y, double& yd, double& ydd);
+
+/// The knee coordinate's sign of flexion: its range's long side (gait2392: -1, Rajagopal: +1).
+double kneeFlexionSign(const CoordinateInfo& knee);
 
 }  // namespace gaitapp

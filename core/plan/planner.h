@@ -111,4 +111,12 @@ class Planner {
   }
 };
 
+/// The planner's initial p (each parameter's study value), in parameters() order.
+inline Eigen::VectorXd initialParameters(const Planner& planner) {
+  const auto& params = planner.parameters();
+  Eigen::VectorXd p0(params.size());
+  for (size_t i = 0; i < params.size(); ++i) p0[i] = params[i].value;
+  return p0;
+}
+
 }  // namespace gaitapp

@@ -133,12 +133,7 @@ void loadStudyPlugins(const StudySpec& spec, Registry& registry) {
   for (const auto& lib : spec.pluginLibraries) loadPlugin(registry, lib, SourceLoc{spec.file, 0, "plugins"});
 }
 
-Eigen::VectorXd Study::initialParameters() const {
-  const auto& params = planner->parameters();
-  Eigen::VectorXd p0(params.size());
-  for (size_t i = 0; i < params.size(); ++i) p0[i] = params[i].value;
-  return p0;
-}
+Eigen::VectorXd Study::initialParameters() const { return gaitapp::initialParameters(*planner); }
 
 std::unique_ptr<const Study> compileStudy(const StudySpec& spec, const Registry& registry) {
   auto study = std::make_unique<Study>();

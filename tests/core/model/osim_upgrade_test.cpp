@@ -10,6 +10,7 @@
 #include "core/model/model_data.h"
 #include "core/model/osim_reader.h"
 #include "core/muscle/muscle_paths.h"
+#include "one_coordinate_path.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -85,19 +86,6 @@ const char* kPendulum30 = R"(<?xml version="1.0" encoding="UTF-8" ?>
 </OpenSimDocument>
 )";
 
-struct Eval {
-  double length, momentArm, mass;
-};
-
-Eval evaluate(const Model& m, double q) {
-  ModelData d(m);
-  PathData p(m);
-  Eigen::VectorXd qq(1), u = Eigen::VectorXd::Zero(1);
-  qq[0] = q;
-  setCoordinatesAndSpeeds(m, d, qq, u);
-  computeMusclePaths(m, d, p);
-  return {p.length[0], p.momentArm(0, 0), m.totalMass()};
-}
 
 TEST(OsimUpgrade, OpenSim30PendulumEqualsThe40File) {
   auto m30 = Model::build(readOsimText(kPendulum30, "pendulum30.osim"), test::builtinRegistry());
@@ -105,10 +93,10 @@ TEST(OsimUpgrade, OpenSim30PendulumEqualsThe40File) {
   ASSERT_EQ(m30->ncoord(), 1);
   EXPECT_TRUE(m30->coordinates()[0].clamped);
   for (double q : {-0.7, 0.0, 0.4}) {
-    const Eval a = evaluate(*m30, q), b = evaluate(*m40, q);
+    const test::PathAt a = test::onePathAt(*m30, q), b = test::onePathAt(*m40, q);
     EXPECT_EQ(a.length, b.length);
     EXPECT_EQ(a.momentArm, b.momentArm);
-    EXPECT_EQ(a.mass, b.mass);
+    EXPECT_EQ(m30->totalMass(), m40->totalMass());
   }
 }
 

@@ -12,6 +12,7 @@
 #include "core/model/model_data.h"
 #include "core/model/osim_reader.h"
 #include "core/muscle/muscle_paths.h"
+#include "one_coordinate_path.h"
 #include "test_support.h"
 
 namespace gaitapp {
@@ -51,19 +52,8 @@ std::unique_ptr<Model> pulley(const std::string& quadrant, const std::string& cy
   return Model::build(readOsimText(t, "pulley.osim"), test::builtinRegistry());
 }
 
-struct Eval {
-  double length, momentArm;
-};
-
-Eval at(const Model& m, double q) {
-  ModelData d(m);
-  PathData p(m);
-  Eigen::VectorXd qq(1), u = Eigen::VectorXd::Zero(1);
-  qq[0] = q;
-  setCoordinatesAndSpeeds(m, d, qq, u);
-  computeMusclePaths(m, d, p);
-  return {p.length[0], p.momentArm(0, 0)};
-}
+using test::PathAt;
+PathAt at(const Model& m, double q) { return test::onePathAt(m, q); }
 
 TEST(PathWrapping, PulleyMomentArmIsTheRadiusWhileWrapped) {
   auto m = pulley("all");
@@ -74,7 +64,7 @@ TEST(PathWrapping, PulleyMomentArmIsTheRadiusWhileWrapped) {
   EXPECT_NEAR(at(*m, -0.2).momentArm, -0.039977598428, 1e-11);
   EXPECT_NEAR(at(*m, 0.2674).length, 0.594981517, 1e-9);
   for (double q : {-0.2, -0.1, 0.02, 0.05, 0.15}) {
-    const Eval e = at(*m, q);
+    const PathAt e = at(*m, q);
     // The insertion sits 0.02 m off the plane: the wrap is a helix, its moment arm about the
     // pin is still the radius projected on the plane normal to the axis.
     const double h = 1e-6;
@@ -84,7 +74,7 @@ TEST(PathWrapping, PulleyMomentArmIsTheRadiusWhileWrapped) {
     EXPECT_NEAR(e.momentArm, fd, 1e-8);
   }
   // The straight path (far from the drum): the moment arm is the distance from the pin to the line.
-  const Eval far = at(*m, 1.2);
+  const PathAt far = at(*m, 1.2);
   EXPECT_GT(std::abs(far.momentArm), 0.1);
 }
 
@@ -96,7 +86,7 @@ TEST(PathWrapping, PlanarPulleyIsExact) {
     for (auto& p : f.path.points) p.location.z() = 0;
   auto planar = Model::build(spec, test::builtinRegistry());
   for (double q : {-0.2, -0.05, 0.1}) {
-    const Eval e = at(*planar, q);
+    const PathAt e = at(*planar, q);
     const double h = 1e-6;
     const double fd = -(at(*planar, q + h).length - at(*planar, q - h).length) / (2 * h);
     EXPECT_NEAR(std::abs(e.momentArm), kRadius, 1e-12);
@@ -117,7 +107,7 @@ TEST(PathWrapping, LengthIsContinuousWhereThePathStartsTouching) {
   int changes = 0;
   bool wrappedPrev = std::abs(std::abs(at(*m, 0.1).momentArm) - kRadius) < 1e-3;
   for (double q = 0.1 + 1e-4; q < 0.5; q += 1e-4) {
-    const Eval e = at(*m, q);
+    const PathAt e = at(*m, q);
     EXPECT_LE(std::abs(e.length - prev), 0.31 * 1e-4 + 1e-7) << "q = " << q;
     const bool wrapped = std::abs(std::abs(e.momentArm) - kRadius) < 1e-3;
     if (wrapped != wrappedPrev) ++changes;
@@ -131,7 +121,7 @@ TEST(PathWrapping, QuadrantKeepsThePathOnItsSide) {
   // +y: the path may only wrap over the drum's upper half; -y: the lower half. Both give a
   // moment arm of magnitude R, of opposite signs, at q = 0.
   auto up = pulley("+y"), down = pulley("-y");
-  const Eval eu = at(*up, 0.0), ed = at(*down, 0.0);
+  const PathAt eu = at(*up, 0.0), ed = at(*down, 0.0);
   EXPECT_NEAR(std::abs(eu.momentArm), kRadius, 2e-4);
   EXPECT_NEAR(std::abs(ed.momentArm), kRadius, 2e-4);
   EXPECT_LT(eu.momentArm * ed.momentArm, 0.0);
