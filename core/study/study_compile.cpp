@@ -184,6 +184,7 @@ std::unique_ptr<const Study> compileStudy(const StudySpec& spec, const Registry&
   }
   study->model = std::move(model);
   study->healthy = std::make_unique<GaitPipeline>(*study->model, *study->planner, std::move(healthy));
+  weakened.measuredHeight = study->healthy->heightFromLegs();  // same kinematics: measured once
   study->weakened = std::make_unique<GaitPipeline>(*study->model, *study->planner, std::move(weakened));
   return study;
 }
