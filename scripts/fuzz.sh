@@ -4,6 +4,9 @@
 # New interesting inputs go to build-fuzz/corpus/<target>/ (not committed); crashes are
 # written to build-fuzz/crashes/. Usage: scripts/fuzz.sh [seconds] [target...]
 # GAITAPP_FUZZ_RUNS=N also stops each target after N executions (the long run: 1000000).
+# The mutation seed is fixed (GAITAPP_FUZZ_SEED, default 1) so that the smoke run of CI walks
+# the same inputs as the proof run before it (a slower machine walks a prefix of them); an
+# exploratory run sets another seed (GAITAPP_FUZZ_SEED=0: libFuzzer picks one).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_PER_TARGET="${1:-60}"
@@ -31,7 +34,11 @@ for t in "${TARGETS[@]}"; do
   echo "== $t: ${SECONDS_PER_TARGET}s"
   "build-fuzz/tests/fuzz/$t" "build-fuzz/corpus/$t" "tests/fuzz/corpus/$t" \
     -max_total_time="$SECONDS_PER_TARGET" -max_len=16384 -timeout=10 -rss_limit_mb=2048 \
-    ${GAITAPP_FUZZ_RUNS:+-runs="$GAITAPP_FUZZ_RUNS"} \
-    -artifact_prefix="build-fuzz/crashes/$t-" -print_final_stats=1 2>&1 | tail -n 25 || status=1
+    -seed="${GAITAPP_FUZZ_SEED:-1}" ${GAITAPP_FUZZ_RUNS:+-runs="$GAITAPP_FUZZ_RUNS"} \
+    -artifact_prefix="build-fuzz/crashes/$t-" -print_final_stats=1 >"build-fuzz/$t.log" 2>&1 || status=1
+  # The cause of a finding (the abort's message, a sanitizer report) comes first in the log;
+  # the stack and libFuzzer's statistics after it.
+  grep -m 5 -E "fuzz finding|ERROR: |runtime error|terminate called|what\(\)" "build-fuzz/$t.log" || true
+  tail -n 12 "build-fuzz/$t.log"
 done
 exit $status

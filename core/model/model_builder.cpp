@@ -3,6 +3,7 @@
 
 #include "core/common/simtk_eigen.h"
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <map>
 
@@ -134,6 +135,31 @@ SimTK::Inertia physicalInertia(const BodySpec& b, std::vector<std::string>& warn
   return SimTK::Inertia(SimTK::Vec3(M(0, 0), M(1, 1), M(2, 2)), SimTK::Vec3(M(0, 1), M(0, 2), M(1, 2)));
 }
 
+// The inertia about the body origin that Simbody stores. Simbody shifts it back to the mass
+// centre (MassProperties::calcCentralInertia) and checks the result; when the shift term
+// m |c|^2 dwarfs the central inertia (a hostile mass of 1e20 kg, a mass centre 1e20 m away),
+// rounding loses the inertia and Simbody would reject it deep inside the build. The round
+// trip is done here first, so the error names the body, its mass and mass centre.
+SimTK::Inertia originInertia(const BodySpec& b, const SimTK::Vec3& com, const SimTK::Inertia& Icom) {
+  auto formatNumber = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return std::string(buf);
+  };
+  SimTK::Inertia Io = Icom.shiftFromMassCenter(com, b.mass);
+  try {
+    SimTK::Inertia back = Io;
+    back -= SimTK::Inertia(com, b.mass);
+  } catch (const SimTK::Exception::Base&) {
+    const SourceLoc& where = b.inertiaLoc.file.empty() ? b.loc : b.inertiaLoc;
+    throw InputError(where, "body '" + b.name + "': mass " + formatNumber(b.mass) + " kg at mass_center " +
+                                formatNumber(com[0]) + " " + formatNumber(com[1]) + " " + formatNumber(com[2]) +
+                                " m is too large for its inertia: the shift to the body origin loses the "
+                                "inertia to rounding");
+  }
+  return Io;
+}
+
 }  // namespace
 
 class ModelBuilder {
@@ -243,7 +269,7 @@ class ModelBuilder {
     checkInertia(b);
     SimTK::Vec3 com = toVec3(b.massCenter);
     SimTK::Inertia Icom = physicalInertia(b, model_->warnings_);
-    SimTK::Body::Rigid body(SimTK::MassProperties(b.mass, com, Icom.shiftFromMassCenter(com, b.mass)));
+    SimTK::Body::Rigid body(SimTK::MassProperties(b.mass, com, originInertia(b, com, Icom)));
     SimTK::MobilizedBody& parent = model_->matter_->updMobilizedBody(model_->bodies_[parentIndex].mobod);
     SimTK::Transform X_PF = transformOf(j.parent), X_BM = transformOf(j.child);
     SimTK::MobilizedBodyIndex mi;
