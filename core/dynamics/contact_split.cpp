@@ -10,6 +10,13 @@ namespace gaitapp {
 
 namespace {
 SimTK::Vec3 toVec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
+
+// Cubic smoothstep clamped to [0, 1]: 0 for x <= 0, 1 for x >= 1, C1.
+double smoothStep01(double x) {
+  if (x <= 0) return 0;
+  if (x >= 1) return 1;
+  return x * x * (3 - 2 * x);
+}
 }  // namespace
 
 GroundWrench wrenchAtCentreOfPressure(const Eigen::Vector3d& force, const Eigen::Vector3d& momentAboutOrigin,
@@ -137,7 +144,7 @@ bool ContactSplitter::solveBoxLeastSquares() {
 }
 
 bool ContactSplitter::solve(ModelData& data, const Eigen::VectorXd& udot, const std::array<bool, 2>& stance,
-                            Eigen::VectorXd& tau, std::array<FootLoad, 2>& loads) {
+                            Eigen::VectorXd& tau, std::array<FootLoad, 2>& loads, const DoubleSupportShare& share) {
   const int nc = model_.ncoord();
   const SimTK::SimbodyMatterSubsystem& matter = model_.matter();
   inverseDynamics(model_, data, id_, udot, {}, tau0_);
@@ -148,31 +155,36 @@ bool ContactSplitter::solve(ModelData& data, const Eigen::VectorXd& udot, const 
       return toEigen(mb.getBodyTransform(data.state) * toVec3(bp.point));
     };
     for (int k = 0; k < kCorners; ++k) cornersG_[s][k] = ground(f.corners[k]);
-    // The lowest corners can push when the foot is in stance.
+    // The lowest corners can push when the foot is in stance, with a bound that falls
+    // smoothly to zero at contactHeight above the lowest corner.
     double lowest = 1e9;
     for (int k = 0; k < kCorners; ++k) lowest = std::min(lowest, cornersG_[s][k].y());
     const int base = s * kPerFoot;
-    auto touches = [&](int k) {
-      return stance[s] && cornersG_[s][k].y() <= std::max(lowest, 0.0) + settings_.contactHeight;
+    auto reach = [&](int k) {  // 1 on the ground .. 0 at (and above) the band's top
+      const double x = (cornersG_[s][k].y() - std::max(lowest, 0.0)) / settings_.contactHeight;
+      return stance[s] ? 1.0 - smoothStep01(x) : 0.0;
     };
-    bool heelDown = false;
-    for (int k = 0; k < FootContact::kHeelCorners; ++k) heelDown = heelDown || touches(k);
+    // The heel's part: 1 with a heel corner on the ground, 0 with both above the band.
+    double heelDown = 0;
+    for (int k = 0; k < FootContact::kHeelCorners; ++k) heelDown = std::max(heelDown, reach(k));
+    heelUp_[s] = 1.0 - heelDown;
     for (int k = 0; k < kCorners; ++k) {
       // The forefoot pad lies inside the heel-ball support while the heel is down: it pushes
-      // only with the heel up (redundant corners made the active set cycle).
-      const bool active = touches(k) && !(heelDown && k >= FootContact::kPadCorner);
+      // only as the heel comes up (redundant corners made the active set cycle).
+      const double cap = reach(k) * (k >= FootContact::kPadCorner ? heelUp_[s] : 1.0);
       lb_[base + k] = 0;
-      ub_[base + k] = active ? SimTK::Infinity : 0;
+      ub_[base + k] = cap > 0 ? settings_.cornerCapacity * cap : 0;
     }
     for (int k = kCorners; k < kPerFoot; ++k) {
       lb_[base + k] = stance[s] ? -SimTK::Infinity : 0;
       ub_[base + k] = stance[s] ? SimTK::Infinity : 0;
     }
-    // Horizontal forces and the free moment act at ground level under the loaded part's centre.
-    const BodyPoint& cb = heelDown ? f.center : f.toesCenter;
-    centerBody_[s] = cb.body;
-    centerG_[s] = ground(cb);
+    // Horizontal forces and the free moment act at ground level under the loaded part's
+    // centre: calcn's, moving to the toes' as the heel comes up (split between the two bodies).
+    centerG_[s] = ground(f.center);
     centerG_[s].y() = 0;
+    toesCenterG_[s] = ground(f.toesCenter);
+    toesCenterG_[s].y() = 0;
     // Columns: generalized force of each unit contact force (J^T F) on its body.
     auto column = [&](int k, int body, const Eigen::Vector3d& point, const Eigen::Vector3d& force,
                       const Eigen::Vector3d& torque) {
@@ -189,12 +201,37 @@ bool ContactSplitter::solve(ModelData& data, const Eigen::VectorXd& udot, const 
       p.y() = std::max(p.y(), 0.0);
       column(k, f.corners[k].body, p, Eigen::Vector3d::UnitY(), Eigen::Vector3d::Zero());
     }
-    column(kCorners, cb.body, centerG_[s], Eigen::Vector3d::UnitX(), Eigen::Vector3d::Zero());
-    column(kCorners + 1, cb.body, centerG_[s], Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero());
-    column(kCorners + 2, cb.body, centerG_[s], Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY());
+    // The shared unknowns: a part 1 - heelUp on calcn's centre, heelUp on the toes' centre.
+    auto sharedColumn = [&](int k, const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
+      const double b = heelUp_[s];
+      column(k, f.toesCenter.body, toesCenterG_[s], b * force, b * torque);
+      const Eigen::VectorXd toesPart = B_.col(base + k);
+      column(k, f.center.body, centerG_[s], (1 - b) * force, (1 - b) * torque);
+      B_.col(base + k) += toesPart;
+    };
+    sharedColumn(kCorners, Eigen::Vector3d::UnitX(), Eigen::Vector3d::Zero());
+    sharedColumn(kCorners + 1, Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero());
+    sharedColumn(kCorners + 2, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY());
   }
   H_.noalias() = B_.transpose() * w_.asDiagonal() * B_;
   H_.diagonal().array() += settings_.forceRegularization;
+  // Double support: the leading foot carries `share` of the total, row r'f = (1 - S) F_lead -
+  // S F_trail = 0 for the vertical and both horizontal forces, weighted (docs/gait_pipeline.md).
+  if (share.lead >= 0 && stance[0] && stance[1]) {
+    const int lead = share.lead, trail = 1 - lead;
+    const double S = share.share;
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(2 * kPerFoot);
+    for (int row = 0; row < 3; ++row) {
+      r.setZero();
+      if (row == 0) {
+        for (int k = 0; k < kCorners; ++k) r[lead * kPerFoot + k] = 1 - S, r[trail * kPerFoot + k] = -S;
+      } else {
+        r[lead * kPerFoot + kCorners + row - 1] = 1 - S;
+        r[trail * kPerFoot + kCorners + row - 1] = -S;
+      }
+      H_.noalias() += settings_.shareWeight * r * r.transpose();
+    }
+  }
   g_.noalias() = -(B_.transpose() * (w_.asDiagonal() * tau0_));
   const bool ok = solveBoxLeastSquares();
   tau = tau0_ - B_ * x_;
@@ -214,8 +251,11 @@ bool ContactSplitter::solve(ModelData& data, const Eigen::VectorXd& udot, const 
           p.y() = std::max(p.y(), 0.0);
           bodyLoads_.push_back(BodyLoad{feet_[s].corners[k].body, Eigen::Vector3d(0, x_[base + k], 0), p, Eigen::Vector3d::Zero()});
         }
-      bodyLoads_.push_back(BodyLoad{centerBody_[s], Eigen::Vector3d(x_[base + kCorners], 0, x_[base + kCorners + 1]),
-                                    centerG_[s], Eigen::Vector3d(0, x_[base + kCorners + 2], 0)});
+      const Eigen::Vector3d Fh(x_[base + kCorners], 0, x_[base + kCorners + 1]);
+      const Eigen::Vector3d Mv(0, x_[base + kCorners + 2], 0);
+      const double b = heelUp_[s];
+      if (b < 1) bodyLoads_.push_back(BodyLoad{feet_[s].center.body, (1 - b) * Fh, centerG_[s], (1 - b) * Mv});
+      if (b > 0) bodyLoads_.push_back(BodyLoad{feet_[s].toesCenter.body, b * Fh, toesCenterG_[s], b * Mv});
     }
     // Force and moment about the ground origin: the whole foot, and by body (calcn, toes).
     Eigen::Vector3d F = Eigen::Vector3d::Zero(), M = Eigen::Vector3d::Zero();
@@ -231,7 +271,7 @@ bool ContactSplitter::solve(ModelData& data, const Eigen::VectorXd& udot, const 
       Mb[part] += m;
     }
     FootLoad& l = loads[s];
-    Eigen::Vector3d centre = centerG_[s];
+    Eigen::Vector3d centre = heelUp_[s] > 0.5 ? toesCenterG_[s] : centerG_[s];
     const GroundWrench whole = wrenchAtCentreOfPressure(F, M, centre, minVertical);
     l.force = F;
     l.loaded = F.y() > minVertical;

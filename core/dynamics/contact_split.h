@@ -46,6 +46,19 @@ struct ContactSplitSettings {
   double pelvisWeight = 1e4;        // w for the 6 pelvis coordinates (residuals), others 1
   double forceRegularization = 1e-3;// eps on contact forces in body weights (f / m g)^2
   double contactHeight = 0.01;      // a corner this close to the ground can push, m
+  // A corner's force bound falls smoothly from cornerCapacity (on the ground) to 0 at
+  // contactHeight above the foot's lowest corner, so that a corner entering or leaving the
+  // contact band takes or sheds its load gradually (docs/gait_pipeline.md, "Continuous split").
+  double cornerCapacity = 3.0;      // body weights
+  double shareWeight = 3e5;         // weight of the double-support share rows, 1/(body weight)^2
+};
+
+/// The double support at one frame: the leading foot (the one that touched down last) carries
+/// `share` of the feet's total force (vertical and horizontal), the trailing one 1 - share.
+/// lead < 0: no prescribed share (single support, or a free split).
+struct DoubleSupportShare {
+  int lead = -1;       // 0 right, 1 left
+  double share = 0;    // 0 at the leading foot's contact .. 1 at the trailing foot's toe off
 };
 
 /// Length of the forefoot pad behind the ball line (defaultFootContacts), m.
@@ -88,7 +101,7 @@ class ContactSplitter {
   /// Returns false if the active-set iteration hit its cap (the result is then the last
   /// feasible iterate).
   bool solve(ModelData& data, const Eigen::VectorXd& udot, const std::array<bool, 2>& stance,
-             Eigen::VectorXd& tau, std::array<FootLoad, 2>& loads);
+             Eigen::VectorXd& tau, std::array<FootLoad, 2>& loads, const DoubleSupportShare& share = {});
 
   /// Forgets the previous solution (the next solve starts from zero contact forces).
   void resetWarmStart() { x_.setZero(); }
@@ -113,8 +126,9 @@ class ContactSplitter {
   SimTK::Vector_<SimTK::SpatialVec> bodyForces_;
   SimTK::Vector mobility_;
   std::array<std::array<Eigen::Vector3d, kCorners>, 2> cornersG_;  // corner positions in ground
-  std::array<Eigen::Vector3d, 2> centerG_;                          // where the horizontal forces act, ground
-  std::array<int, 2> centerBody_ = {-1, -1};                        // body carrying them
+  std::array<Eigen::Vector3d, 2> centerG_, toesCenterG_;            // where the horizontal forces act, ground
+  std::array<double, 2> heelUp_ = {0, 0};  // 0 heel down .. 1 heel up: the part of the horizontal
+                                           // forces and free moment on the toes (the rest on calcn)
   std::vector<BodyLoad> bodyLoads_;
 };
 

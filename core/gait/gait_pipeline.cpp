@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/dynamics/sampled_motion.h"
+#include "core/gait/double_support_share.h"
 #include "core/gait/leg_height.h"
 #include "core/gait/plan_targets.h"
 
@@ -208,7 +209,7 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
   std::array<FootLoad, 2> loads;
   double peakL = 1e-9;
   PlanSample ps;
-  std::vector<Eigen::Vector3d> stanceStart(2);
+  const DoubleSupportShares shares(*plan, 0.0, t1);
   for (int i = 0; i < nf; ++i) {
     const int k = frames[i];
     const double t = wm.time[k];
@@ -241,7 +242,7 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
     }
 
     // 3. Ground reaction split (and joint torques), then static optimization.
-    if (!ws.splitter.solve(data, udot, wm.stance[k], tau, loads))
+    if (!ws.splitter.solve(data, udot, wm.stance[k], tau, loads, shares.at(t, wm.stance[k])))
       r.warnings.push_back("ground-force split at t=" + std::to_string(t) + " s: active-set iteration limit");
     r.tau.row(i) = tau.transpose();
     for (int s = 0; s < 2; ++s) {

@@ -9,6 +9,7 @@
 
 #include "core/common/error.h"
 #include "core/model/model_data.h"
+#include "core/plan/vertical_motion.h"
 
 namespace gaitapp {
 
@@ -22,6 +23,30 @@ void hermite(double t0, double p0, double v0, double t1, double p1, double v1, d
   p = (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * T * v0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * T * v1;
   v = ((6 * s2 - 6 * s) * p0 + (3 * s2 - 4 * s + 1) * T * v0 + (-6 * s2 + 6 * s) * p1 + (3 * s2 - 2 * s) * T * v1) / T;
   a = ((12 * s - 6) * p0 + (6 * s - 4) * T * v0 + (-12 * s + 6) * p1 + (6 * s - 2) * T * v1) / (T * T);
+}
+
+// Second derivative at its end of the cubic Hermite on an interval of length T through (p0, v0)
+// and (p1, v1).
+double hermiteEndAcc(double T, double p0, double v0, double p1, double v1) {
+  return (6 * (p0 - p1) + (2 * v0 + 4 * v1) * T) / (T * T);
+}
+
+// Quintic Hermite on [t0, t1] through (p0, v0, a0) and (p1, v1, a1): value, rate, second
+// derivative (docs/whole_body_ik.md section 2, "Continuous accelerations").
+void hermite5(double t0, double p0, double v0, double a0, double t1, double p1, double v1, double a1, double t,
+              double& p, double& v, double& a) {
+  const HeightSample h = quinticJoin(t0, HeightSample{p0, v0, a0}, t1, HeightSample{p1, v1, a1}, t);
+  p = h.z;
+  v = h.zd;
+  a = h.zdd;
+}
+
+// A rotation angle from rest at t0 (zero rate and acceleration) to (angle, rate) at t1, ending
+// with the acceleration of the cubic Hermite between the same end values: the cubic, less its
+// acceleration at the start (a quintic Hermite).
+void fromRest(double t0, double t1, double angle, double rate, double t, double& p, double& v, double& a) {
+  const double T = t1 - t0;
+  hermite5(t0, 0, 0, 0, t1, angle, rate, hermiteEndAcc(T, 0, 0, angle, rate), t, p, v, a);
 }
 
 // Quintic smoothstep 0 -> 1 on [t0, t1] with zero rate and acceleration at both ends.
@@ -132,6 +157,8 @@ FootTrajectory::FootTrajectory(FootGeometry geometry, FootMotionParams params, s
   rate_to_.assign(phases_.size(), 0.0);
   phid_to_.assign(phases_.size(), 0.0);
   psid_to_.assign(phases_.size(), 0.0);
+  phidd_to_.assign(phases_.size(), 0.0);
+  psidd_to_.assign(phases_.size(), 0.0);
   for (size_t k = 0; k < phases_.size(); ++k) {
     const StancePhase& p = phases_[k];
     GAITAPP_THROW_UNLESS(p.tIc < p.tFf && p.tFf <= p.tHr && p.tHr < p.tTo, loc,
@@ -146,12 +173,23 @@ FootTrajectory::FootTrajectory(FootGeometry geometry, FootMotionParams params, s
     pushOff(Eigen::Vector3d::Zero(), par_.mtpTo, roll ? 0.0 : 1.0, 0, psi_to_, roll ? 1.0 : 0.0, 0, unit);
     const double rate = v0 / unit.v.x();
     const double angle = roll ? psi_to_ : par_.mtpTo, span = (roll ? par_.tipRoll : 1.0) * (p.tTo - p.tHr);
-    GAITAPP_THROW_UNLESS(rate > 0 && rate * span < 3 * angle, (SourceLoc{"", 0, "foot.l_s"}),
+    // The rotation from rest must be monotone (no back-roll before lift-off).
+    bool monotone = rate > 0;
+    for (int i = 1; i < 64 && monotone; ++i) {
+      double a, v, acc;
+      fromRest(0, span, angle, rate, span * i / 64.0, a, v, acc);
+      monotone = v > 0;
+    }
+    GAITAPP_THROW_UNLESS(monotone, (SourceLoc{"", 0, "foot.l_s"}),
                          phaseName(k) + ": lift-off speed l_s/T_swing = " + std::to_string(v0) +
                              " m/s is too fast for the " + (roll ? "toe-tip roll" : "heel rise") +
                              " (lower l_s, or raise |pitch_to| - mtp_to or tip_roll)");
     (roll ? psid_to_[k] : phid_to_[k]) = rate;
     rate_to_[k] = rate;
+    // Their accelerations at TO (the swing starts with them: accelerations continuous).
+    const double T = p.tTo - p.tHr, S = par_.tipRoll * T;
+    phidd_to_[k] = hermiteEndAcc(T, 0, 0, par_.mtpTo, phid_to_[k]);
+    psidd_to_[k] = roll ? hermiteEndAcc(S, 0, 0, psi_to_, psid_to_[k]) : 0.0;
   }
   // Toe-off states and swing apex heights (need the toe-off rates above; the apex search
   // evaluates swing orientations, which do not read apex_).
@@ -243,11 +281,12 @@ void FootTrajectory::pushOff(const Eigen::Vector3d& heelFlat, double phi, double
 }
 
 void FootTrajectory::pushOffAngles(const StancePhase& ph, int k, double t, double* phi, double* psi) const {
-  // phi: mtp dorsiflexion over [HR, TO]; psi: toe-tip roll over [t_sw, TO]; cubic Hermite, at rest at the start.
-  hermite(ph.tHr, 0, 0, ph.tTo, par_.mtpTo, phid_to_[k], t, phi[0], phi[1], phi[2]);
+  // phi: mtp dorsiflexion over [HR, TO]; psi: toe-tip roll over [t_sw, TO]; from rest (zero
+  // rate and acceleration) at the start.
+  fromRest(ph.tHr, ph.tTo, par_.mtpTo, phid_to_[k], t, phi[0], phi[1], phi[2]);
   const double tsw = tipRollStart(ph);
   if (psi_to_ > 1e-12 && t > tsw)
-    hermite(tsw, 0, 0, ph.tTo, psi_to_, psid_to_[k], t, psi[0], psi[1], psi[2]);
+    fromRest(tsw, ph.tTo, psi_to_, psid_to_[k], t, psi[0], psi[1], psi[2]);
   else
     psi[0] = psi[1] = psi[2] = 0;
 }

@@ -138,6 +138,7 @@ class FootTrajectory {
   std::vector<StancePhase> phases_;
   std::vector<double> rate_to_;      // calcn rotation rate at each TO, rad/s
   std::vector<double> phid_to_, psid_to_;  // mtp and tip-roll rates at each TO, rad/s
+  std::vector<double> phidd_to_, psidd_to_;  // their accelerations at each TO, rad/s^2
   double psi_to_ = 0;                // toe-tip pitch at TO, |pitch_to| - mtp_to, rad
   std::vector<double> apex_;         // heel height at the swing apex after phase k, m
   std::vector<FootState> toeOff_;    // foot state at each TO (start of the following swing)

@@ -3,6 +3,7 @@
 // corners that touch the ground, a swing foot carries nothing, and in the toe-tip roll both
 // tip corners stay on the ground (the tip line is the roll line of FootTrajectory).
 #include <algorithm>
+#include <cstdio>
 
 #include "core/dynamics/contact_split.h"
 #include "core/gait/gait_pipeline.h"
@@ -74,6 +75,27 @@ TEST_F(ContactSplitTest, FeetPushThroughACentreOfPressureUnderTheirTouchingCorne
     }
   }
   EXPECT_GT(loaded, result->motion.q.rows());  // both feet loaded in double support
+}
+
+// The split is continuous through the contact events (docs/gait_pipeline.md, "Continuous
+// split"): each foot's vertical force changes by at most a quarter of the body weight from one
+// 10 ms frame to the next (before session 7: 0.44 body weights, 323 N, at toe off, where the
+// trailing foot dropped its load in one frame), and the leading foot takes its load from
+// (nearly) zero at its contact.
+TEST_F(ContactSplitTest, NoFootLoadJumpsAtTheContactEvents) {
+  const double weight = model->totalMass() * 9.80665;
+  const int nf = static_cast<int>(result->motion.q.rows());
+  double worst = 0;
+  for (int s = 0; s < 2; ++s)
+    for (int k = 0; k + 1 < nf; ++k) {
+      const double d = std::abs(result->feet[s].force(k + 1, 1) - result->feet[s].force(k, 1));
+      worst = std::max(worst, d / weight);
+      // The first frame of a stance: the foot has just touched down.
+      if (!result->stance[k][s] && result->stance[k + 1][s])
+        EXPECT_LT(result->feet[s].force(k + 1, 1), 0.2 * weight) << "foot " << s << " at frame " << k + 1;
+    }
+  std::printf("largest per-frame change of a foot's vertical force: %.3f body weights\n", worst);
+  EXPECT_LT(worst, 0.25);
 }
 
 // In the toe-tip roll (heel and ball corners up, the foot on its tip) both tip corners are on

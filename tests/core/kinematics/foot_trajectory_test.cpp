@@ -119,6 +119,30 @@ TEST_F(FootTrajectoryTest, PoseAndVelocityAreContinuousAtKeyframes) {
   EXPECT_EQ(n, 11);
 }
 
+// The stance keyframes inside the stance phase start each rotation from rest with zero
+// acceleration (the landing quintic, the mtp dorsiflexion and the toe-tip roll from rest), so
+// the heel's acceleration, the angular acceleration and the mtp acceleration are continuous
+// at foot flat, heel rise and the start of the tip roll (the cubic before session 7 jumped
+// by its start acceleration (6 angle - 2 rate span) / span^2 at HR and t_sw).
+TEST_F(FootTrajectoryTest, AccelerationsAreContinuousAtFootFlatHeelRiseAndTipRollStart) {
+  const FootTrajectory ft = make();
+  const double e = 1e-9;
+  int n = 0;
+  for (const StancePhase& p : phases())
+    for (double tk : {p.tFf, p.tHr, ft.tipRollStart(p)}) {
+      FootState a, b;
+      ft.eval(tk - e, a);
+      ft.eval(tk + e, b);
+      // (2e-9 s apart: the jerk moves them by ~1e-5; the cubic's jumps were 5-60 rad/s^2.)
+      EXPECT_LT((a.a - b.a).norm(), 1e-3) << "t = " << tk;
+      EXPECT_LT((a.alpha - b.alpha).norm(), 1e-3) << "t = " << tk;
+      EXPECT_LT(std::abs(a.mtpA - b.mtpA), 1e-3) << "t = " << tk;
+      if (tk <= p.tHr) EXPECT_LT(b.alpha.norm() + std::abs(b.mtpA), 1e-3) << "t = " << tk;  // at rest there
+      ++n;
+    }
+  EXPECT_EQ(n, 6);
+}
+
 // Velocities by finite differences over a wide step across each switch (heel rise, start of
 // the toe-tip roll, toe off): the one-sided differences on both sides agree to O(h).
 TEST_F(FootTrajectoryTest, FiniteDifferenceVelocitiesContinuousAcrossPushOffSwitches) {
