@@ -1,5 +1,6 @@
 // `gaitapp id`: inverse dynamics from explicit states or from OpenSim motion files.
 #include <cstdio>
+#include <numeric>
 #include <sstream>
 
 #include "app/commands.h"
@@ -26,6 +27,13 @@ KinematicsOptions kinematicsOptions(const Options& o) {
   k.startTime = o.getDouble("start", -1e300);
   k.endTime = o.getDouble("end", 1e300);
   return k;
+}
+
+// --external-loads: "" when not given; given, it must name a file.
+std::string externalLoadsFile(const Options& o, const char* command) {
+  if (!o.has("external-loads")) return "";
+  if (o.require("external-loads").empty()) throw UsageError(std::string(command) + ": --external-loads needs a file");
+  return o.require("external-loads");
 }
 
 // `--states` layout: state_id, q_*, u_*, udot_* by coordinate name; writes state_id, tau_*.
@@ -64,23 +72,13 @@ int idFromStates(const Model& model, const Options& o) {
 int idFromMotion(const Model& model, const Options& o) {
   const KinematicsOptions k = kinematicsOptions(o);
   std::string outPath = o.require("out");
-  Motion m = readKinematics(model, k);
-  ExternalLoadsSpec loadsSpec;
-  BoundExternalLoads loads;
-  bool haveLoads = o.has("external-loads");
-  if (haveLoads) {
-    loadsSpec = readExternalLoads(o.require("external-loads"));
-    requireTimeRange(loadsSpec.data, m.time[0], m.time[m.nframe() - 1], "motion " + k.coordinatesFile);
-    loads = bindExternalLoads(model, loadsSpec);
-  }
-  Table out;
-  out.name = "Inverse Dynamics Generalized Forces";
-  for (const auto& ci : model.coordinates())
-    out.labels.push_back(ci.name + (ci.motionType == MotionType::Rotational ? "_moment" : "_force"));
-  out.time = m.time;
-  out.data = inverseDynamicsOverMotion(model, m, haveLoads ? &loads : nullptr);
-  out.header["inDegrees"] = "no";
-  writeStorage(out, outPath);
+  TrialInputs in;
+  readTrialInputs(model, k, externalLoadsFile(o, "id"), in);
+  const Motion& m = in.motion;
+  std::vector<int> order(model.ncoord());  // model coordinate order
+  std::iota(order.begin(), order.end(), 0);
+  writeStorage(generalizedForcesTable(model, m.time, inverseDynamicsOverMotion(model, m, in.loadsOrNull()), order),
+               outPath);
   std::printf("wrote %s (%d frames, %.4f-%.4f s)\n", outPath.c_str(), m.nframe(), m.time[0], m.time[m.nframe() - 1]);
   return 0;
 }
@@ -113,15 +111,9 @@ int runSo(Registry& registry, const std::vector<std::string>& args) {
   so.activationExponent = o.getDouble("activation-exponent", 2.0);
   so.includePassive = o.has("include-passive");
   // Everything is read and checked before the output folder is touched.
-  Motion m = readKinematics(*model, k);
-  ExternalLoadsSpec loadsSpec;
-  BoundExternalLoads loads;
-  const bool haveLoads = o.has("external-loads");
-  if (haveLoads) {
-    loadsSpec = readExternalLoads(o.require("external-loads"));
-    requireTimeRange(loadsSpec.data, m.time[0], m.time[m.nframe() - 1], "motion " + k.coordinatesFile);
-    loads = bindExternalLoads(*model, loadsSpec);
-  }
+  TrialInputs in;
+  readTrialInputs(*model, k, externalLoadsFile(o, "so"), in);
+  const Motion& m = in.motion;
   // The model's own coordinate actuators, then the file's (OpenSim's StaticOptimization uses both).
   std::vector<ActuatorSpec> actuatorSpecs = modelCoordinateActuators(*model);
   if (o.has("actuators")) {
@@ -130,13 +122,16 @@ int runSo(Registry& registry, const std::vector<std::string>& args) {
   }
   std::vector<BoundActuator> actuators = bindActuators(*model, actuatorSpecs);
   OutputDir out(o.require("out"));
-  SoResult r = runStaticOptimization(*model, m, haveLoads ? &loads : nullptr, actuators, so);
+  SoResult r = runStaticOptimization(*model, m, in.loadsOrNull(), actuators, so);
   for (const auto& issue : r.issues) std::fprintf(stderr, "gaitapp: warning: %s\n", issue.describe().c_str());
 
   // OpenSim's two files: activations/controls and forces, muscles then actuators.
+  // Both files or neither, made durable together (one commit point, core/io/atomic_file.h).
   std::string base = model->name() + "_StaticOptimization_";
-  writeStorage(staticOptimizationTable(r, "activation"), out.file(base + "activation.sto"));
-  writeStorage(staticOptimizationTable(r, "force"), out.file(base + "force.sto"));
+  AtomicFileSet files;
+  writeStorage(staticOptimizationTable(r, "activation"), out.file(base + "activation.sto"), files);
+  writeStorage(staticOptimizationTable(r, "force"), out.file(base + "force.sto"), files);
+  files.commit();
   std::printf("wrote %s and %s (%d frames, %zu infeasible)\n", out.file(base + "activation.sto").c_str(),
               out.file(base + "force.sto").c_str(), m.nframe(), r.issues.size());
   return r.issues.empty() ? 0 : 3;

@@ -116,6 +116,12 @@ void benchProcesses(const std::string& ref, const std::map<std::string, double>&
                 "   (best run %.2f ms: %.1fx)\n",
                 "gaitapp so subject01 (whole process)", so.wall * 1e3, so.cpu * 1e3, at->second * 1e3, ratio,
                 ratio >= 300 ? "met" : "MISSED", so.bestWall * 1e3, at->second / so.bestWall);
+    // CPU against CPU: the wall ratio rises with the machine's load (AnalyzeTool's 8-20 s share
+    // the cores for longer than gaitapp's few tens of ms), the CPU ratio much less.
+    auto cpu = base.find("so_analyze_tool_cpu");
+    if (cpu != base.end())
+      std::printf("%-44s %10s      OpenSim AnalyzeTool CPU %10.1f ms   CPU ratio %6.1fx (gaitapp cpu %.2f ms)\n", "", "",
+                  cpu->second * 1e3, cpu->second / so.cpu, so.cpu * 1e3);
     auto all = base.find("so_analyze_tool_with_load");
     if (all != base.end())
       std::printf("%-44s %10s      OpenSim AnalyzeTool incl. its model load %8.1f ms   ratio %6.1fx\n", "", "",

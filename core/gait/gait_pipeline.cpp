@@ -54,7 +54,13 @@ GaitPipeline::GaitPipeline(const Model& model, const Planner& planner, PipelineS
   }
   // A p0 whose run-in cannot be followed (e.g. a knee stretched in the second cycle) leaves
   // the evaluations starting from rest, with a warning in every result.
-  if (settings_.steadyStart) {
+  if (settings_.steadyStart && settings_.storedSteadyStart) {
+    const SteadyStart& st = *settings_.storedSteadyStart;
+    settings_.ik.seedQ = st.q;
+    settings_.ik.seedU = st.u;
+    settings_.ik.sagittalOffset = st.sagittalOffset;
+    steadyStartWarning_ = st.warning;
+  } else if (settings_.steadyStart) {
     try {
       storeSteadyStart();
     } catch (const NumericalError& e) {
@@ -127,6 +133,11 @@ void GaitPipeline::storeSteadyStart() {
   settings_.ik.seedQ = wm.q.row(last).transpose();
   settings_.ik.seedU = wm.u.row(last).transpose();
   settings_.ik.sagittalOffset = wm.sagittalOffset[last];
+}
+
+std::shared_ptr<const SteadyStart> GaitPipeline::steadyStart() const {
+  return std::make_shared<const SteadyStart>(
+      SteadyStart{settings_.ik.seedQ, settings_.ik.seedU, settings_.ik.sagittalOffset, steadyStartWarning_});
 }
 
 GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& ws) const {

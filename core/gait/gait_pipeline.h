@@ -19,6 +19,13 @@
 
 namespace gaitapp {
 
+/// The state every evaluation starts from (PipelineSettings::steadyStart), or why there is none.
+struct SteadyStart {
+  Eigen::VectorXd q, u;       // ncoord each: seedQ, seedU of the IK
+  double sagittalOffset = 0;  // the sagittal momentum constant at that state
+  std::string warning;        // "" when the run-in succeeded; else the seeds are the settings' own
+};
+
 struct PipelineSettings {
   double sampleRate = 100;               // Hz
   int cycles = 1;                        // gait cycles evaluated (the last one is reported)
@@ -32,6 +39,10 @@ struct PipelineSettings {
   // start"): the state two cycles after rest of the planner's initial p, computed once when
   // the pipeline is built; false: from rest (the squat of wholeBodyInitialState).
   bool steadyStart = true;
+  // With steadyStart: a steady start already computed (compileStudy gives the weakened
+  // pipeline the healthy one's: the run-in is kinematics only, the same for both) instead of
+  // computing it again.
+  std::shared_ptr<const SteadyStart> storedSteadyStart;
   // The COG height from the legs (docs/eipm.md, "Height from the legs"): measured once when
   // the pipeline is built, on a run-in at the planner's initial p in which the carrying leg's
   // knee follows `knee` and the legs set the height; every evaluation then plans with that
@@ -76,6 +87,9 @@ class GaitPipeline {
   const std::vector<BoundActuator>& reserves() const { return reserves_; }
   /// The COG height from the legs every evaluation plans with (null: the planner's own).
   const std::shared_ptr<const PhaseHeight>& heightFromLegs() const { return height_; }
+  /// The steady start every evaluation starts from (or its warning), for a pipeline of the same
+  /// kinematics to reuse (PipelineSettings::storedSteadyStart).
+  std::shared_ptr<const SteadyStart> steadyStart() const;
 
   /// Evaluates p. Throws InputError (no plan for p) or NumericalError (the body cannot
   /// follow the plan: stage, time, quantity).

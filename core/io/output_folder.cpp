@@ -159,6 +159,13 @@ void OutputFolder::commit() {
   const SourceLoc loc{dir_, 0, ""};
   const fs::path d(dir_), old = d / (kOldPrefix + std::to_string(getpid()));
   std::error_code ec;
+  // The run's one durable point: every staged file (written without its own fsync,
+  // writeFileAtomically) is made durable together before any of them replaces an earlier one.
+  std::vector<std::string> staged, names;
+  for (fs::recursive_directory_iterator it(staging_, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_regular_file(ec)) staged.push_back(it->path().string()), names.push_back(committedPath(staged.back()));
+  if (ec) throw InputError(loc, "cannot commit the results: " + ec.message());
+  syncTogether(staged, names);
   writeTextAtomically((d / kIncomplete).string(),
                       "A gaitapp run (PID " + std::to_string(getpid()) + ", " + utcNow() +
                           ") was replacing the results in this folder when it stopped: they may mix two runs.\n"

@@ -339,42 +339,54 @@ void requireFiniteTable(const Table& table, const std::string& path) {
   }
 }
 
+namespace {
+
+// The content of an OpenSim storage file.
+void putStorage(const Table& table, const std::string& path, std::ostream& os) {
+  // Header in OpenSim version=1 form.
+  os << (table.name.empty() ? baseName(path) : table.name) << "\n";
+  os << "version=1\n";
+  os << "nRows=" << table.nrow() << "\n";
+  os << "nColumns=" << table.ncol() + 1 << "\n";
+  os << "inDegrees=" << (table.inDegrees() ? "yes" : "no") << "\n";
+  os << "gaitapp_version=" << version() << " (git " << gitRevision() << ")\n";  // which gaitapp wrote it
+  for (const auto& kv : table.header) {
+    if (kv.first == "version" || kv.first == "nRows" || kv.first == "nColumns" || kv.first == "inDegrees" ||
+        kv.first == "gaitapp_version")
+      continue;
+    os << kv.first << "=" << kv.second << "\n";
+  }
+  for (const auto& c : table.comments) os << c << "\n";
+  os << "endheader\n";
+  os << table.firstLabel;
+  for (const auto& l : table.labels) os << "\t" << l;
+  os << "\n";
+  // Rows with 17 significant digits: formatG (std::to_chars) writes what printf's %.17g
+  // writes (the standard defines it so; checked on 3e6 doubles), several times faster, one
+  // write per row.
+  std::string row;
+  char buf[40];
+  for (int r = 0; r < table.nrow(); ++r) {
+    row.assign(buf, formatG(buf, table.time[r], 17));
+    for (int c = 0; c < table.ncol(); ++c) {
+      row += '\t';
+      row.append(buf, formatG(buf, table.data(r, c), 17));
+    }
+    row += '\n';
+    os.write(row.data(), static_cast<std::streamsize>(row.size()));
+  }
+}
+
+}  // namespace
+
 void writeStorage(const Table& table, const std::string& path) {
   requireFiniteTable(table, path);
-  writeFileAtomically(path, [&](std::ostream& os) {
-    // Header in OpenSim version=1 form.
-    os << (table.name.empty() ? baseName(path) : table.name) << "\n";
-    os << "version=1\n";
-    os << "nRows=" << table.nrow() << "\n";
-    os << "nColumns=" << table.ncol() + 1 << "\n";
-    os << "inDegrees=" << (table.inDegrees() ? "yes" : "no") << "\n";
-    os << "gaitapp_version=" << version() << " (git " << gitRevision() << ")\n";  // which gaitapp wrote it
-    for (const auto& kv : table.header) {
-      if (kv.first == "version" || kv.first == "nRows" || kv.first == "nColumns" || kv.first == "inDegrees" ||
-          kv.first == "gaitapp_version")
-        continue;
-      os << kv.first << "=" << kv.second << "\n";
-    }
-    for (const auto& c : table.comments) os << c << "\n";
-    os << "endheader\n";
-    os << table.firstLabel;
-    for (const auto& l : table.labels) os << "\t" << l;
-    os << "\n";
-    // Rows with 17 significant digits: formatG (std::to_chars) writes what printf's %.17g
-    // writes (the standard defines it so; checked on 3e6 doubles), several times faster, one
-    // write per row.
-    std::string row;
-    char buf[40];
-    for (int r = 0; r < table.nrow(); ++r) {
-      row.assign(buf, formatG(buf, table.time[r], 17));
-      for (int c = 0; c < table.ncol(); ++c) {
-        row += '\t';
-        row.append(buf, formatG(buf, table.data(r, c), 17));
-      }
-      row += '\n';
-      os.write(row.data(), static_cast<std::streamsize>(row.size()));
-    }
-  });
+  writeFileAtomically(path, [&](std::ostream& os) { putStorage(table, path, os); });
+}
+
+void writeStorage(const Table& table, const std::string& path, AtomicFileSet& files) {
+  requireFiniteTable(table, path);
+  files.write(path, [&](std::ostream& os) { putStorage(table, path, os); });
 }
 
 void writeTsv(const Table& table, const std::string& path) {

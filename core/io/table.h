@@ -11,6 +11,8 @@
 
 namespace gaitapp {
 
+class AtomicFileSet;  // core/io/atomic_file.h
+
 /// A table of samples. nrow = time.size(), ncol = labels.size().
 struct Table {
   std::string name;                           // first header line of a .sto (e.g. "Coordinates")
@@ -69,6 +71,8 @@ void requireFiniteTable(const Table& table, const std::string& path);
 /// comments, endheader, labels) with 17 significant digits, atomically. Refuses a table
 /// with a non-finite value (requireFiniteTable) before the file is created.
 void writeStorage(const Table& table, const std::string& path);
+/// The same as one file of a run's set: renamed into place by files.commit() (atomic_file.h).
+void writeStorage(const Table& table, const std::string& path, AtomicFileSet& files);
 /// Writes a TSV ('#' comments, header row, rows) with shortest round-trip doubles, atomically;
 /// refuses non-finite values as writeStorage does.
 void writeTsv(const Table& table, const std::string& path);

@@ -62,7 +62,8 @@ struct Run {
   std::ostream* out = nullptr;
   std::chrono::steady_clock::time_point start;
   const OuterConstraints* constraints = nullptr;
-  Eigen::VectorXd g;                   // m, scratch for the constraint values
+  Eigen::VectorXd g;                   // m, the constraint values at gAt
+  Eigen::VectorXd gAt;                 // np, where g was last computed (empty: nowhere)
   Eigen::VectorXd lastGradientAt;      // np, where eval_grad_f was last called
   bool haveFinal = false;
   Eigen::VectorXd pFinal;              // np, from finalize_solution
@@ -75,11 +76,15 @@ struct Run {
     return p;
   }
   int ncon() const { return constraints->size(); }
-  // g(p) into the scratch vector.
+  // g(p), planned once per point: eval_f, eval_grad_f and eval_g at one iterate share it (valid
+  // until the next call with another point).
   const Eigen::VectorXd& constraintValues(const Eigen::VectorXd& p) {
+    if (gAt.size() == p.size() && gAt == p) return g;
+    gAt.resize(0);  // nowhere while values() runs (it may throw)
     constraints->values(p, g);
     GAITAPP_DEMAND(g.size() == ncon(), "constraint values: expected " + std::to_string(ncon()) + ", got " +
                                            std::to_string(g.size()));
+    gAt = p;
     return g;
   }
   // Whether p has a plan: every hard constraint's margin g + clearance > 0.

@@ -141,9 +141,10 @@ ToolRun runAnalyzeTool(const AnalyzeToolSetup& s, const Registry& registry, cons
   }
   OutputDir out(s.paths.resultsDirectory);
   ToolRun run;
+  AtomicFileSet files;  // every analysis's files or none, made durable together at the end
   auto write = [&](const Table& t, const std::string& suffix) {
     run.files.push_back(out.file(s.name + "_" + suffix + ".sto"));
-    writeStorage(t, run.files.back());
+    writeStorage(t, run.files.back(), files);
   };
   std::string notes;
   for (const auto& a : s.analyses) {
@@ -199,9 +200,7 @@ ToolRun runAnalyzeTool(const AnalyzeToolSetup& s, const Registry& registry, cons
         t.time = ma.time;
         t.data = v;
         t.header["inDegrees"] = "no";
-        t.comments = {"", kMuscleAnalysisComment, "Units are S.I. units (second, meters, Newtons, ...)",
-                      "If the header above contains a line with 'inDegrees', this indicates whether rotational values are "
-                      "in degrees (yes) or radians (no).", ""};
+        t.comments = unitsComments(kMuscleAnalysisComment);
         return t;
       };
       write(table(length, "Length"), a.name + "_Length");
@@ -211,6 +210,7 @@ ToolRun runAnalyzeTool(const AnalyzeToolSetup& s, const Registry& registry, cons
       }
     }
   }
+  files.commit();
   char buf[200];
   std::snprintf(buf, sizeof buf, "AnalyzeTool '%s': %zu analyses, %d frames %.4f-%.4f s", s.name.c_str(), s.analyses.size(),
                 m.nframe(), m.time[0], m.time[m.nframe() - 1]);

@@ -75,16 +75,7 @@ ToolRun runIdTool(const IdToolSetup& s, const Registry& registry, const std::str
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return model->coordinates()[a].uIndex < model->coordinates()[b].uIndex; });
-  Table t;
-  t.name = "Inverse Dynamics Generalized Forces";
-  t.time = m.time;
-  t.data.resize(m.nframe(), model->ncoord());
-  for (int j = 0; j < model->ncoord(); ++j) {
-    const CoordinateInfo& ci = model->coordinates()[order[j]];
-    t.labels.push_back(ci.name + (ci.motionType == MotionType::Rotational ? "_moment" : "_force"));
-    t.data.col(j) = tau.col(order[j]);
-  }
-  t.header["inDegrees"] = "no";
+  const Table t = generalizedForcesTable(*model, m.time, tau, order);
   ToolRun run;
   run.files.push_back(out.file(s.outputFile));
   writeStorage(t, run.files.back());

@@ -19,11 +19,19 @@ Table coordinatesTable(const Model& model, const Eigen::VectorXd& time, const Ei
     if (inDegrees && ci.motionType == MotionType::Rotational) t.data.col(c) *= 180.0 / M_PI;
   }
   t.header["inDegrees"] = inDegrees ? "yes" : "no";
-  t.comments = {"", "Units are S.I. units (second, meters, Newtons, ...)",
-                "If the header above contains a line with 'inDegrees', this indicates whether rotational values are "
-                "in degrees (yes) or radians (no).",
-                ""};
+  t.comments = unitsComments();
   return t;
+}
+
+std::vector<std::string> unitsComments(const std::string& what) {
+  std::vector<std::string> c = {""};
+  if (!what.empty()) c.push_back(what);
+  for (const char* line : {"Units are S.I. units (second, meters, Newtons, ...)",
+                           "If the header above contains a line with 'inDegrees', this indicates whether rotational "
+                           "values are in degrees (yes) or radians (no).",
+                           ""})
+    c.push_back(line);
+  return c;
 }
 
 std::vector<int> framesAtOrBefore(const Eigen::VectorXd& time, double startTime, double endTime) {
@@ -50,6 +58,15 @@ Motion selectFrames(const Motion& m, const std::vector<int>& rows) {
   return s;
 }
 
+void readMotionLoads(const Model& model, const std::string& file, const std::string& motionFile, TrialInputs& out) {
+  out.haveLoads = !file.empty();
+  if (!out.haveLoads) return;
+  out.loadsSpec = readExternalLoads(file);
+  const Motion& m = out.motion;
+  requireTimeRange(out.loadsSpec.data, m.time[0], m.time[m.nframe() - 1], "motion " + motionFile);
+  out.loads = bindExternalLoads(model, out.loadsSpec);
+}
+
 void readTrialInputs(const Model& model, const std::string& coordinatesFile, double lowpassHz, double startTime,
                      double endTime, const std::string& externalLoadsFile, TrialInputs& out) {
   KinematicsOptions k;
@@ -60,13 +77,28 @@ void readTrialInputs(const Model& model, const std::string& coordinatesFile, dou
   Motion all = readKinematics(model, k);
   const std::vector<int> rows = framesAtOrBefore(all.time, startTime, endTime);
   out.motion = selectFrames(all, rows);
-  out.haveLoads = !externalLoadsFile.empty();
-  if (out.haveLoads) {
-    out.loadsSpec = readExternalLoads(externalLoadsFile);
-    const Motion& m = out.motion;
-    requireTimeRange(out.loadsSpec.data, m.time[0], m.time[m.nframe() - 1], "motion " + coordinatesFile);
-    out.loads = bindExternalLoads(model, out.loadsSpec);
+  readMotionLoads(model, externalLoadsFile, coordinatesFile, out);
+}
+
+void readTrialInputs(const Model& model, const KinematicsOptions& k, const std::string& externalLoadsFile,
+                     TrialInputs& out) {
+  out.motion = readKinematics(model, k);
+  readMotionLoads(model, externalLoadsFile, k.coordinatesFile, out);
+}
+
+Table generalizedForcesTable(const Model& model, const Eigen::VectorXd& time, const Eigen::MatrixXd& tau,
+                             const std::vector<int>& order) {
+  Table t;
+  t.name = "Inverse Dynamics Generalized Forces";
+  t.time = time;
+  t.data.resize(tau.rows(), static_cast<Eigen::Index>(order.size()));
+  for (size_t j = 0; j < order.size(); ++j) {
+    const CoordinateInfo& ci = model.coordinates()[order[j]];
+    t.labels.push_back(ci.name + (ci.motionType == MotionType::Rotational ? "_moment" : "_force"));
+    t.data.col(static_cast<Eigen::Index>(j)) = tau.col(order[j]);
   }
+  t.header["inDegrees"] = "no";
+  return t;
 }
 
 Table staticOptimizationTable(const SoResult& r, const std::string& which) {

@@ -87,9 +87,10 @@ GaitResult evaluateWithSettings(const GaitPipeline& base, const std::vector<Sett
   // The planner with its settings of x (the base planner when x sets none).
   const auto pv = plannerValues(vars, x, np);
   std::unique_ptr<Planner> planner = pv.empty() ? nullptr : base.planner().withSettings(pv);
-  // The pipeline's settings of x on the base's (which hold the stored steady start: no new run-in).
+  // The pipeline's settings of x on the base's, from the base's steady start (no new run-in;
+  // its warning, if the base has none, stays in every result).
   PipelineSettings s = base.settings();
-  s.steadyStart = false;
+  if (s.steadyStart) s.storedSteadyStart = base.steadyStart();
   s.measuredHeight = base.heightFromLegs();  // the height from the legs, measured once
   for (size_t i = 0; i < vars.size(); ++i)
     if (vars[i].owner == SettingVariable::Owner::kPipeline)

@@ -184,7 +184,9 @@ std::unique_ptr<const Study> compileStudy(const StudySpec& spec, const Registry&
   }
   study->model = std::move(model);
   study->healthy = std::make_unique<GaitPipeline>(*study->model, *study->planner, std::move(healthy));
-  weakened.measuredHeight = study->healthy->heightFromLegs();  // same kinematics: measured once
+  // The same kinematics: the height from the legs and the steady start computed once.
+  weakened.measuredHeight = study->healthy->heightFromLegs();
+  weakened.storedSteadyStart = study->healthy->steadyStart();
   study->weakened = std::make_unique<GaitPipeline>(*study->model, *study->planner, std::move(weakened));
   return study;
 }

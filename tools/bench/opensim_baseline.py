@@ -9,6 +9,7 @@ Prints one line per measurement: `name seconds` (best of a few runs), for
   so_per_frame      AnalyzeTool StaticOptimization on subject01 0.6-1.8 s, per frame
   so_analyze_tool   the same AnalyzeTool run(), whole (73 frames)
   so_analyze_tool_with_load   AnalyzeTool(setup) (which loads the model) + run()
+  so_analyze_tool_cpu         the CPU time (process_time) of that run(): a load-independent baseline
 Exits 3 if opensim is not importable.
 """
 import os
@@ -98,7 +99,9 @@ os.chdir(work)
 t_load = time.perf_counter()
 tool = osim.AnalyzeTool("subject01_walk1_so_setup.xml")
 t0 = time.perf_counter()
+c0 = time.process_time()
 tool.run()
+cpu = time.process_time() - c0
 elapsed = time.perf_counter() - t0
 with_load = time.perf_counter() - t_load
 os.chdir(cwd)
@@ -106,3 +109,4 @@ shutil.rmtree(work, ignore_errors=True)
 print("so_per_frame %.9g" % (elapsed / 73.0))
 print("so_analyze_tool %.9g" % elapsed)
 print("so_analyze_tool_with_load %.9g" % with_load)
+print("so_analyze_tool_cpu %.9g" % cpu)

@@ -62,6 +62,31 @@ void expectSteady(const std::string& example) {
   EXPECT_GT(rest.worst, 0.5) << "from rest is no longer unsteady: the test no longer tells the modes apart";
 }
 
+// compileStudy computes the steady start once: the weakened pipeline takes the healthy one's
+// (the run-in is kinematics only). What it takes is what it would have computed, bit for bit,
+// and so are its evaluations.
+TEST(SteadyStart, AWeakenedPipelineGivenTheHealthyOnesIsTheOneThatComputesItsOwn) {
+  const test::ExampleStudy& e = test::exampleStudy("gmed_weakness");
+  std::vector<double> scale(e.model->nmuscle(), 1.0);
+  for (int m = 0; m < e.model->nmuscle(); ++m)
+    if (e.model->muscles()[m].name.rfind("glut_med", 0) == 0) scale[m] = 0.4;
+  PipelineSettings weakened = makePipelineSettings(e.study, scale);
+  const GaitPipeline healthy(*e.model, *e.planner, makePipelineSettings(e.study, {}));
+  const GaitPipeline own(*e.model, *e.planner, weakened);
+  weakened.storedSteadyStart = healthy.steadyStart();
+  const GaitPipeline shared(*e.model, *e.planner, weakened);
+  ASSERT_TRUE(own.steadyStart()->warning.empty()) << own.steadyStart()->warning;
+  ASSERT_GT(own.steadyStart()->q.size(), 0);
+  EXPECT_EQ(shared.steadyStart()->q, own.steadyStart()->q);
+  EXPECT_EQ(shared.steadyStart()->u, own.steadyStart()->u);
+  EXPECT_EQ(shared.steadyStart()->sagittalOffset, own.steadyStart()->sagittalOffset);
+  PipelineWorkspace w1(own), w2(shared);
+  const GaitResult a = own.evaluate(e.p0, w1), b = shared.evaluate(e.p0, w2);
+  EXPECT_EQ(a.motion.q, b.motion.q);
+  EXPECT_EQ(a.muscleForce, b.muscleForce);
+  EXPECT_EQ(a.reserve, b.reserve);
+}
+
 TEST(SteadyCycle, NormalGaitExampleEndsWhereItStarts) { expectSteady("normal_gait"); }
 TEST(SteadyCycle, GmedStudyNormalGaitEndsWhereItStarts) { expectSteady("gmed_weakness"); }
 

@@ -16,6 +16,12 @@ namespace fs = std::filesystem;
 namespace gaitapp {
 namespace {
 
+int entryCount(const std::string& dir) {
+  int n = 0;
+  for (auto& e : fs::directory_iterator(dir)) n += 1, (void)e;
+  return n;
+}
+
 TEST(AtomicFile, WritesContent) {
   std::string d = test::tempDir("atomic");
   writeTextAtomically(d + "/a.txt", "hello\n");
@@ -32,15 +38,49 @@ TEST(AtomicFile, ThrowingWriterLeavesOldFileAndNoTemporary) {
                                    }),
                InputError);
   EXPECT_EQ(test::slurp(d + "/a.txt"), "old\n");
-  int files = 0;
-  for (auto& e : fs::directory_iterator(d)) files += 1, (void)e;
-  EXPECT_EQ(files, 1);
+  EXPECT_EQ(entryCount(d), 1);
 }
 
 TEST(AtomicFile, ThrowingWriterCreatesNoFile) {
   std::string d = test::tempDir("atomic");
   EXPECT_THROW(writeFileAtomically(d + "/b.txt", [](std::ostream&) { throw InputError("no"); }), InputError);
   EXPECT_TRUE(fs::is_empty(d));
+}
+
+// A set of files: none is in place before commit(); after it, all are, with no temporary left.
+TEST(AtomicFile, FileSetPlacesEveryFileAtCommitOnly) {
+  std::string d = test::tempDir("atomic");
+  writeTextAtomically(d + "/a.txt", "old a\n");
+  {
+    AtomicFileSet files;
+    files.write(d + "/a.txt", [](std::ostream& os) { os << "new a\n"; });
+    files.write(d + "/b.txt", [](std::ostream& os) { os << "new b\n"; });
+    EXPECT_EQ(test::slurp(d + "/a.txt"), "old a\n");
+    EXPECT_FALSE(fs::exists(d + "/b.txt"));
+    files.commit();
+  }
+  EXPECT_EQ(test::slurp(d + "/a.txt"), "new a\n");
+  EXPECT_EQ(test::slurp(d + "/b.txt"), "new b\n");
+  EXPECT_EQ(entryCount(d), 2);
+}
+
+// An error after some files of the set were written: no target changes, no temporary stays.
+TEST(AtomicFile, FileSetWithoutCommitChangesNothing) {
+  std::string d = test::tempDir("atomic");
+  writeTextAtomically(d + "/a.txt", "old a\n");
+  EXPECT_THROW(
+      {
+        AtomicFileSet files;
+        files.write(d + "/a.txt", [](std::ostream& os) { os << "new a\n"; });
+        files.write(d + "/b.txt", [](std::ostream& os) {
+          os << "half of b";
+          throw InputError("writer failed half-way");
+        });
+        files.commit();
+      },
+      InputError);
+  EXPECT_EQ(test::slurp(d + "/a.txt"), "old a\n");
+  EXPECT_EQ(entryCount(d), 1);
 }
 
 TEST(AtomicFile, OutputDirCreatesMissingFolder) {
