@@ -94,6 +94,10 @@ void benchProcesses(const std::string& ref, const std::map<std::string, double>&
                 "goal >= 3x %s   (best run %.2f ms: %.2fx)\n",
                 "gaitapp inspect gait2392 (whole process)", inspect.wall * 1e3, inspect.cpu * 1e3, lb->second * 1e3,
                 ratio, ratio >= 3 ? "met" : "MISSED", inspect.bestWall * 1e3, lb->second / inspect.bestWall);
+    auto lbCpu = base.find("load_build_cpu");
+    if (lbCpu != base.end())
+      std::printf("%-44s %10s      OpenSim load+initSystem CPU %8.2f ms   CPU ratio %5.2fx (gaitapp cpu %.2f ms)\n", "", "",
+                  lbCpu->second * 1e3, lbCpu->second / inspect.cpu, inspect.cpu * 1e3);
   } else {
     line("gaitapp inspect gait2392 (whole process)", inspect, "(no OpenSim)", true);
   }

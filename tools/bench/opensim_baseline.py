@@ -4,6 +4,7 @@
 Usage: opensim_baseline.py REFERENCE_DIR
 Prints one line per measurement: `name seconds` (best of a few runs), for
   load_build        Model(gait2392) + initSystem()
+  load_build_cpu    its CPU time (process_time), best of 3
   paths_one_pose    getLength + computeMomentArm (all muscles x all coordinates) at one pose
   rajagopal_*       the same two for Rajagopal2016 (../opensim-models, if present)
   so_per_frame      AnalyzeTool StaticOptimization on subject01 0.6-1.8 s, per frame
@@ -47,6 +48,18 @@ def load_build():
 
 
 print("load_build %.9g" % best(load_build, 3))
+
+
+def best_cpu(fn, n):
+    t = []
+    for _ in range(n):
+        c0 = time.process_time()
+        fn()
+        t.append(time.process_time() - c0)
+    return min(t)
+
+
+print("load_build_cpu %.9g" % best_cpu(load_build, 3))
 
 m = osim.Model(gait)
 s = m.initSystem()
