@@ -16,6 +16,12 @@ stage "setup"
 bash scripts/setup.sh
 [ "$FUZZ_SECONDS" != 0 ] && bash scripts/setup_fuzz.sh  # clang-14 and its runtimes
 
+# A compiler cache, when the machine has one: the build dirs' paths are taken relative to
+# this tree (CCACHE_BASEDIR), so a fresh clone at another path reuses what was compiled.
+if command -v ccache >/dev/null 2>&1; then
+  export CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache CCACHE_BASEDIR="$PWD"
+fi
+
 stage "build and test"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
