@@ -96,8 +96,21 @@ TEST(GaitConsistencyGolden, OpenSimInverseDynamicsOfTheWrittenFilesMeetsTheBound
   }
 }
 
+// The golden gait of tests/data/gait_id/<golden> is the gait this build writes: a change that
+// moves the gait must rerun tools/opensim_id_golden.py, or OpenSim's check above would hold
+// for a motion gaitapp no longer writes.
+void expectGoldenIsCurrent(const std::string& written, const std::string& golden) {
+  const std::string stored = test::dataPath("gait_id/" + golden + "/motion.mot");
+  const Table a = readStorage(written), b = readStorage(stored);
+  ASSERT_EQ(a.nrow(), b.nrow()) << stored << " is stale: rerun tools/opensim_id_golden.py";
+  ASSERT_EQ(a.labels, b.labels) << stored;
+  const double worst = (a.data - b.data).cwiseAbs().maxCoeff();
+  EXPECT_LE(worst, 1e-6) << stored << " is stale (largest difference " << worst
+                         << "): rerun tools/opensim_id_golden.py";
+}
+
 // The current build: evaluate, write, replay.
-void replay(const std::string& example, const std::string& tag) {
+void replay(const std::string& example, const std::string& tag, const std::string& golden) {
   const test::ExampleStudy& e = test::exampleStudy(example);
   const PipelineSettings settings = makePipelineSettings(e.study, {});
   GaitPipeline pipeline(*e.model, *e.planner, settings);
@@ -105,6 +118,7 @@ void replay(const std::string& example, const std::string& tag) {
   const GaitResult g = pipeline.evaluate(e.p0, ws);
   const std::string dir = test::tempDir("gait_replay_" + tag);
   writeGaitFiles(*e.model, g, dir);
+  expectGoldenIsCurrent(dir + "/motion.mot", golden);
 
   KinematicsOptions k;
   k.coordinatesFile = dir + "/motion.mot";
@@ -148,8 +162,8 @@ void replay(const std::string& example, const std::string& tag) {
               worstMuscle.c_str());
 }
 
-TEST(GaitConsistencyReplay, NormalGaitExample) { replay("normal_gait", "normal_gait"); }
-TEST(GaitConsistencyReplay, GmedStudyNormalGait) { replay("gmed_weakness", "gmed_normal"); }
+TEST(GaitConsistencyReplay, NormalGaitExample) { replay("normal_gait", "normal_gait", "normal_gait"); }
+TEST(GaitConsistencyReplay, GmedStudyNormalGait) { replay("gmed_weakness", "gmed_normal", "gmed_weakness_normal"); }
 
 }  // namespace
 }  // namespace gaitapp
