@@ -7,13 +7,13 @@
   <planner type="eipm">
     <height>0.94</height>
     <vertical_amplitude>0.02</vertical_amplitude>
-    <step_length>0.52</step_length>
+    <step_length>0.56</step_length>  <!-- issue 17: cadence 119 /min at 1.11 m/s (0.52 m: 131 /min); docs/results.md -->
     <pivot_height>0.15</pivot_height>
     <!-- p: COG at OTO, HR, OIC (from the stance ankle), velocity at OTO, s, c_y -->
-    <x_oto>-0.14</x_oto>
+    <x_oto>-0.16</x_oto>
     <x_hr>0.14</x_hr>
-    <x_oic>0.28</x_oic>
-    <v_oto>1.2</v_oto>
+    <x_oic>0.30</x_oic>
+    <v_oto>1.19</v_oto>
     <s>0.065</s>
     <c_y>1.0</c_y>
   </planner>

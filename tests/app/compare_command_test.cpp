@@ -52,7 +52,7 @@ nlohmann::json compare(const std::string& gold, const std::vector<std::string>& 
 }
 
 // The invariants and today's met criteria of one example's normal gait.
-void expectExampleCriteria(const std::string& gold) {
+void expectExampleCriteria(const std::string& gold, bool normalCadence) {
   const nlohmann::json j = compare(gold + "/normal", {});
   ASSERT_TRUE(j.is_object());
   const nlohmann::json summary = readJson(test::dataPath("golden/" + gold + "/summary.json"))["normal"];
@@ -81,10 +81,13 @@ void expectExampleCriteria(const std::string& gold) {
   EXPECT_TRUE(criterion(rows, "knee_flexion_swing_peak_right")["met"].get<bool>());
   EXPECT_TRUE(criterion(rows, "knee_flexion_swing_peak_left")["met"].get<bool>());
   EXPECT_TRUE(criterion(rows, "speed")["met"].get<bool>());
+  // Session 7: examples/normal_gait walks at 119 steps/min (step 0.56 m; the GMED study keeps
+  // 0.52 m and 131 steps/min, docs/results.md "Cadence").
+  if (normalCadence) EXPECT_TRUE(criterion(rows, "cadence")["met"].get<bool>());
 }
 
-TEST(CompareCommand, NormalGaitExampleCriteria) { expectExampleCriteria("normal_gait"); }
-TEST(CompareCommand, GmedStudyNormalGaitCriteria) { expectExampleCriteria("gmed_weakness_3it"); }
+TEST(CompareCommand, NormalGaitExampleCriteria) { expectExampleCriteria("normal_gait", true); }
+TEST(CompareCommand, GmedStudyNormalGaitCriteria) { expectExampleCriteria("gmed_weakness_3it", false); }
 
 TEST(CompareCommand, NormalGaitBesideSubject01AndPerry) {
   const std::vector<std::string> ref = referenceArgs();
@@ -103,6 +106,11 @@ TEST(CompareCommand, NormalGaitBesideSubject01AndPerry) {
     EXPECT_LT(c["reference"]["speed_m_s"].get<double>(), 1.4);
     // Met today: the hip flexion curve's shape (r 0.95).
     EXPECT_TRUE(criterion(j["criteria"], "hip_flexion_r_r")["met"].get<bool>());
+    // Met on examples/normal_gait since session 7 (step 0.56 m): the knee curve's shape
+    // (r 0.91) and the pelvis list and tilt ranges (0.56 and 1.45 of subject01's).
+    if (std::string(gold) == "normal_gait/normal")
+      for (const char* k : {"knee_angle_r_r", "pelvis_list_range_ratio", "pelvis_tilt_range_ratio"})
+        EXPECT_TRUE(criterion(j["criteria"], k)["met"].get<bool>()) << k;
     // Agreement is a fraction of the cycle for every group of the table.
     const double emg = c["emg_timing_agreement"]["mean"].get<double>();
     EXPECT_GT(emg, 0.0);
