@@ -95,11 +95,11 @@ TEST(StudyBadInput, UnknownPlanner) {
 }
 
 TEST(StudyBadInput, ParameterOutsideBounds) {
-  expectStudyError(badStudy("s_bounds", "<v_oto>1.2</v_oto>", "<v_oto>9.0</v_oto>"), "outside its bounds");
+  expectStudyError(badStudy("s_bounds", "<v_oto>1.19</v_oto>", "<v_oto>9.0</v_oto>"), "outside its bounds");
 }
 
 TEST(StudyBadInput, NegativeStepLength) {
-  expectStudyError(badStudy("s_step", "<step_length>0.52</step_length>", "<step_length>-0.52</step_length>"),
+  expectStudyError(badStudy("s_step", "<step_length>0.56</step_length>", "<step_length>-0.56</step_length>"),
                    "step_length");
 }
 
