@@ -15,7 +15,7 @@
     <x_oic>0.30</x_oic>
     <v_oto>1.19</v_oto>
     <s>0.065</s>
-    <c_y>1.0</c_y>
+    <c_y>0.68</c_y>  <!-- issue 17: frontal angular momentum 6.5 kg m^2/s p-p (subject01 7.6; c_y 1: 0) -->
   </planner>
   <sample_rate>100</sample_rate>
   <cycles>1</cycles>  <!-- from the stored steady state: no run-in cycle needed (docs/whole_body_ik.md, "Steady start") -->

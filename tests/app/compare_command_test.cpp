@@ -82,7 +82,7 @@ void expectExampleCriteria(const std::string& gold, bool normalCadence) {
   EXPECT_TRUE(criterion(rows, "knee_flexion_swing_peak_left")["met"].get<bool>());
   EXPECT_TRUE(criterion(rows, "speed")["met"].get<bool>());
   // Session 7: examples/normal_gait walks at 119 steps/min (step 0.56 m; the GMED study keeps
-  // 0.52 m and 131 steps/min, docs/results.md "Cadence").
+  // 0.52 m and 131 steps/min, docs/results.md "Cadence and frontal momentum").
   if (normalCadence) EXPECT_TRUE(criterion(rows, "cadence")["met"].get<bool>());
 }
 
@@ -106,10 +106,12 @@ TEST(CompareCommand, NormalGaitBesideSubject01AndPerry) {
     EXPECT_LT(c["reference"]["speed_m_s"].get<double>(), 1.4);
     // Met today: the hip flexion curve's shape (r 0.95).
     EXPECT_TRUE(criterion(j["criteria"], "hip_flexion_r_r")["met"].get<bool>());
-    // Met on examples/normal_gait since session 7 (step 0.56 m): the knee curve's shape
-    // (r 0.91) and the pelvis list and tilt ranges (0.56 and 1.45 of subject01's).
+    // Met on examples/normal_gait since session 7 (step 0.56 m, c_y 0.68): the knee curve's
+    // shape (r 0.94), the pelvis list and tilt ranges (0.54 and 1.46 of subject01's) and the
+    // frontal angular momentum (6.5 kg m^2/s peak to peak, 0.86 of subject01's).
     if (std::string(gold) == "normal_gait/normal")
-      for (const char* k : {"knee_angle_r_r", "pelvis_list_range_ratio", "pelvis_tilt_range_ratio"})
+      for (const char* k : {"knee_angle_r_r", "pelvis_list_range_ratio", "pelvis_tilt_range_ratio",
+                            "frontal_angular_momentum_ratio"})
         EXPECT_TRUE(criterion(j["criteria"], k)["met"].get<bool>()) << k;
     // Agreement is a fraction of the cycle for every group of the table.
     const double emg = c["emg_timing_agreement"]["mean"].get<double>();
