@@ -5,7 +5,7 @@
   <!-- <model> omitted: the bundled models/osim/komura2004_29dof86.osim -->
   <output>../../out/normal_gait</output>
   <planner type="eipm">
-    <height>0.94</height>
+    <height>0.95</height>  <!-- issue 17: smallest stance knee flexion 26 -> 15 deg (0.94 m) -->
     <vertical_amplitude>0.02</vertical_amplitude>
     <step_length>0.56</step_length>  <!-- issue 17: cadence 119 /min at 1.11 m/s (0.52 m: 131 /min); docs/results.md -->
     <pivot_height>0.15</pivot_height>
