@@ -106,12 +106,12 @@ TEST(CompareCommand, NormalGaitBesideSubject01AndPerry) {
     EXPECT_LT(c["reference"]["speed_m_s"].get<double>(), 1.4);
     // Met today: the hip flexion curve's shape (r 0.95).
     EXPECT_TRUE(criterion(j["criteria"], "hip_flexion_r_r")["met"].get<bool>());
-    // Met on examples/normal_gait since session 7 (step 0.56 m, c_y 0.68): the knee curve's
-    // shape (r 0.94), the pelvis list and tilt ranges (0.54 and 1.46 of subject01's) and the
-    // frontal angular momentum (6.5 kg m^2/s peak to peak, 0.86 of subject01's).
+    // Met on examples/normal_gait since session 7 (step 0.56 m, H 0.95 m, c_y 0.68): the knee
+    // curve's shape (r 0.91), the pelvis list, tilt and rotation ranges (0.67, 1.45 and 0.69 of
+    // subject01's) and the frontal angular momentum (6.5 kg m^2/s peak to peak, 0.86 of its).
     if (std::string(gold) == "normal_gait/normal")
       for (const char* k : {"knee_angle_r_r", "pelvis_list_range_ratio", "pelvis_tilt_range_ratio",
-                            "frontal_angular_momentum_ratio"})
+                            "pelvis_rotation_range_ratio", "frontal_angular_momentum_ratio"})
         EXPECT_TRUE(criterion(j["criteria"], k)["met"].get<bool>()) << k;
     // Agreement is a fraction of the cycle for every group of the table.
     const double emg = c["emg_timing_agreement"]["mean"].get<double>();
