@@ -8,7 +8,7 @@
     <height>0.95</height>  <!-- issue 17: smallest stance knee flexion 26 -> 15 deg (0.94 m) -->
     <vertical_amplitude>0.02</vertical_amplitude>
     <step_length>0.56</step_length>  <!-- issue 17: cadence 119 /min at 1.11 m/s (0.52 m: 131 /min); docs/results.md -->
-    <pivot_height>0.15</pivot_height>
+    <pivot_height>0.2</pivot_height>
     <!-- p: COG at OTO, HR, OIC (from the stance ankle), velocity at OTO, s, c_y -->
     <x_oto>-0.16</x_oto>
     <x_hr>0.14</x_hr>

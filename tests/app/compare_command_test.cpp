@@ -106,8 +106,8 @@ TEST(CompareCommand, NormalGaitBesideSubject01AndPerry) {
     EXPECT_LT(c["reference"]["speed_m_s"].get<double>(), 1.4);
     // Met today: the hip flexion curve's shape (r 0.95).
     EXPECT_TRUE(criterion(j["criteria"], "hip_flexion_r_r")["met"].get<bool>());
-    // Met on examples/normal_gait since session 7 (step 0.56 m, H 0.95 m, c_y 0.68): the knee
-    // curve's shape (r 0.91), the pelvis list, tilt and rotation ranges (0.67, 1.45 and 0.69 of
+    // Met on examples/normal_gait since session 7 (step 0.56 m, H 0.95 m, r 0.2 m, c_y 0.68): the knee
+    // curve's shape (r 0.901), the pelvis list, tilt and rotation ranges (0.68, 1.41 and 0.72 of
     // subject01's) and the frontal angular momentum (6.5 kg m^2/s peak to peak, 0.86 of its).
     if (std::string(gold) == "normal_gait/normal")
       for (const char* k : {"knee_angle_r_r", "pelvis_list_range_ratio", "pelvis_tilt_range_ratio",
