@@ -52,7 +52,7 @@ nlohmann::json compare(const std::string& gold, const std::vector<std::string>& 
 }
 
 // The invariants and today's met criteria of one example's normal gait.
-void expectExampleCriteria(const std::string& gold) {
+void expectExampleCriteria(const std::string& gold, bool normalCadence) {
   const nlohmann::json j = compare(gold + "/normal", {});
   ASSERT_TRUE(j.is_object());
   const nlohmann::json summary = readJson(test::dataPath("golden/" + gold + "/summary.json"))["normal"];
@@ -81,10 +81,13 @@ void expectExampleCriteria(const std::string& gold) {
   EXPECT_TRUE(criterion(rows, "knee_flexion_swing_peak_right")["met"].get<bool>());
   EXPECT_TRUE(criterion(rows, "knee_flexion_swing_peak_left")["met"].get<bool>());
   EXPECT_TRUE(criterion(rows, "speed")["met"].get<bool>());
+  // Session 7: examples/normal_gait walks at 119 steps/min (step 0.56 m; the GMED study keeps
+  // 0.52 m and 131 steps/min, docs/results.md "Cadence and frontal momentum").
+  if (normalCadence) EXPECT_TRUE(criterion(rows, "cadence")["met"].get<bool>());
 }
 
-TEST(CompareCommand, NormalGaitExampleCriteria) { expectExampleCriteria("normal_gait"); }
-TEST(CompareCommand, GmedStudyNormalGaitCriteria) { expectExampleCriteria("gmed_weakness_3it"); }
+TEST(CompareCommand, NormalGaitExampleCriteria) { expectExampleCriteria("normal_gait", true); }
+TEST(CompareCommand, GmedStudyNormalGaitCriteria) { expectExampleCriteria("gmed_weakness_3it", false); }
 
 TEST(CompareCommand, NormalGaitBesideSubject01AndPerry) {
   const std::vector<std::string> ref = referenceArgs();
@@ -103,6 +106,13 @@ TEST(CompareCommand, NormalGaitBesideSubject01AndPerry) {
     EXPECT_LT(c["reference"]["speed_m_s"].get<double>(), 1.4);
     // Met today: the hip flexion curve's shape (r 0.95).
     EXPECT_TRUE(criterion(j["criteria"], "hip_flexion_r_r")["met"].get<bool>());
+    // Met on examples/normal_gait since session 7 (step 0.56 m, H 0.95 m, r 0.2 m, c_y 0.68): the knee
+    // curve's shape (r 0.901), the pelvis list, tilt and rotation ranges (0.68, 1.41 and 0.72 of
+    // subject01's) and the frontal angular momentum (6.5 kg m^2/s peak to peak, 0.86 of its).
+    if (std::string(gold) == "normal_gait/normal")
+      for (const char* k : {"knee_angle_r_r", "pelvis_list_range_ratio", "pelvis_tilt_range_ratio",
+                            "pelvis_rotation_range_ratio", "frontal_angular_momentum_ratio"})
+        EXPECT_TRUE(criterion(j["criteria"], k)["met"].get<bool>()) << k;
     // Agreement is a fraction of the cycle for every group of the table.
     const double emg = c["emg_timing_agreement"]["mean"].get<double>();
     EXPECT_GT(emg, 0.0);

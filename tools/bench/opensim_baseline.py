@@ -4,11 +4,13 @@
 Usage: opensim_baseline.py REFERENCE_DIR
 Prints one line per measurement: `name seconds` (best of a few runs), for
   load_build        Model(gait2392) + initSystem()
+  load_build_cpu    its CPU time (process_time), best of 3
   paths_one_pose    getLength + computeMomentArm (all muscles x all coordinates) at one pose
   rajagopal_*       the same two for Rajagopal2016 (../opensim-models, if present)
   so_per_frame      AnalyzeTool StaticOptimization on subject01 0.6-1.8 s, per frame
   so_analyze_tool   the same AnalyzeTool run(), whole (73 frames)
   so_analyze_tool_with_load   AnalyzeTool(setup) (which loads the model) + run()
+  so_analyze_tool_cpu         the CPU time (process_time) of that run(): a load-independent baseline
 Exits 3 if opensim is not importable.
 """
 import os
@@ -46,6 +48,18 @@ def load_build():
 
 
 print("load_build %.9g" % best(load_build, 3))
+
+
+def best_cpu(fn, n):
+    t = []
+    for _ in range(n):
+        c0 = time.process_time()
+        fn()
+        t.append(time.process_time() - c0)
+    return min(t)
+
+
+print("load_build_cpu %.9g" % best_cpu(load_build, 3))
 
 m = osim.Model(gait)
 s = m.initSystem()
@@ -98,7 +112,9 @@ os.chdir(work)
 t_load = time.perf_counter()
 tool = osim.AnalyzeTool("subject01_walk1_so_setup.xml")
 t0 = time.perf_counter()
+c0 = time.process_time()
 tool.run()
+cpu = time.process_time() - c0
 elapsed = time.perf_counter() - t0
 with_load = time.perf_counter() - t_load
 os.chdir(cwd)
@@ -106,3 +122,4 @@ shutil.rmtree(work, ignore_errors=True)
 print("so_per_frame %.9g" % (elapsed / 73.0))
 print("so_analyze_tool %.9g" % elapsed)
 print("so_analyze_tool_with_load %.9g" % with_load)
+print("so_analyze_tool_cpu %.9g" % cpu)
