@@ -84,6 +84,10 @@ void expectExampleCriteria(const std::string& gold, bool normalCadence) {
   // Session 7: examples/normal_gait walks at 119 steps/min (step 0.56 m; the GMED study keeps
   // 0.52 m and 131 steps/min, docs/results.md "Cadence and frontal momentum").
   if (normalCadence) EXPECT_TRUE(criterion(rows, "cadence")["met"].get<bool>());
+  // Criterion 1 on examples/normal_gait since session 7: the reported cycle closes within
+  // 0.5 deg / 0.5 mm on every coordinate (0.40 mm, pelvis_tx; the GMED study's normal gait:
+  // 0.86 mm, its optimum's cycle 8.8 mm: not met there).
+  if (normalCadence) EXPECT_TRUE(criterion(rows, "closure_worst")["met"].get<bool>());
 }
 
 TEST(CompareCommand, NormalGaitExampleCriteria) { expectExampleCriteria("normal_gait", true); }
