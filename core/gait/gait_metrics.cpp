@@ -210,10 +210,13 @@ WalkMetrics measureWalk(const WalkRecord& record, const WalkMetricsOptions& o) {
     const LegEvents& l = e.legs[s];
     m.stanceFraction[s] = (l.toeOff - l.heelStrike) / (l.nextHeelStrike - l.heelStrike);
     if (int k = u.coordinateIndex(std::string("knee_angle_") + kSide[s]); k >= 0) {
-      // Flexion is the negative knee angle.
-      m.kneeFlexionAtHeelStrike[s] = -interpolateAt(u.time, u.q, k, l.heelStrike) * kDeg;
-      m.kneeFlexionStanceMin[s] = -extremaOver(u.time, u.q, k, l.heelStrike, l.toeOff).second * kDeg;
-      m.kneeFlexionSwingPeak[s] = -extremaOver(u.time, u.q, k, l.toeOff, l.nextHeelStrike).first * kDeg;
+      // Flexion is sign x the knee angle (gait2392: the negative angle).
+      const double sg = u.kneeFlexionSign;
+      const auto stance = extremaOver(u.time, u.q, k, l.heelStrike, l.toeOff);
+      const auto swing = extremaOver(u.time, u.q, k, l.toeOff, l.nextHeelStrike);
+      m.kneeFlexionAtHeelStrike[s] = sg * interpolateAt(u.time, u.q, k, l.heelStrike) * kDeg;
+      m.kneeFlexionStanceMin[s] = sg * (sg < 0 ? stance.second : stance.first) * kDeg;
+      m.kneeFlexionSwingPeak[s] = sg * (sg < 0 ? swing.first : swing.second) * kDeg;
     }
     if (int h = u.coordinateIndex(std::string("hip_flexion_") + kSide[s]); h >= 0 && u.tau.size() && u.mass > 0) {
       const double end = l.toeOff + o.earlySwingFraction * (l.nextHeelStrike - l.toeOff);
@@ -251,6 +254,7 @@ WalkRecord walkRecordOf(const Model& model, const GaitResult& r) {
   }
   w.time = r.motion.time;
   w.q = r.motion.q;
+  w.kneeFlexionSign = r.kneeFlexionSign;
   w.grfTime = r.motion.time;
   w.grfVertical.resize(r.nframe(), 2);
   for (int s = 0; s < 2; ++s)

@@ -32,6 +32,7 @@ struct WalkRecord {
   Eigen::MatrixXd muscleForce;           // nframe x nmuscle, N
   Eigen::MatrixXd activation;            // nframe x nmuscle, -
   double mass = 0;                       // kg (moments per kg)
+  double kneeFlexionSign = -1;           // knee flexion = sign x knee_angle_* (kneeFlexionSignOf)
   double groundSpeed = 0;                // m/s along ground x of the ground under the stance foot
                                          // (a treadmill belt: negative); 0 overground
   // A generated gait holds one cycle of a periodic walk: every signal repeats after `period`,

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/dynamics/sampled_motion.h"
+#include "core/gait/gait_roles.h"
 #include "core/gait/leg_height.h"
 #include "core/gait/plan_targets.h"
 
@@ -40,11 +41,12 @@ GaitPipeline::GaitPipeline(const Model& model, const Planner& planner, PipelineS
   driven_ = resolveDriven(model, settings_.drivenCoordinates);
   // A reserve on each driven coordinate: the torque the muscles cannot supply (paper's alpha).
   reserves_ = reserveActuators(model, driven_, settings_.reserveOptimalForce, 1e6);
-  pelvis_ = model.bodyIndex("pelvis");
+  pelvis_ = model.bodyIndex(settings_.pelvisBody);
   if (pelvis_ < 0)
-    throw InputError(SourceLoc{model.spec().file, 0, "BodySet"}, "model '" + model.name() +
-                                                                   "' has no body 'pelvis' (the gait pipeline reports its residuals)");
-  torso_ = model.bodyIndex("torso");
+    throw InputError(SourceLoc{model.spec().file, 0, "BodySet"}, "model '" + model.name() + "' has no body '" +
+                                                                   settings_.pelvisBody +
+                                                                   "' (the gait pipeline reports its residuals)");
+  torso_ = settings_.torsoBody.empty() ? -1 : model.bodyIndex(settings_.torsoBody);
   if (!settings_.footMeasures) settings_.footMeasures = measureFoot(model);
   settings_.ik.sampleRate = settings_.sampleRate;
   if (settings_.heightFromLegs && settings_.measuredHeight) {
@@ -138,6 +140,7 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
   if (!steadyStartWarning_.empty()) r.warnings.push_back(steadyStartWarning_);
   for (const auto& pp : planner_.parameters()) r.parameterNames.push_back(pp.name);
   r.p = p;
+  r.kneeFlexionSign = kneeFlexionSignOf(model_);
 
   // 1. Plan and whole-body motion over the evaluated cycles.
   std::unique_ptr<GaitPlan> plan = planOf(p);

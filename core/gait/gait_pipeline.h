@@ -50,6 +50,8 @@ struct PipelineSettings {
                                                 "knee_angle_r",  "ankle_angle_r",   "hip_flexion_l",
                                                 "hip_adduction_l", "hip_rotation_l", "knee_angle_l",
                                                 "ankle_angle_l"};  // paper: n_dof = 10
+  std::string pelvisBody = "pelvis";     // roles (core/gait/gait_roles.h): its coordinates' residuals
+  std::string torsoBody = "torso";       // the trunk tilt's body ("" or absent: tilt 0)
   double reserveOptimalForce = 1;        // N m per unit control (a reserve costs control^2)
   bool includePassive = true;            // the paper's F_min..F_max force bounds
   std::vector<double> muscleForceScale;  // nmuscle factors on F0 (weakness; empty: 1), -

@@ -46,6 +46,8 @@ struct GaitResult {
   Eigen::MatrixXd cogPlan, cog;               // nframe x 3, m
   Eigen::MatrixXd zmpPlan;                    // nframe x 3, m
   Eigen::MatrixXd angMomPlan, angMom;         // nframe x 3, about the COG, kg m^2/s
+  double kneeFlexionSign = -1;                // knee flexion = sign x knee_angle_* (gait2392 -1,
+                                              // Rajagopal +1; kneeFlexionSignOf)
   Eigen::VectorXd thoraxTilt;                 // nframe, lateral tilt of the torso from
                                               // vertical in the frontal plane, rad, positive
                                               // toward the right (ground +z)

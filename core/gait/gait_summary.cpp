@@ -45,7 +45,7 @@ GaitSummary summarizeGait(const Model& model, const GaitResult& r) {
   j.stepWidth = r.stepWidth;
   j.stanceFraction = r.stanceFraction;
   j.hipFlexionRange = range(column(model, r, "hip_flexion_r")) * kDeg;
-  j.kneePeakFlexion = -column(model, r, "knee_angle_r").minCoeff() * kDeg;
+  j.kneePeakFlexion = (r.kneeFlexionSign * column(model, r, "knee_angle_r")).maxCoeff() * kDeg;
   j.ankleRange = range(column(model, r, "ankle_angle_r")) * kDeg;
   j.pelvisListRange = range(column(model, r, "pelvis_list")) * kDeg;
   j.thoraxFrontalRange = range(r.thoraxTilt) * kDeg;

@@ -5,6 +5,7 @@
 
 #include "core/common/error.h"
 #include "core/dynamics/kinematics_input.h"
+#include "core/gait/gait_roles.h"
 #include "core/dynamics/motion_dynamics.h"
 #include "core/io/external_loads.h"
 #include "core/io/table.h"
@@ -22,6 +23,7 @@ void setCoordinates(const Model& model, const Motion& m, WalkRecord& w) {
   for (const CoordinateInfo& c : model.coordinates()) w.rotational.push_back(c.motionType == MotionType::Rotational);
   w.time = m.time;
   w.q = m.q;
+  w.kneeFlexionSign = kneeFlexionSignOf(model);
 }
 
 // Columns `labels` of a table sampled at the record's times (linear; the gait's files share

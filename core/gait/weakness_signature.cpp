@@ -60,11 +60,16 @@ struct Group {
 
 const std::vector<Group>& groups() {
   static const std::vector<Group> g = {
-      {"hip abductors", "GMED+GMIN", {"glut_med", "glut_min"},
-       {"glut_med1_r", "glut_med2_r", "glut_med3_r", "glut_min1_r", "glut_min2_r", "glut_min3_r"}},
-      {"gluteus maximus", "GMAX", {"glut_max"}, {"glut_max1_r", "glut_max2_r", "glut_max3_r"}},
-      {"vasti", "VAS", {"vas_"}, {"vas_med_r", "vas_int_r", "vas_lat_r"}},
-      {"plantarflexors", "SOL+GAS", {"soleus", "med_gas", "lat_gas"}, {"soleus_r", "med_gas_r", "lat_gas_r"}},
+      // gait2392's names, then Rajagopal's.
+      {"hip abductors", "GMED+GMIN", {"glut_med", "glut_min", "glmed", "glmin"},
+       {"glut_med1_r", "glut_med2_r", "glut_med3_r", "glut_min1_r", "glut_min2_r", "glut_min3_r", "glmed1_r", "glmed2_r",
+        "glmed3_r", "glmin1_r", "glmin2_r", "glmin3_r"}},
+      {"gluteus maximus", "GMAX", {"glut_max", "glmax"},
+       {"glut_max1_r", "glut_max2_r", "glut_max3_r", "glmax1_r", "glmax2_r", "glmax3_r"}},
+      {"vasti", "VAS", {"vas_", "vasmed", "vasint", "vaslat"},
+       {"vas_med_r", "vas_int_r", "vas_lat_r", "vasmed_r", "vasint_r", "vaslat_r"}},
+      {"plantarflexors", "SOL+GAS", {"soleus", "med_gas", "lat_gas", "gasmed", "gaslat"},
+       {"soleus_r", "med_gas_r", "lat_gas_r", "gasmed_r", "gaslat_r"}},
       {"hip flexors", "ILIACUS+PSOAS", {"iliacus", "psoas"}, {"iliacus_r", "psoas_r"}},
   };
   return g;
@@ -87,11 +92,11 @@ std::vector<SignatureQuantity> quantitiesOf(const std::string& group) {
              [](R r) { return peakIn(torque(r, "hip_flexion_r", -1), loadingResponseFrames(r)); }}};
   if (group == "vasti")
     return {{"loading_response_peak_knee_flexion_deg", "Knee flexion (right)", "deg",
-             [](R r) { return angle(r, "knee_angle_r", -1); },
-             [](R r) { return peakIn(angle(r, "knee_angle_r", -1), loadingResponseFrames(r)); }},
+             [](R r) { return angle(r, "knee_angle_r", r.kneeFlexionSign); },
+             [](R r) { return peakIn(angle(r, "knee_angle_r", r.kneeFlexionSign), loadingResponseFrames(r)); }},
             {"loading_response_peak_knee_extension_moment_nm", "Knee extension moment (right)", "N m",
-             [](R r) { return torque(r, "knee_angle_r", 1); },
-             [](R r) { return peakIn(torque(r, "knee_angle_r", 1), loadingResponseFrames(r)); }}};
+             [](R r) { return torque(r, "knee_angle_r", -r.kneeFlexionSign); },
+             [](R r) { return peakIn(torque(r, "knee_angle_r", -r.kneeFlexionSign), loadingResponseFrames(r)); }}};
   if (group == "plantarflexors")
     return {{"peak_ankle_plantarflexion_moment_nm", "Ankle plantarflexion moment (right)", "N m",
              [](R r) { return torque(r, "ankle_angle_r", -1); }, [](R r) { return peak(torque(r, "ankle_angle_r", -1)); }},

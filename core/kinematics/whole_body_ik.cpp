@@ -1,5 +1,6 @@
 #include "core/kinematics/whole_body_ik.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -7,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "core/common/error.h"
+#include "core/gait/stance_knee.h"
 
 namespace gaitapp {
 
@@ -42,6 +44,18 @@ std::string dominantTask(const WholeBodyIkData& w, const Eigen::MatrixXd& Ss) {
 
 }  // namespace
 
+Eigen::VectorXd restingPose(const Model& model) {
+  Eigen::VectorXd q = model.defaultCoordinates();
+  for (int i = 0; i < model.ncoord(); ++i) {
+    const CoordinateInfo& c = model.coordinates()[i];
+    const double width = c.rangeMax - c.rangeMin, margin = std::min(kRestMargin, 0.25 * width);
+    if (!(width > 0)) continue;
+    if (q[i] < c.rangeMin + 0.01 * width) q[i] = c.rangeMin + margin;
+    if (q[i] > c.rangeMax - 0.01 * width) q[i] = c.rangeMax - margin;
+  }
+  return q;
+}
+
 std::string taskRowName(const WholeBodyIkData& w, int row) {
   static const char* const axis[3] = {"x", "y", "z"};
   if (row == 1 && w.targets.knees.blend > 0) return "cog.y and the stance knee";
@@ -66,7 +80,7 @@ WholeBodyIkData::WholeBodyIkData(const Model& model, const WholeBodyIkSettings& 
     posture.push_back(i);
   }
   knee = {model.coordinateIndex("knee_angle_r"), model.coordinateIndex("knee_angle_l")};
-  q0 = model.defaultCoordinates();
+  q0 = restingPose(model);
   weight = Eigen::VectorXd::Constant(n, s.regWeight);
   kStiff = Eigen::VectorXd::Constant(n, s.regK);
   dDamp = Eigen::VectorXd::Constant(n, s.regD);
@@ -323,7 +337,7 @@ void wholeBodyInitialState(const Model& model, WholeBodyIkData& w, const WholeBo
   // Start from the seed, or from a slight squat under the COG target (keeps the knees off the
   // straight-leg singularity).
   const bool seeded = w.settings.seedQ.size() == n && w.settings.seedU.size() == n;
-  q = seeded ? w.settings.seedQ : model.defaultCoordinates();
+  q = seeded ? w.settings.seedQ : w.q0;
   u = Eigen::VectorXd::Zero(n);
   auto set = [&](const char* name, double v) {
     const int i = model.coordinateIndex(name);
@@ -332,7 +346,7 @@ void wholeBodyInitialState(const Model& model, WholeBodyIkData& w, const WholeBo
   if (!seeded)
     for (const char* side : {"_r", "_l"}) {
       set((std::string("hip_flexion") + side).c_str(), 0.2);
-      set((std::string("knee_angle") + side).c_str(), -0.4);
+      { const int kk = model.coordinateIndex(std::string("knee_angle") + side); if (kk >= 0) q[kk] = 0.4 * kneeFlexionSign(model.coordinates()[kk]); }
       set((std::string("ankle_angle") + side).c_str(), 0.2);
     }
   setCoordinates(model, w.md, q);

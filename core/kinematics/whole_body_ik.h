@@ -171,6 +171,14 @@ struct WholeBodyIkData {
 /// The sagittal momentum constant c(t) and its rate (ground z), kg m^2/s and N m.
 void sagittalOffset(const WholeBodyIkData& w, double t, double& c, double& cdot);
 
+/// The regularisation targets and the unseeded start of the coordinates no task sets (arms,
+/// elbows, wrists): the model's default pose, where a default lies on a range end (within 1 %
+/// of the range; Rajagopal's knee, elbow flexion and pronation, default 0 in [0, ...]) moved
+/// kRestMargin (at most a quarter of the range) inside, so that the first wobble does not
+/// leave the range. Defaults inside their range (every one of the bundled model) are kept.
+constexpr double kRestMargin = 0.35;  // rad (20 deg) or m
+Eigen::VectorXd restingPose(const Model& model);
+
 /// Names of the task rows, in order (for error messages): e.g. "cog.x", "foot_r.angular.z".
 std::string taskRowName(const WholeBodyIkData& w, int row);
 

@@ -127,13 +127,24 @@ Figure angularMomentumFigure(const GaitPair& g) {
   return f;
 }
 
+namespace {
+
+// The GMED group of the gaits (the paper's Fig. 7 without a weakness).
+std::vector<std::string> gmedMuscles(const GaitPair& g) {
+  for (const MuscleGroup& group : g.panels.empty() ? supportLegGroups(*g.normal) : g.panels)
+    if (group.label == "GMED") return group.muscles;
+  throw InputError("report: the gaits have no GMED group (declare <panel label=\"GMED\"> in <roles>)");
+}
+
+}  // namespace
+
 Figure supportLegForcesFigure(const GaitPair& g) {
   checkPair(g);
   Figure f;
   f.columns = 4;
   const char* letters = "abcdefgh";
   int k = 0;
-  for (const MuscleGroup& group : supportLegGroups()) {
+  for (const MuscleGroup& group : g.panels.empty() ? supportLegGroups(*g.normal) : g.panels) {
     PlotPanel p = cyclePanel(g, std::string("(") + letters[k++] + ") " + group.label, "force (N)",
                              [&](const GaitResult& r) { return groupForce(r, group.muscles); });
     p.legend = group.label == "GMED";  // its second half is quiet: room for the legend
@@ -148,7 +159,7 @@ Figure weakenedGroupFigure(const GaitPair& g, const std::vector<std::string>& we
   // The weakened group's right-leg force (GMED without a weakness: the paper's Fig. 7), then
   // its signature quantities.
   const std::vector<std::string> muscles =
-      !sig.rightMuscles.empty() ? sig.rightMuscles : weakMuscles.empty() ? supportLegGroups()[4].muscles : weakMuscles;
+      !sig.rightMuscles.empty() ? sig.rightMuscles : weakMuscles.empty() ? gmedMuscles(g) : weakMuscles;
   const std::string label = !sig.label.empty() ? sig.label : muscleSetLabel(muscles);
   Figure f;
   f.panels.push_back(cyclePanel(g, label + " force (" + muscleSetLabel(muscles) + (sig.label.empty() ? "" : ", right") + ")",
@@ -169,7 +180,7 @@ Figure trunkTiltFigure(const GaitPair& g) {
 
 Figure videoPanelsFigure(const GaitPair& g, const std::vector<std::string>& weakMuscles) {
   checkPair(g);
-  const std::vector<std::string> weak = weakMuscles.empty() ? supportLegGroups()[4].muscles : weakMuscles;
+  const std::vector<std::string> weak = weakMuscles.empty() ? gmedMuscles(g) : weakMuscles;
   const std::string names = muscleSetLabel(weak);
   Figure f;
   f.columns = 3;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/gait/gait_result.h"
+#include "core/gait/gait_roles.h"
 #include "core/report/plots.h"
 
 namespace gaitapp {
@@ -14,6 +15,7 @@ namespace gaitapp {
 struct GaitPair {
   const GaitResult* normal = nullptr;        // required
   const GaitResult* pathological = nullptr;  // may be null: the normal gait alone
+  std::vector<MusclePanel> panels;           // Fig. 6's groups (empty: supportLegGroups(*normal))
   std::string normalLabel = "normal";
   std::string pathologicalLabel = "weakened";
 };
@@ -27,8 +29,8 @@ extern const Rgba kNormalColor, kPathologicalColor;
 Figure cogZmpFigure(const GaitPair& gaits);
 /// Fig. 5a: angular momentum about the anterior (x) axis vs % of cycle.
 Figure angularMomentumFigure(const GaitPair& gaits);
-/// Fig. 6: summed forces of the eight support-leg groups (supportLegGroups()) vs % of
-/// cycle, 4 x 2 panels.
+/// Fig. 6: summed forces of the support-leg groups (gaits.panels, else the eight of
+/// supportLegGroups()) vs % of cycle, 4 x 2 panels.
 Figure supportLegForcesFigure(const GaitPair& gaits);
 /// Fig. 7, following the study: the weakened group's right-leg force (weaknessSignature;
 /// GMED, glut_med1..3_r, without a weakness) and the group's signature quantities (trunk tilt

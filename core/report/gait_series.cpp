@@ -78,25 +78,13 @@ std::vector<double> cyclePercent(const GaitResult& r) {
   return p;
 }
 
-const std::vector<MuscleGroup>& supportLegGroups() {
-  static const std::vector<MuscleGroup> groups{
-      {"ADDLONG", {"add_long_r"}},
-      {"GAS", {"med_gas_r", "lat_gas_r"}},
-      {"SOL", {"soleus_r"}},
-      {"VAS", {"vas_med_r", "vas_int_r", "vas_lat_r"}},
-      {"GMED", {"glut_med1_r", "glut_med2_r", "glut_med3_r"}},
-      {"HAM", {"semimem_r", "semiten_r", "bifemlh_r", "bifemsh_r"}},
-      {"GMAX", {"glut_max1_r", "glut_max2_r", "glut_max3_r"}},
-      {"RF", {"rect_fem_r"}},
-  };
-  return groups;
-}
+std::vector<MuscleGroup> supportLegGroups(const GaitResult& r) { return supportLegPanels(r.muscleNames); }
 
 std::string muscleSetLabel(const std::vector<std::string>& muscles) {
   if (muscles.empty()) return "";
   std::vector<std::string> sorted = muscles;
   std::sort(sorted.begin(), sorted.end());
-  for (const MuscleGroup& g : supportLegGroups()) {
+  for (const MuscleGroup& g : supportLegPanels(muscles)) {
     std::vector<std::string> names = g.muscles;
     std::sort(names.begin(), names.end());
     if (names == sorted) return g.label;

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "core/gait/gait_result.h"
+#include "core/gait/gait_roles.h"
 #include "core/model/model.h"
 #include "core/render/scene.h"
 
@@ -29,15 +30,13 @@ Eigen::Vector3d cycleAdvance(const GaitResult& result);
 /// % of cycle of each frame: 100 (t - t0) / period.
 std::vector<double> cyclePercent(const GaitResult& result);
 
-/// A named sum of muscles.
-struct MuscleGroup {
-  std::string label;                 // e.g. "GMED"
-  std::vector<std::string> muscles;  // summed
-};
-/// The eight support-leg (right) groups of the paper's Fig. 6: ADDLONG, GAS, SOL, VAS,
-/// GMED, HAM, GMAX, RF.
-const std::vector<MuscleGroup>& supportLegGroups();
-/// A short name for a set of muscles: the label of the supportLegGroups() entry with exactly
+/// A named sum of muscles (label, muscles summed).
+using MuscleGroup = MusclePanel;
+/// The eight support-leg (right) groups of the paper's Fig. 6 (ADDLONG, GAS, SOL, VAS, GMED,
+/// HAM, GMAX, RF) with the names of the gait's model (supportLegPanels: gait2392's or
+/// Rajagopal's); a group of neither family is left out.
+std::vector<MuscleGroup> supportLegGroups(const GaitResult& result);
+/// A short name for a set of muscles: the label of the support-leg group with exactly
 /// these muscles ("GMED"), the single name, or "first +N more".
 std::string muscleSetLabel(const std::vector<std::string>& muscles);
 /// Sum of the forces of `muscles` per frame, N. Throws InputError naming the group if

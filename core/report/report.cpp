@@ -134,6 +134,7 @@ ReportStats writeReport(const ReportInput& in, const std::string& outDir) {
   GaitPair gaits;
   gaits.normal = &in.normal;
   gaits.pathological = in.pathological;
+  gaits.panels = in.panels;
   auto t0 = Clock::now();
   std::vector<std::array<std::string, 2>> captions;
   for (const ReportFigure& f : reportFigures(gaits, in.weakenedMuscles)) {

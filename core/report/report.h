@@ -27,6 +27,7 @@ struct ReportInput {
   const GaitResult& normal;
   const GaitResult* pathological;           // null: the normal gait alone
   std::vector<std::string> weakenedMuscles; // muscle names (video panel, title, index.html)
+  std::vector<MusclePanel> panels;          // the support-leg figure's groups (empty: found from the model's names)
   /// Headline rows: label, normal value, pathological value (already formatted).
   std::vector<std::array<std::string, 3>> headline;
   /// Why the reported gait is infeasible, one line per limit it exceeds (empty: feasible).

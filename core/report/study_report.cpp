@@ -17,11 +17,14 @@ std::string fmt(double v, const char* f) {
 
 }  // namespace
 
-ReportStats writeStudyReport(const Study& study, const StudyResult& res, const std::string& outDir) {
+ReportStats writeStudyReport(const Study& study, const StudyResult& res, const std::string& outDir,
+                             const ReportOptions& options) {
   const GaitResult* patho = res.pathological();
   ReportInput in(*study.model, res.normal, patho);
+  in.options = options;
   in.studyName = study.spec.name;
   in.weakenedMuscles = study.weakness.names;
+  in.panels = study.roles.panels;
   // The headline numbers as summary.json states them (core/gait/gait_summary.h).
   const GaitSummary normal = summarizeGait(*study.model, res.normal);
   const GaitSummary pathological = patho ? summarizeGait(*study.model, *patho) : GaitSummary();

@@ -8,7 +8,8 @@
 
 namespace gaitapp {
 
-/// Writes <outDir>/report/. Returns what writeReport returns.
-ReportStats writeStudyReport(const Study& study, const StudyResult& result, const std::string& outDir);
+/// Writes <outDir>/report/ (video size and length from `options`). Returns what writeReport returns.
+ReportStats writeStudyReport(const Study& study, const StudyResult& result, const std::string& outDir,
+                             const ReportOptions& options = {});
 
 }  // namespace gaitapp

@@ -147,6 +147,8 @@ std::unique_ptr<const Study> compileStudy(const StudySpec& spec, const Registry&
       throw InputError(spec.modelLoc, "model file '" + spec.modelFile + "': " + e.message());
     }
   }();
+  // Every role the pipeline and the report need, found or declared, before anything is computed.
+  study->roles = findGaitRoles(*model, spec.roles, spec.modelLoc);
   // The foot, measured once: the planner's defaults and both pipelines use it.
   const std::optional<FootMeasures> foot = modelFoot(*model);
   study->planner = makeStudyPlanner(spec, *model, registry, foot);
@@ -161,9 +163,15 @@ std::unique_ptr<const Study> compileStudy(const StudySpec& spec, const Registry&
   }
   PipelineSettings healthy = makePipelineSettings(spec, {});
   healthy.footMeasures = foot;
+  healthy.drivenCoordinates = study->roles.driven;
+  healthy.pelvisBody = study->roles.pelvis;
+  healthy.torsoBody = study->roles.torso;
   study->variables = settingVariables(spec, *study->planner, healthy);  // before any run-in is computed
   PipelineSettings weakened = makePipelineSettings(spec, study->weakness.soForceScale());
   weakened.footMeasures = foot;
+  weakened.drivenCoordinates = healthy.drivenCoordinates;
+  weakened.pelvisBody = healthy.pelvisBody;
+  weakened.torsoBody = healthy.torsoBody;
   if (spec.reference.present) {
     if (!spec.reference.modelFile.empty()) study->referenceModel = loadModel(spec.reference.modelFile, registry);
     const Model& refModel = study->referenceModel ? *study->referenceModel : *model;

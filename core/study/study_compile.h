@@ -9,6 +9,7 @@
 
 #include "core/common/registry.h"
 #include "core/gait/gait_pipeline.h"
+#include "core/gait/gait_roles.h"
 #include "core/gait/walk_comparison.h"
 #include "core/gait/plan_targets.h"
 #include "core/model/model.h"
@@ -24,6 +25,7 @@ namespace gaitapp {
 struct Study {
   StudySpec spec;
   std::unique_ptr<const Model> model;
+  GaitRoles roles;                               // the model's parts the pipeline and report use
   std::unique_ptr<const Planner> planner;
   Weakness weakness;
   std::unique_ptr<const GaitPipeline> healthy;   // full strength: the normal gait
@@ -47,7 +49,8 @@ struct Study {
 /// loadStudyPlugins). Throws InputError naming the study file, line and element for an
 /// unknown planner, objective or setting, a bad initial p, out-of-range pipeline settings
 /// (foot apex_time, l_s, ...), a weakness pattern that matches no muscle, or a model that
-/// lacks a body the pipeline needs (pelvis, feet).
+/// lacks a part for one of the pipeline's roles (pelvis, feet, knees, trunk, driven
+/// coordinates, report panels: findGaitRoles).
 std::unique_ptr<const Study> compileStudy(const StudySpec& spec, const Registry& registry);
 
 /// Loads the spec's <plugins> libraries into the registry.

@@ -1,5 +1,7 @@
 #include "core/study/study_spec.h"
 
+#include "core/objective/name_patterns.h"
+
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -75,7 +77,7 @@ StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
   if (std::string(root->Name()) != "GaitStudy")
     throw InputError(xml::locOf(path, root), "not a gaitapp study (root element must be GaitStudy)");
   xml::requireKnown(path, root, {"model", "output", "plugins", "planner", "sample_rate", "cycles", "static_optimization",
-                                 "pipeline", "weakness", "objectives", "optimizer", "reference", "description"});
+                                 "pipeline", "weakness", "objectives", "optimizer", "reference", "description", "roles"});
   rejectRepeatedChildren(path, root);
   StudySpec s;
   s.file = path;
@@ -187,6 +189,33 @@ StudySpec parseStudy(const std::string& xmlText, const std::string& path) {
     s.reference.loadsFile = file("loads", true);
     s.reference.modelFile = file("model", false);
     s.reference.emgFile = file("emg", false);
+  }
+  if (const XMLElement* r = xml::child(root, "roles")) {
+    xml::requireKnown(path, r, {"pelvis", "torso", "driven", "panel"});
+    rejectRepeatedChildren(path, r, {"panel"});
+    RoleDeclarations& d = s.roles;
+    auto name = [&](const char* tag, std::string& value, SourceLoc& loc) {
+      if (const XMLElement* e = xml::child(r, tag)) {
+        loc = xml::locOf(path, e);
+        value = xml::text(e);
+        if (value.empty()) throw InputError(loc, std::string("<") + tag + "> names no body");
+      }
+    };
+    name("pelvis", d.pelvis, d.pelvisLoc);
+    name("torso", d.torso, d.torsoLoc);
+    if (const XMLElement* e = xml::child(r, "driven")) {
+      d.drivenLoc = xml::locOf(path, e);
+      d.driven = splitWords(xml::text(e));
+      if (d.driven.empty()) throw InputError(d.drivenLoc, "<driven> names no coordinate");
+    }
+    for (const XMLElement* e = r->FirstChildElement("panel"); e; e = e->NextSiblingElement("panel")) {
+      const SourceLoc loc = xml::locOf(path, e);
+      MusclePanel p{e->Attribute("label") ? e->Attribute("label") : "", splitWords(xml::text(e))};
+      if (p.label.empty()) throw InputError(loc, "<panel> has no label attribute");
+      if (p.muscles.empty()) throw InputError(loc, "<panel label=\"" + p.label + "\"> names no muscle");
+      d.panels.push_back(std::move(p));
+      d.panelLocs.push_back(loc);
+    }
   }
   return s;
 }

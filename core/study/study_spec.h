@@ -11,6 +11,7 @@
 
 #include "core/common/error.h"
 #include "core/common/properties.h"
+#include "core/gait/gait_roles.h"
 
 namespace gaitapp {
 
@@ -83,6 +84,7 @@ struct StudySpec {
   bool optimize = false;            // true when <optimizer> is present
   OptimizerSpec optimizer;
   ReferenceSpec reference;          // optional <reference>
+  RoleDeclarations roles;           // optional <roles>: parts of the model declared for a role
 };
 
 /// Reads a study file. Throws InputError naming the file, line and element for malformed

@@ -91,13 +91,14 @@ TEST(GaitSeries, OverlayHasOneForcePerStanceFootAndATrailOfFootprints) {
 
 TEST(GaitSeries, GroupForceSumsTheNamedMuscles) {
   const GaitResult r = test::syntheticGait(test::bundledModel(), false);
-  const Eigen::VectorXd gmed = groupForce(r, supportLegGroups()[4].muscles);
+  ASSERT_EQ(supportLegGroups(r).size(), 8u);
+  EXPECT_EQ(supportLegGroups(r)[4].label, "GMED");
+  const Eigen::VectorXd gmed = groupForce(r, supportLegGroups(r)[4].muscles);
   const auto col = [&](const char* name) {
     return r.muscleForce.col(std::find(r.muscleNames.begin(), r.muscleNames.end(), name) - r.muscleNames.begin());
   };
   EXPECT_NEAR(test::maxAbs(gmed - col("glut_med1_r") - col("glut_med2_r") - col("glut_med3_r")), 0, 1e-12);
-  EXPECT_EQ(supportLegGroups().size(), 8u);
-  for (const MuscleGroup& g : supportLegGroups()) EXPECT_NO_THROW(groupForce(r, g.muscles)) << g.label;
+  for (const MuscleGroup& g : supportLegGroups(r)) EXPECT_NO_THROW(groupForce(r, g.muscles)) << g.label;
   EXPECT_THROW(groupForce(r, {"no_such_muscle"}), InputError);
 }
 

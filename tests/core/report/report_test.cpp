@@ -13,6 +13,7 @@
 #include "core/common/version.h"
 #include "core/render/mp4_writer.h"
 #include "core/render/render_fixture.h"
+#include "small_report_options.h"
 #include "synthetic_gait.h"
 #include "test_support.h"
 
@@ -22,16 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // 320 x 180, 8 fps, 0.5 s title + 1 s walk: 12 frames.
-ReportOptions smallOptions() {
-  ReportOptions o;
-  o.width = 320;
-  o.height = 180;
-  o.fps = 8;
-  o.seconds = 1;
-  o.titleSeconds = 0.5;
-  o.preset = "ultrafast";
-  return o;
-}
+ReportOptions smallOptions() { return test::smallReportOptions(); }
 
 struct Gaits {
   GaitResult normal = test::syntheticGait(test::bundledModel(), false);
