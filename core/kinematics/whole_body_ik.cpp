@@ -337,17 +337,22 @@ void wholeBodyInitialState(const Model& model, WholeBodyIkData& w, const WholeBo
   // Start from the seed, or from a slight squat under the COG target (keeps the knees off the
   // straight-leg singularity).
   const bool seeded = w.settings.seedQ.size() == n && w.settings.seedU.size() == n;
-  q = seeded ? w.settings.seedQ : w.q0;
+  q = seeded ? w.settings.seedQ : restingPose(model);
   u = Eigen::VectorXd::Zero(n);
-  auto set = [&](const char* name, double v) {
+  auto set = [&](const std::string& name, double v) {
     const int i = model.coordinateIndex(name);
     if (i >= 0) q[i] = v;
   };
+  // The knee flexed in the model's sign (its range's long side: gait2392 -1, Rajagopal +1).
+  auto flex = [&](const std::string& name, double v) {
+    const int i = model.coordinateIndex(name);
+    if (i >= 0) q[i] = v * kneeFlexionSign(model.coordinates()[i]);
+  };
   if (!seeded)
     for (const char* side : {"_r", "_l"}) {
-      set((std::string("hip_flexion") + side).c_str(), 0.2);
-      { const int kk = model.coordinateIndex(std::string("knee_angle") + side); if (kk >= 0) q[kk] = 0.4 * kneeFlexionSign(model.coordinates()[kk]); }
-      set((std::string("ankle_angle") + side).c_str(), 0.2);
+      set(std::string("hip_flexion") + side, 0.2);
+      flex(std::string("knee_angle") + side, 0.4);
+      set(std::string("ankle_angle") + side, 0.2);
     }
   setCoordinates(model, w.md, q);
   const SimTK::Vec3 c0 = model.matter().calcSystemMassCenterLocationInGround(w.md.state);

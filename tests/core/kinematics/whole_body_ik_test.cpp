@@ -274,5 +274,24 @@ TEST_F(WholeBodyIkTest, InitialStateMeetsPositionAndVelocityTasks) {
   }
 }
 
+// The initial squat flexes the knee in the model's sign (kneeFlexionSign): on Rajagopal2016
+// (knee_angle in [0, 2.09]) gait2392's -0.4 rad seed left the range at t = 0. The arms start
+// at the resting pose, inside their ranges (Rajagopal's elbow default 0 is its range end).
+TEST(WholeBodyIkOtherModels, RajagopalStartsWithItsKneesFlexedAndArmsInRange) {
+  GAITAPP_REQUIRE_SHARED(path, "reference/opensim-models/models/Rajagopal2016.osim");
+  const auto model = loadModel(path, test::builtinRegistry());
+  const SyntheticTargets tg(*model, 0.87);
+  WholeBodyIkData w(*model, WholeBodyIkSettings{});
+  Eigen::VectorXd q, u;
+  wholeBodyInitialState(*model, w, tg, 0.0, q, u);
+  const TaskErrors e = wholeBodyTaskErrors(*model, w, tg, 0.0, q, u);
+  EXPECT_LT(e.cog.norm(), 1e-9);
+  for (const char* knee : {"knee_angle_r", "knee_angle_l"}) EXPECT_GT(q[model->coordinateIndex(knee)], 0.05) << knee;
+  for (int i = 0; i < model->ncoord(); ++i) {
+    const CoordinateInfo& c = model->coordinates()[i];
+    EXPECT_TRUE(q[i] > c.rangeMin && q[i] < c.rangeMax) << c.name << " " << q[i];
+  }
+}
+
 }  // namespace
 }  // namespace gaitapp
