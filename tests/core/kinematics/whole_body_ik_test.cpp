@@ -251,16 +251,16 @@ TEST_F(WholeBodyIkTest, RankLossNamesTimeAndTask) {
 
 // Initial speeds (eq. 22) reproduce the task velocities exactly.
 // The unseeded initial state (q, u) at the synthetic targets of COG height H, and its task errors.
-TaskErrors initialStateAt(const Model& model, double H, Eigen::VectorXd& q, Eigen::VectorXd& u) {
+TaskErrors initialStateAt(const Model& model, WholeBodyIkData& w, double H, Eigen::VectorXd& q, Eigen::VectorXd& u) {
   const SyntheticTargets tg(model, H);
-  WholeBodyIkData w(model, WholeBodyIkSettings{});
   wholeBodyInitialState(model, w, tg, 0.0, q, u);
   return wholeBodyTaskErrors(model, w, tg, 0.0, q, u);
 }
 
 TEST_F(WholeBodyIkTest, InitialStateMeetsPositionAndVelocityTasks) {
+  WholeBodyIkData w(*model, WholeBodyIkSettings{});
   Eigen::VectorXd q, u;
-  const TaskErrors e = initialStateAt(*model, 0.91, q, u);
+  const TaskErrors e = initialStateAt(*model, w, 0.91, q, u);
   EXPECT_LT(e.cog.norm(), 1e-9);
   EXPECT_LT(e.cogVel.norm(), 1e-9);
   EXPECT_LT(std::abs(e.angMom.x()) + std::abs(e.angMom.z()), 1e-9);
@@ -285,8 +285,9 @@ TEST_F(WholeBodyIkTest, InitialStateMeetsPositionAndVelocityTasks) {
 TEST(WholeBodyIkOtherModels, RajagopalStartsWithItsKneesFlexedAndArmsInRange) {
   GAITAPP_REQUIRE_SHARED(path, "reference/opensim-models/models/Rajagopal2016.osim");
   const auto model = loadModel(path, test::builtinRegistry());
+  WholeBodyIkData w(*model, WholeBodyIkSettings{});
   Eigen::VectorXd q, u;
-  const TaskErrors e = initialStateAt(*model, 0.87, q, u);
+  const TaskErrors e = initialStateAt(*model, w, 0.87, q, u);
   EXPECT_LT(e.cog.norm(), 1e-9);
   for (const char* knee : {"knee_angle_r", "knee_angle_l"}) EXPECT_GT(q[model->coordinateIndex(knee)], 0.05) << knee;
   for (int i = 0; i < model->ncoord(); ++i) {
