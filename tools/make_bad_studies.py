@@ -200,6 +200,14 @@ bad("not_a_study.xml", [("<GaitStudy name", "<GaitStudio name"), ("</GaitStudy>"
 case("truncated.xml", BASE[:BASE.index("  <weakness>") + len("  <weakness>\n")], "<weakness>",
      "malformed XML: an element opened here is never closed")
 case("empty.xml", "", 1, "empty")
+# Roles (issue 19, point 6; docs/study.md "Roles"): a declared part the model lacks, named at its line.
+ROLES = ("  <sample_rate>100</sample_rate>", "  <roles>\n    <pelvis>pelvis</pelvis>\n  </roles>\n  <sample_rate>100</sample_rate>")
+bad("role_pelvis_not_a_body.xml", [ROLES, ("<pelvis>pelvis</pelvis>", "<pelvis>hips</pelvis>")], "<pelvis>hips",
+    "has no body 'hips' for the gait role 'pelvis'")
+bad("role_driven_not_a_coordinate.xml", [ROLES, ("<pelvis>pelvis</pelvis>", "<driven>hip_flexion_r elbow_flex_r</driven>")],
+    "<driven>", "has no coordinate 'elbow_flex_r' for the gait role 'muscle-driven coordinates'")
+bad("role_panel_matches_no_muscle.xml", [ROLES, ("<pelvis>pelvis</pelvis>", '<panel label="GMED">glmed*_r</panel>')],
+    "<panel label", "glmed*_r")
 bad("unwritable_output_folder.xml", [("<output>out</output>", "<output>/dev/null/out</output>")], "<output>",
     "output folder is not writable")
 

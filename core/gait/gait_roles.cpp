@@ -64,8 +64,9 @@ double kneeFlexionSignOf(const Model& model) {
 GaitRoles findGaitRoles(const Model& model, const RoleDeclarations& declared, const SourceLoc& modelLoc) {
   const std::string who = "model '" + model.name() + "'";
   auto fail = [&](const SourceLoc& loc, const std::string& role, const std::string& what) {
-    throw InputError(loc.file.empty() ? modelLoc : loc,
-                     who + " has no " + what + " for the gait role '" + role + "' (declare it in <roles>, docs/study.md \"Roles\")");
+    const bool declaredHere = !loc.file.empty();
+    throw InputError(declaredHere ? loc : modelLoc, who + " has no " + what + " for the gait role '" + role + "' (" +
+                                                        (declaredHere ? "" : "declare it in <roles>, ") + "docs/study.md \"Roles\")");
   };
   auto body = [&](const std::string& role, const std::string& name, const SourceLoc& loc = {}) {
     if (model.bodyIndex(name) < 0) fail(loc, role, "body '" + name + "'");
