@@ -1,7 +1,5 @@
 #include "core/study/study_spec.h"
 
-#include "core/objective/name_patterns.h"
-
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -9,6 +7,7 @@
 
 #include "core/io/table.h"
 #include "core/io/xml_util.h"
+#include "core/objective/name_patterns.h"
 
 namespace gaitapp {
 
