@@ -250,12 +250,17 @@ TEST_F(WholeBodyIkTest, RankLossNamesTimeAndTask) {
 }
 
 // Initial speeds (eq. 22) reproduce the task velocities exactly.
+// The unseeded initial state (q, u) at the synthetic targets of COG height H, and its task errors.
+TaskErrors initialStateAt(const Model& model, WholeBodyIkData& w, double H, Eigen::VectorXd& q, Eigen::VectorXd& u) {
+  const SyntheticTargets tg(model, H);
+  wholeBodyInitialState(model, w, tg, 0.0, q, u);
+  return wholeBodyTaskErrors(model, w, tg, 0.0, q, u);
+}
+
 TEST_F(WholeBodyIkTest, InitialStateMeetsPositionAndVelocityTasks) {
-  const SyntheticTargets tg(*model, 0.91);
   WholeBodyIkData w(*model, WholeBodyIkSettings{});
   Eigen::VectorXd q, u;
-  wholeBodyInitialState(*model, w, tg, 0.0, q, u);
-  const TaskErrors e = wholeBodyTaskErrors(*model, w, tg, 0.0, q, u);
+  const TaskErrors e = initialStateAt(*model, w, 0.91, q, u);
   EXPECT_LT(e.cog.norm(), 1e-9);
   EXPECT_LT(e.cogVel.norm(), 1e-9);
   EXPECT_LT(std::abs(e.angMom.x()) + std::abs(e.angMom.z()), 1e-9);
@@ -271,6 +276,23 @@ TEST_F(WholeBodyIkTest, InitialStateMeetsPositionAndVelocityTasks) {
     const Eigen::Matrix<double, 6, 1> tw = Jf * u;
     EXPECT_LT((tw.head<3>() - w.targets.feet[s].w).norm(), 1e-9);
     EXPECT_LT((tw.tail<3>() - w.targets.feet[s].v).norm(), 1e-9);
+  }
+}
+
+// The initial squat flexes the knee in the model's sign (kneeFlexionSign): on Rajagopal2016
+// (knee_angle in [0, 2.09]) gait2392's -0.4 rad seed left the range at t = 0. The arms start
+// at the resting pose, inside their ranges (Rajagopal's elbow default 0 is its range end).
+TEST(WholeBodyIkOtherModels, RajagopalStartsWithItsKneesFlexedAndArmsInRange) {
+  GAITAPP_REQUIRE_SHARED(path, "reference/opensim-models/models/Rajagopal2016.osim");
+  const auto model = loadModel(path, test::builtinRegistry());
+  WholeBodyIkData w(*model, WholeBodyIkSettings{});
+  Eigen::VectorXd q, u;
+  const TaskErrors e = initialStateAt(*model, w, 0.87, q, u);
+  EXPECT_LT(e.cog.norm(), 1e-9);
+  for (const char* knee : {"knee_angle_r", "knee_angle_l"}) EXPECT_GT(q[model->coordinateIndex(knee)], 0.05) << knee;
+  for (int i = 0; i < model->ncoord(); ++i) {
+    const CoordinateInfo& c = model->coordinates()[i];
+    EXPECT_TRUE(q[i] > c.rangeMin && q[i] < c.rangeMax) << c.name << " " << q[i];
   }
 }
 
