@@ -14,22 +14,19 @@ IdData::IdData(const Model& model)
     : bodyForces(model.matter().getNumBodies()), mobilityForces(model.nu()), udot(model.nu()),
       residual(model.nu()) {}
 
-void inverseDynamics(const Model& model, ModelData& data, IdData& id, const Eigen::VectorXd& udot,
-                     const std::vector<BodyLoad>& loads, Eigen::VectorXd& tau) {
-  if (udot.size() != model.ncoord())
-    throw InputError("accelerations: expected " + std::to_string(model.ncoord()) + " values, got " +
-                     std::to_string(udot.size()));
+static void gravityAndLoadForces(const Model& model, const ModelData& data, const std::vector<BodyLoad>& loads,
+                                 SimTK::Vector_<SimTK::SpatialVec>& bodyForces) {
   const SimTK::State& s = data.state;
   const SimTK::SimbodyMatterSubsystem& matter = model.matter();
   // Gravity on every body at its mass centre, as spatial forces about body origins.
   const Eigen::Vector3d& g = model.spec().gravity;
-  id.bodyForces.setToZero();
+  bodyForces.setToZero();
   for (int b = 1; b < model.nbody(); ++b) {
     const BodyInfo& bi = model.bodies()[b];
     const SimTK::Rotation& R = matter.getMobilizedBody(bi.mobod).getBodyRotation(s);
     SimTK::Vec3 com_G = R * toVec3(bi.massCenter);
     SimTK::Vec3 f = bi.mass * toVec3(g);
-    id.bodyForces[bi.mobod] += SimTK::SpatialVec(com_G % f, f);
+    bodyForces[bi.mobod] += SimTK::SpatialVec(com_G % f, f);
   }
   // External loads.
   for (const BodyLoad& l : loads) {
@@ -37,14 +34,35 @@ void inverseDynamics(const Model& model, ModelData& data, IdData& id, const Eige
     if (l.body == 0) continue;
     SimTK::Vec3 o = matter.getMobilizedBody(bi.mobod).getBodyOriginLocation(s);
     SimTK::Vec3 f = toVec3(l.force);
-    id.bodyForces[bi.mobod] += SimTK::SpatialVec((toVec3(l.point) - o) % f + toVec3(l.torque), f);
+    bodyForces[bi.mobod] += SimTK::SpatialVec((toVec3(l.point) - o) % f + toVec3(l.torque), f);
   }
+}
+
+void inverseDynamics(const Model& model, ModelData& data, IdData& id, const Eigen::VectorXd& udot,
+                     const std::vector<BodyLoad>& loads, Eigen::VectorXd& tau) {
+  if (udot.size() != model.ncoord())
+    throw InputError("accelerations: expected " + std::to_string(model.ncoord()) + " values, got " +
+                     std::to_string(udot.size()));
+  gravityAndLoadForces(model, data, loads, id.bodyForces);
   id.mobilityForces = 0;
   id.udot = 0;
   for (int c = 0; c < model.ncoord(); ++c) id.udot[model.coordinates()[c].uIndex] = udot[c];
-  matter.calcResidualForceIgnoringConstraints(s, id.mobilityForces, id.bodyForces, id.udot, id.residual);
+  model.matter().calcResidualForceIgnoringConstraints(data.state, id.mobilityForces, id.bodyForces, id.udot, id.residual);
   tau.resize(model.ncoord());
   for (int c = 0; c < model.ncoord(); ++c) tau[c] = id.residual[model.coordinates()[c].uIndex];
+}
+
+void forwardDynamics(const Model& model, ModelData& data, IdData& id, const std::vector<BodyLoad>& loads,
+                     Eigen::VectorXd& udot) {
+  if (id.mobilityForces.size() != model.nu())
+    throw InputError("mobility forces: expected " + std::to_string(model.nu()) + " values, got " +
+                     std::to_string(id.mobilityForces.size()));
+  gravityAndLoadForces(model, data, loads, id.bodyForces);
+  model.system().realize(data.state, SimTK::Stage::Dynamics);
+  SimTK::Vector_<SimTK::SpatialVec> A_GB;
+  model.matter().calcAcceleration(data.state, id.mobilityForces, id.bodyForces, id.udot, A_GB);
+  udot.resize(model.ncoord());
+  for (int c = 0; c < model.ncoord(); ++c) udot[c] = id.udot[model.coordinates()[c].uIndex];
 }
 
 BoundExternalLoads bindExternalLoads(const Model& model, const ExternalLoadsSpec& spec) {

@@ -35,6 +35,13 @@ struct IdData {
 void inverseDynamics(const Model& model, ModelData& data, IdData& id, const Eigen::VectorXd& udot,
                      const std::vector<BodyLoad>& loads, Eigen::VectorXd& tau);
 
+/// Forward dynamics, OpenSim's realizeAcceleration: udot (ncoord, coordinate order) at
+/// data.state (realized to Velocity) under gravity, `loads` and the mobility forces in
+/// id.mobilityForces (nu, mobility order; e.g. muscles' -dL/du f), with every enforced
+/// constraint holding. Allocates only Simbody's body-acceleration scratch.
+void forwardDynamics(const Model& model, ModelData& data, IdData& id, const std::vector<BodyLoad>& loads,
+                     Eigen::VectorXd& udot);
+
 /// External loads bound to a model: body names resolved, frames checked.
 struct BoundExternalLoads {
   const ExternalLoadsSpec* spec = nullptr;

@@ -85,21 +85,23 @@ class FrameSolver {
     for (int f = 0; f < nx; ++f) x[f] = std::clamp(q_[free_[f].coordinate], free_[f].lower, free_[f].upper);
     double cost = evaluate(x, m, wtot, r, &J);
     double lambda = -1;
+    Ad_.resize(nx, nx);
     for (int it = 1; it <= settings_.maxIterations; ++it) {
       g.noalias() = J.transpose() * r;
+      // J^T J: its lower triangle only, all that the Cholesky factorisation reads.
+      A.setZero();
+      A.selfadjointView<Eigen::Lower>().rankUpdate(J.transpose());
       // Variables at a bound that the gradient pushes outward stay there.
-      std::vector<bool> fixed(nx, false);
       for (int f = 0; f < nx; ++f)
-        if ((x[f] <= free_[f].lower && g[f] > 0) || (x[f] >= free_[f].upper && g[f] < 0)) fixed[f] = true;
-      A.noalias() = J.transpose() * J;
-      for (int f = 0; f < nx; ++f)
-        if (fixed[f]) A.row(f).setZero(), A.col(f).setZero(), A(f, f) = 1, g[f] = 0;
+        if ((x[f] <= free_[f].lower && g[f] > 0) || (x[f] >= free_[f].upper && g[f] < 0))
+          A.row(f).setZero(), A.col(f).setZero(), A(f, f) = 1, g[f] = 0;
       if (lambda < 0) lambda = 1e-6 * A.diagonal().maxCoeff();
       bool accepted = false;
       for (int tries = 0; tries < 40 && !accepted; ++tries) {
-        Eigen::MatrixXd Ad = A;
-        Ad.diagonal().array() += lambda;
-        step = -Ad.llt().solve(g);
+        Ad_ = A;
+        Ad_.diagonal().array() += lambda;
+        llt_.compute(Ad_);
+        step = -llt_.solve(g);
         for (int f = 0; f < nx; ++f) xTrial[f] = std::clamp(x[f] + step[f], free_[f].lower, free_[f].upper);
         const double trial = evaluate(xTrial, m, wtot, rTrial, nullptr);
         if (std::isfinite(trial) && trial <= cost) {
@@ -270,6 +272,8 @@ class FrameSolver {
 
   const Model& model_;
   ModelData data_;
+  Eigen::MatrixXd Ad_;                            // nx x nx: damped normal matrix (lower triangle)
+  Eigen::LLT<Eigen::MatrixXd> llt_;               // its factorisation
   std::vector<std::pair<int, double>> nonzero_;  // (mobility, du) of one variable (jacobian)
   std::vector<SimTK::Vec3> rel_;                  // marker stations from their body origins, ground axes
   std::vector<const SimTK::SpatialVec*> jrow_;    // J(body of active marker a, k) at [a nu + k]

@@ -15,6 +15,8 @@ struct HillParameters {
   double maxContractionVelocity = 10;// vmax, optimal fiber lengths per second
   double minControl = 0;             // excitation/activation lower bound, -
   double maxControl = 1;             // upper bound, -
+  double defaultActivation = 0.05;   // default_activation: the activation state at rest, -
+  double defaultFiberLength = 0.1;   // default_fiber_length: the fiber length state at rest, m
 };
 
 /// Force along the tendon of a rigid-tendon muscle: F(a) = passive + a * activeMax.
@@ -26,6 +28,17 @@ struct RigidTendonForce {
   double fiberLength = 0;   // m
   double fiberVelocity = 0; // m/s, positive lengthening
   double cosPennation = 1;  // -
+};
+
+/// A compliant-tendon muscle at one instant (given lMT, vMT, activation and fiber length), as
+/// OpenSim's Muscle getters report it (the files of its MuscleAnalysis). Lengths m, angles
+/// rad, velocities m/s (normFiberVelocity in l0 vmax), forces N, powers W.
+struct FiberState {
+  double fiberLength = 0, normFiberLength = 0, tendonLength = 0, pennationAngle = 0;
+  double fiberVelocity = 0, normFiberVelocity = 0, pennationAngularVelocity = 0;
+  double tendonForce = 0, fiberForce = 0, activeFiberForce = 0, passiveFiberForce = 0;
+  double activeFiberForceAlongTendon = 0, passiveFiberForceAlongTendon = 0;
+  double fiberActivePower = 0, fiberPassivePower = 0, tendonPower = 0, musclePower = 0;
 };
 
 class MuscleModel {
@@ -47,6 +60,14 @@ class MuscleModel {
   /// dlM/dt (m/s) from the fiber-tendon equilibrium at activation a.
   virtual double fiberVelocity(double lMT, double vMT, double activation,
                                double fiberLength) const = 0;
+
+  // --- Fiber state (OpenSim's MuscleAnalysis); models without it answer false ---
+  virtual bool hasFiberState() const { return false; }
+  /// Fiber length (m) in equilibrium with the tendon at lMT, vMT and activation, as OpenSim's
+  /// computeInitialFiberEquilibrium finds it; NaN when its solver does not converge.
+  virtual double equilibriumFiberLength(double lMT, double vMT, double activation) const;
+  /// Every MuscleAnalysis quantity at this fiber length.
+  virtual FiberState fiberState(double lMT, double vMT, double activation, double fiberLength) const;
 };
 
 }  // namespace gaitapp

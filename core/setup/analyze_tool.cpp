@@ -1,5 +1,6 @@
 #include "core/setup/analyze_tool.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -10,6 +11,7 @@
 #include "core/io/table.h"
 #include "core/io/xml_util.h"
 #include "core/muscle/muscle_paths.h"
+#include "core/setup/muscle_analysis.h"
 #include "core/setup/tool_models.h"
 #include "core/setup/tool_output.h"
 #include "core/so/static_optimization.h"
@@ -38,7 +40,6 @@ AnalysisSetup readAnalysis(const std::string& file, const tinyxml2::XMLElement* 
   s.inDegrees = a.flag("in_degrees", true);
   if (s.type == "Kinematics") {
     s.coordinates = a.names("coordinates");
-    a.noEffect("recordAccelerations");  // dudt is not written (docs/run_tool.md)
   } else if (s.type == "StaticOptimization") {
     a.refuseUnless("use_model_force_set", {"true", ""}, "the model's muscles are what gaitapp's SO distributes");
     s.activationExponent = a.number("activation_exponent", 2);
@@ -50,9 +51,8 @@ AnalysisSetup readAnalysis(const std::string& file, const tinyxml2::XMLElement* 
     a.noEffect("optimizer_algorithm");
   } else {
     s.muscles = a.names("muscle_list");
-    s.momentArmCoordinates = a.names("moment_arm_coordinate_list");
-    a.refuseUnless("compute_moments", {"false", ""},
-                   "muscle moments need compliant-tendon forces, which MuscleAnalysis does not compute in gaitapp");
+    if (a.child("moment_arm_coordinate_list")) s.momentArmCoordinates = a.names("moment_arm_coordinate_list");
+    s.computeMoments = a.flag("compute_moments", true);
   }
   a.finish();
   return s;
@@ -72,8 +72,8 @@ AnalyzeToolSetup readAnalyzeTool(const SetupDocument& doc) {
   t.noEffect("output_precision");  // gaitapp always writes 17 significant digits
   s.initialTime = t.number("initial_time", -HUGE_VAL, true);
   s.finalTime = t.number("final_time", HUGE_VAL, true);
-  // Auxiliary states (compliant-tendon fiber lengths) are not part of any output gaitapp writes.
-  t.noEffect("solve_for_equilibrium_for_auxiliary_states");
+  // The fiber lengths of MuscleAnalysis and of Kinematics' forward dynamics (docs/run_tool.md).
+  s.equilibrate = t.flag("solve_for_equilibrium_for_auxiliary_states", false);
   for (const char* n : {"maximum_number_of_integrator_steps", "maximum_integrator_step_size",
                         "minimum_integrator_step_size", "integrator_error_tolerance"}) {
     (void)kNoIntegration;
@@ -115,8 +115,47 @@ std::vector<int> analysisFrames(const Motion& m, const AnalysisSetup& a) {
   return rows;
 }
 
-const char* const kMuscleAnalysisComment =
-    "This analysis gathers basic information about muscles during a simulation (e.g., forces, tendon lengths, moment arms, etc).";
+// The columns `cols` of t, in that order.
+Table selectColumns(const Table& t, const std::vector<int>& cols) {
+  Table r = t;
+  r.labels.clear();
+  r.data.resize(t.nrow(), cols.size());
+  for (size_t j = 0; j < cols.size(); ++j) r.labels.push_back(t.labels[cols[j]]), r.data.col(j) = t.data.col(cols[j]);
+  return r;
+}
+
+// MuscleAnalysis's muscles (muscle_list, model order) and moment-arm coordinates
+// (moment_arm_coordinate_list, model order).
+std::pair<std::vector<int>, std::vector<int>> muscleAnalysisSelection(const Model& model, const AnalysisSetup& a) {
+  auto listed = [](const std::vector<std::string>& list, const std::string& name) {
+    return (!list.empty() && list[0] == "all") || std::find(list.begin(), list.end(), name) != list.end();
+  };
+  std::vector<int> muscles, coords;
+  for (int i = 0; i < model.nmuscle(); ++i)
+    if (a.muscles.empty() || listed(a.muscles, model.muscles()[i].name)) muscles.push_back(i);
+  for (int c = 0; c < model.ncoord(); ++c)
+    if (listed(a.momentArmCoordinates, model.coordinates()[c].name)) coords.push_back(c);
+  return {muscles, coords};
+}
+
+// The fiber states behind Kinematics' accelerations and MuscleAnalysis's files exist for every
+// muscle they need, and nothing else in the model would add a force OpenSim applies.
+void checkMuscleStates(const Model& model, const AnalysisSetup& a) {
+  std::vector<int> need;
+  if (a.type == "MuscleAnalysis") {
+    need = muscleAnalysisSelection(model, a).first;
+  } else {
+    for (int i = 0; i < model.nmuscle(); ++i) need.push_back(i);
+    if (!model.otherForces().empty())
+      throw InputError(a.loc, "Kinematics' accelerations (_dudt.sto) would need the force '" + model.otherForces()[0] +
+                                  "', which gaitapp does not simulate");
+  }
+  const int m = firstMuscleWithoutFiberState(model, need);
+  if (m >= 0)
+    throw InputError(a.loc, a.type + " needs the fiber state of muscle '" + model.muscles()[m].name + "' (" +
+                                model.muscles()[m].type + "), which gaitapp computes for Thelen2003Muscle only" +
+                                (a.type == "Kinematics" ? " (for the forward-dynamics accelerations of _dudt.sto)" : ""));
+}
 
 }  // namespace
 
@@ -138,6 +177,7 @@ ToolRun runAnalyzeTool(const AnalyzeToolSetup& s, const Registry& registry, cons
       if (c != "all" && model->coordinateIndex(c) < 0) throw InputError(a.loc, "coordinate '" + c + "' is not in the model");
     for (const auto& mu : a.muscles)
       if (mu != "all" && model->muscleIndex(mu) < 0) throw InputError(a.loc, "muscle '" + mu + "' is not in the model");
+    if (a.type != "StaticOptimization") checkMuscleStates(*model, a);
   }
   OutputDir out(s.paths.resultsDirectory);
   ToolRun run;
@@ -150,65 +190,33 @@ ToolRun runAnalyzeTool(const AnalyzeToolSetup& s, const Registry& registry, cons
     const Motion ma = selectFrames(m, analysisFrames(m, a));
     if (a.type == "Kinematics") {
       Table q = coordinatesTable(*model, ma.time, ma.q, a.inDegrees), u = coordinatesTable(*model, ma.time, ma.u, a.inDegrees, "Speeds");
+      std::vector<int> cols;
       if (!a.coordinates.empty() && a.coordinates[0] != "all") {
-        std::vector<int> cols;
         for (const auto& c : a.coordinates) cols.push_back(model->coordinateIndex(c));
-        for (Table* t : {&q, &u}) {
-          Table r = *t;
-          r.labels.clear();
-          r.data.resize(t->nrow(), cols.size());
-          for (size_t j = 0; j < cols.size(); ++j) r.labels.push_back(t->labels[cols[j]]), r.data.col(j) = t->data.col(cols[j]);
-          *t = r;
-        }
+        q = selectColumns(q, cols);
+        u = selectColumns(u, cols);
       }
       write(q, a.name + "_q");
       write(u, a.name + "_u");
+      const Eigen::MatrixXd udot = forwardAccelerationsOverMotion(*model, ma, in.loadsOrNull(), s.equilibrate, run.warnings);
+      Table dudt = coordinatesTable(*model, ma.time, udot, a.inDegrees, "Accelerations");
+      if (!cols.empty()) dudt = selectColumns(dudt, cols);
+      write(dudt, a.name + "_dudt");
     } else if (a.type == "StaticOptimization") {
       SoOptions so;
       so.activationExponent = a.activationExponent;
       SoResult r = runStaticOptimization(*model, ma, in.loadsOrNull(), actuators, so);
       write(staticOptimizationTable(r, "activation"), a.name + "_activation");
       write(staticOptimizationTable(r, "force"), a.name + "_force");
+      run.files.push_back(out.file(s.name + "_" + a.name + "_controls.xml"));
+      writeControlSet(r, run.files.back());
       for (const auto& issue : r.issues) run.warnings.push_back(issue.describe());
       notes += ", SO " + std::to_string(r.issues.size()) + " infeasible frames";
     } else {
-      std::vector<int> muscles, coords;
-      for (int i = 0; i < model->nmuscle(); ++i)
-        if (a.muscles.empty() || a.muscles[0] == "all" || std::find(a.muscles.begin(), a.muscles.end(), model->muscles()[i].name) != a.muscles.end())
-          muscles.push_back(i);
-      for (int c = 0; c < model->ncoord(); ++c)
-        if ((!a.momentArmCoordinates.empty() && a.momentArmCoordinates[0] == "all") ||
-            std::find(a.momentArmCoordinates.begin(), a.momentArmCoordinates.end(), model->coordinates()[c].name) != a.momentArmCoordinates.end())
-          coords.push_back(c);
-      ModelData data(*model);
-      PathData paths(*model);
-      Eigen::MatrixXd length(ma.nframe(), muscles.size());
-      std::vector<Eigen::MatrixXd> arms(coords.size(), Eigen::MatrixXd(ma.nframe(), muscles.size()));
-      for (int f = 0; f < ma.nframe(); ++f) {
-        setCoordinatesAndSpeeds(*model, data, ma.q.row(f).transpose(), ma.u.row(f).transpose());
-        computeMusclePaths(*model, data, paths);
-        for (size_t i = 0; i < muscles.size(); ++i) {
-          length(f, i) = paths.length[muscles[i]];
-          for (size_t c = 0; c < coords.size(); ++c) arms[c](f, i) = paths.momentArm(muscles[i], coords[c]);
-        }
-      }
-      auto table = [&](const Eigen::MatrixXd& v, const std::string& name) {
-        Table t;
-        t.name = name;
-        for (int i : muscles) t.labels.push_back(model->muscles()[i].name);
-        t.time = ma.time;
-        t.data = v;
-        t.header["inDegrees"] = "no";
-        t.comments = {"", kMuscleAnalysisComment, "Units are S.I. units (second, meters, Newtons, ...)",
-                      "If the header above contains a line with 'inDegrees', this indicates whether rotational values are "
-                      "in degrees (yes) or radians (no).", ""};
-        return t;
-      };
-      write(table(length, "Length"), a.name + "_Length");
-      for (size_t c = 0; c < coords.size(); ++c) {
-        const std::string n = "MomentArm_" + model->coordinates()[coords[c]].name;
-        write(table(arms[c], n), a.name + "_" + n);
-      }
+      const auto [muscles, coords] = muscleAnalysisSelection(*model, a);
+      for (const Table& t : muscleAnalysisTables(*model, ma, muscles, a.computeMoments ? coords : std::vector<int>{},
+                                                 s.equilibrate, run.warnings))
+        write(t, a.name + "_" + t.name);
     }
   }
   char buf[200];

@@ -152,11 +152,15 @@ ToolRun runIkTool(const IkToolSetup& s, const Registry& registry, const std::str
       for (const char* a : {"_tx", "_ty", "_tz"}) labels.push_back(n + a);
     writeMarkerTable("Model Marker Locations from IK", labels, r.markerLocations, "_ik_model_marker_locations.sto");
   }
-  double rmsMax = 0, rmsSum = 0;
-  for (int f = 0; f < r.nframe(); ++f) rmsSum += r.markerErrors(f, 1), rmsMax = std::max(rmsMax, r.markerErrors(f, 1));
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "InverseKinematicsTool '%s': %d frames %.4f-%.4f s, %zu markers; marker RMS mean %.6g m, max %.6g m",
-                s.name.c_str(), r.nframe(), r.time[0], r.time[r.nframe() - 1], r.markers.size(), rmsSum / r.nframe(), rmsMax);
+  double rmsMax = 0, rmsSum = 0, iterations = 0;
+  for (int f = 0; f < r.nframe(); ++f)
+    rmsSum += r.markerErrors(f, 1), rmsMax = std::max(rmsMax, r.markerErrors(f, 1)), iterations += r.iterations[f];
+  char buf[240];
+  std::snprintf(buf, sizeof buf,
+                "InverseKinematicsTool '%s': %d frames %.4f-%.4f s, %zu markers; marker RMS mean %.6g m, max %.6g m; "
+                "%.1f iterations per frame",
+                s.name.c_str(), r.nframe(), r.time[0], r.time[r.nframe() - 1], r.markers.size(), rmsSum / r.nframe(), rmsMax,
+                iterations / r.nframe());
   run.summary = buf;
   return run;
 }

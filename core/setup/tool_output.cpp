@@ -1,7 +1,11 @@
 #include "core/setup/tool_output.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+
+#include "core/common/version.h"
+#include "core/io/atomic_file.h"
 
 #include "core/dynamics/kinematics_input.h"
 
@@ -82,6 +86,38 @@ Table staticOptimizationTable(const SoResult& r, const std::string& which) {
                     : "This file contains the forces exerted on a model during a simulation.",
                 ""};
   return t;
+}
+
+void writeControlSet(const SoResult& r, const std::string& path) {
+  std::vector<std::string> names = r.muscleNames;
+  names.insert(names.end(), r.actuatorNames.begin(), r.actuatorNames.end());
+  // One string, numbers by std::to_chars as %.17g (OpenSim's text).
+  std::string o;
+  o.reserve(names.size() * (300 + r.time.size() * 130));
+  auto g17 = [&](double v) {
+    char num[32];
+    o.append(num, std::to_chars(num, num + sizeof num, v, std::chars_format::general, 17).ptr);
+  };
+  o += "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n<!-- " + versionLine() + " -->\n";
+  o += "<OpenSimDocument Version=\"40600\">\n\t<ControlSet name=\"Control Set\">\n\t\t<objects>\n";
+  for (size_t j = 0; j < names.size(); ++j) {
+    // ControlLinear's defaults (default_min 0.02, default_max 1, kp, kv), as OpenSim writes them.
+    o += "\t\t\t<ControlLinear name=\"" + names[j] + "\">\n";
+    o += "\t\t\t\t<is_model_control>true</is_model_control>\n\t\t\t\t<extrapolate>true</extrapolate>\n"
+         "\t\t\t\t<default_min>0.02</default_min>\n\t\t\t\t<default_max>1</default_max>\n"
+         "\t\t\t\t<filter_on>false</filter_on>\n\t\t\t\t<use_steps>false</use_steps>\n\t\t\t\t<x_nodes>\n";
+    for (int f = 0; f < r.time.size(); ++f) {
+      o += "\t\t\t\t\t<ControlLinearNode>\n\t\t\t\t\t\t<t>";
+      g17(r.time[f]);
+      o += "</t>\n\t\t\t\t\t\t<value>";
+      g17(r.activation(f, j));
+      o += "</value>\n\t\t\t\t\t</ControlLinearNode>\n";
+    }
+    o += "\t\t\t\t</x_nodes>\n\t\t\t\t<min_nodes />\n\t\t\t\t<max_nodes />\n\t\t\t\t<kp>100</kp>\n"
+         "\t\t\t\t<kv>20</kv>\n\t\t\t</ControlLinear>\n";
+  }
+  o += "\t\t</objects>\n\t\t<groups />\n\t</ControlSet>\n</OpenSimDocument>\n";
+  writeTextAtomically(path, o);
 }
 
 }  // namespace gaitapp

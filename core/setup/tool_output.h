@@ -40,4 +40,8 @@ void readTrialInputs(const Model& model, const std::string& coordinatesFile, dou
 /// names then the actuator names; which = "activation" or "force" sets OpenSim's name and comment.
 Table staticOptimizationTable(const SoResult& r, const std::string& which);
 
+/// StaticOptimization's <name>_StaticOptimization_controls.xml: OpenSim's ControlSet, one
+/// ControlLinear per muscle and actuator with a node (time, activation or control) per frame.
+void writeControlSet(const SoResult& r, const std::string& path);
+
 }  // namespace gaitapp

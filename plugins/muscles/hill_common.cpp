@@ -83,6 +83,8 @@ HillParameters readHillParameters(const ForceSpec& spec, double minControlDefaul
   p.pennationAngleAtOptimal = r.inRange("pennation_angle_at_optimal", 0, 0, false,
                                         kPi / 2 - kSignificantReal, false);
   p.maxContractionVelocity = r.positive("max_contraction_velocity", 10);
+  p.defaultActivation = spec.properties.getDouble("default_activation", 0.05);
+  p.defaultFiberLength = r.positive("default_fiber_length", 0.1);
   p.minControl = spec.properties.getDouble("min_control", minControlDefault);
   p.maxControl = spec.properties.getDouble("max_control", 1);
   if (p.maxControl < p.minControl)
@@ -105,6 +107,8 @@ std::vector<ParamDoc> hillParamDocs(const std::string& minControlDefault) {
       {"min_control", "lower bound of the excitation/activation", "-", minControlDefault, -inf,
        inf},
       {"max_control", "upper bound of the excitation/activation", "-", "1", -inf, inf},
+      {"default_activation", "activation state at rest (MuscleAnalysis without a states file)", "-", "0.05", -inf, inf},
+      {"default_fiber_length", "fiber length state at rest (MuscleAnalysis without equilibrium)", "m", "0.1", 0, inf},
   };
 }
 

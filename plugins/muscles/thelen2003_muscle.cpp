@@ -8,7 +8,7 @@
 namespace gaitapp {
 
 namespace {
-constexpr double kSignificantReal = 1.4901161193847656e-08;  // SimTK::SignificantReal
+constexpr double kSignificantReal = 2.0097183471152322e-14;  // SimTK::SignificantReal (Eps^(7/8))
 const double kDefaultMaxPennation = std::acos(0.1);
 }  // namespace
 
@@ -87,16 +87,16 @@ double Thelen2003Muscle::dNormFiberVelocity(double a, double fal, double fm) con
   return scale / b - scale * (f - afl) / (b * b) * db;
 }
 
-// OpenSim's calcfvInv: Newton on the active force from fv = 1 (tolerance 1e-6 on dlceN,
+// OpenSim's calcfvInv: Newton on the active force from fv = 1 (tolerance on dlceN,
 // the last step applied after the check), so results match OpenSim's to rounding.
-double Thelen2003Muscle::forceVelocity(double a, double fal, double dlceN) const {
+double Thelen2003Muscle::forceVelocity(double a, double fal, double dlceN, double tolerance) const {
   double fm = a * fal, err = 1;
-  for (int iter = 0; std::abs(err) >= 1e-6 && iter < 100; ++iter) {
+  for (int iter = 0; std::abs(err) >= tolerance && iter < 100; ++iter) {
     err = normFiberVelocity(a, fal, fm) - dlceN;
     const double d = dNormFiberVelocity(a, fal, fm);
     if (std::abs(d) > kSignificantReal) fm -= err / d;
   }
-  if (!(std::abs(err) < 1e-6))
+  if (!(std::abs(err) < tolerance))
     throw NumericalError("muscle forces", 0, "Thelen2003Muscle force-velocity",
                          "Newton solve did not converge");
   return std::max(0.0, fm / (a * fal));

@@ -32,6 +32,11 @@ class Thelen2003Muscle : public MuscleModel {
   double tendonForce(double lMT, double fiberLength) const override;
   double fiberVelocity(double lMT, double vMT, double activation,
                        double fiberLength) const override;
+  // Fiber state (thelen2003_fiber_state.cpp): OpenSim's initMuscleState and its
+  // calcMuscleLengthInfo / calcFiberVelocityInfo / calcMuscleDynamicsInfo.
+  bool hasFiberState() const override { return true; }
+  double equilibriumFiberLength(double lMT, double vMT, double activation) const override;
+  FiberState fiberState(double lMT, double vMT, double activation, double fiberLength) const override;
 
   // --- Normalized curves (public for tests) ---
   /// Active force-length multiplier at normalized fiber length.
@@ -42,11 +47,16 @@ class Thelen2003Muscle : public MuscleModel {
   double tendonForceLength(double ltN) const;
   /// Normalized fiber velocity (l0 vmax units) producing active force aFalFv at a, fal.
   double normFiberVelocity(double a, double fal, double aFalFv) const;
-  /// Force-velocity multiplier at normalized fiber velocity (inverse of the above).
-  double forceVelocity(double a, double fal, double dlceN) const;
+  /// Force-velocity multiplier at normalized fiber velocity (inverse of the above), Newton to
+  /// `tolerance` on dlceN (OpenSim's calcfvInv).
+  double forceVelocity(double a, double fal, double dlceN, double tolerance = 1e-6) const;
 
  private:
   double dNormFiberVelocity(double a, double fal, double aFalFv) const;
+  // Slopes of the curves (OpenSim's calcDfalDlceN, calcDfpeDlceN, calcDfseDtlN).
+  double dActiveForceLength(double lceN) const;
+  double dPassiveForceLength(double lceN) const;
+  double dTendonForceLength(double ltN) const;
   HillParameters hill_;
   ThelenParameters th_;
   FixedWidthPennation pennation_;

@@ -60,7 +60,7 @@ TEST(RunToolCommand, ChainOfSetupsInOneProcess) {
   fs::remove(dir + "/subject01_walk1_ik.mot");
   r = test::runGaitapp({"run-tool", ik, id, so});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_EQ(test::occurrences(r.out, "wrote "), 2 + 1 + 2) << r.out;  // .mot + errors; ID; activation + force
+  EXPECT_EQ(test::occurrences(r.out, "wrote "), 2 + 1 + 3) << r.out;  // .mot + errors; ID; activation, force, controls
   const std::string mot = test::slurp(dir + "/subject01_walk1_ik.mot");
   EXPECT_NE(mot.find("nRows=121"), std::string::npos);
   for (const char* f : {"/id_out/subject01_walk1_InverseDynamics.sto", "/so_out/subject01_walk1_StaticOptimization_activation.sto"})

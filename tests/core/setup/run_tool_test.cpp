@@ -60,19 +60,10 @@ TEST(RunToolSubject01, AnalyzeToolEqualsOpenSims) {
   GAITAPP_REQUIRE_REFERENCE(model, "models/subject01_simbody_adjusted.osim");
   GAITAPP_REQUIRE_REFERENCE(ref, "subject01_walk1");
   const std::string dir = copySubject01("rt_analyze");
-  // OpenSim's setup asks MuscleAnalysis for moments (compliant-tendon forces): refused at its line.
-  try {
-    runSetupFile(dir + "/subject01_walk1_analyze_setup.xml", test::builtinRegistry(), model);
-    FAIL() << "compute_moments should be refused";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("subject01_walk1_analyze_setup.xml:46: <compute_moments>"), std::string::npos) << e.what();
-  }
-  EXPECT_FALSE(fs::exists(dir + "/analyze_out/subject01_walk1_Kinematics_q.sto"));  // nothing written
-  const std::string setup = dir + "/subject01_walk1_analyze_setup.xml";
-  std::string text = test::slurp(setup);
-  std::ofstream(setup) << test::replaced(text, "<compute_moments>true", "<compute_moments>false");
-  const ToolRun r = runSetupFile(setup, test::builtinRegistry(), model);
-  EXPECT_EQ(r.files.size(), 2u + 2u + 1u + 10u);
+  // OpenSim's setup as it is (compute_moments, fibers in equilibrium).
+  const ToolRun r = runSetupFile(dir + "/subject01_walk1_analyze_setup.xml", test::builtinRegistry(), model);
+  // Kinematics q, u, dudt; SO activation, force, controls; MuscleAnalysis 18 + 10 x (MomentArm, Moment).
+  EXPECT_EQ(r.files.size(), 3u + 3u + 18u + 20u);
   const std::string out = dir + "/analyze_out/subject01_walk1_";
   auto cmp = [&](const std::string& name, int ncol = -1) {
     return maxDiff(readStorage(out + name), readStorage(ref + "/subject01_walk1_" + name), ncol);
@@ -82,6 +73,9 @@ TEST(RunToolSubject01, AnalyzeToolEqualsOpenSims) {
   EXPECT_LT(cmp("MuscleAnalysis_Length.sto"), 1e-13);               // 2.1e-15 m
   EXPECT_LT(cmp("MuscleAnalysis_MomentArm_knee_angle_r.sto"), 1e-13);  // 5.6e-16 m
   EXPECT_LT(cmp("MuscleAnalysis_MomentArm_hip_adduction_l.sto"), 1e-13);
+  // Fibers in equilibrium at the default activation (OpenSim's 37 frames to 1.2 s, 92 muscles).
+  EXPECT_LT(cmp("MuscleAnalysis_FiberLength.sto"), 1e-9);
+  EXPECT_LT(cmp("MuscleAnalysis_TendonLength.sto"), 1e-9);
   // SO: OpenSim's target accelerations differ from the motion's by up to 0.01 rad/s^2 (see
   // docs/static_optimization.md), so activations agree to 0.006.
   EXPECT_LT(cmp("StaticOptimization_activation.sto"), 0.01);
