@@ -95,13 +95,20 @@ class FrameSolver {
       for (int f = 0; f < nx; ++f)
         if ((x[f] <= free_[f].lower && g[f] > 0) || (x[f] >= free_[f].upper && g[f] < 0))
           A.row(f).setZero(), A.col(f).setZero(), A(f, f) = 1, g[f] = 0;
-      if (lambda < 0) lambda = 1e-6 * A.diagonal().maxCoeff();
+      if (lambda < 0) lambda = 1e-12 * A.diagonal().maxCoeff();
       bool accepted = false;
       for (int tries = 0; tries < 40 && !accepted; ++tries) {
         Ad_ = A;
         Ad_.diagonal().array() += lambda;
         llt_.compute(Ad_);
         step = -llt_.solve(g);
+        // Converged when the (undamped) Gauss-Newton model predicts a decrease that the cost
+        // itself cannot resolve (below 1e-14 of it): a further step could be neither accepted
+        // nor refused.
+        if (tries == 0 && lambda <= 1e-9 * A.diagonal().maxCoeff() && -(g.dot(step) + 0.5 * step.dot(A.selfadjointView<Eigen::Lower>() * step)) <= 1e-14 * cost) {
+          store(x);
+          return it;
+        }
         for (int f = 0; f < nx; ++f) xTrial[f] = std::clamp(x[f] + step[f], free_[f].lower, free_[f].upper);
         const double trial = evaluate(xTrial, m, wtot, rTrial, nullptr);
         if (std::isfinite(trial) && trial <= cost) {
