@@ -5,17 +5,17 @@
   <!-- <model> omitted: the bundled models/osim/komura2004_29dof86.osim -->
   <output>../../out/normal_gait</output>
   <planner type="eipm">
-    <height>0.94</height>
+    <height>0.95</height>  <!-- issue 17: smallest stance knee flexion 26 -> 15 deg (0.94 m) -->
     <vertical_amplitude>0.02</vertical_amplitude>
-    <step_length>0.52</step_length>
-    <pivot_height>0.15</pivot_height>
+    <step_length>0.56</step_length>  <!-- issue 17: cadence 119 /min at 1.11 m/s (0.52 m: 131 /min); docs/results.md -->
+    <pivot_height>0.2</pivot_height>
     <!-- p: COG at OTO, HR, OIC (from the stance ankle), velocity at OTO, s, c_y -->
-    <x_oto>-0.14</x_oto>
+    <x_oto>-0.16</x_oto>
     <x_hr>0.14</x_hr>
-    <x_oic>0.28</x_oic>
-    <v_oto>1.2</v_oto>
+    <x_oic>0.30</x_oic>
+    <v_oto>1.19</v_oto>
     <s>0.065</s>
-    <c_y>1.0</c_y>
+    <c_y>0.68</c_y>  <!-- issue 17: frontal angular momentum 6.5 kg m^2/s p-p (subject01 7.6; c_y 1: 0) -->
   </planner>
   <sample_rate>100</sample_rate>
   <cycles>1</cycles>  <!-- from the stored steady state: no run-in cycle needed (docs/whole_body_ik.md, "Steady start") -->
