@@ -1,6 +1,8 @@
 #include "core/setup/tool_models.h"
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 namespace gaitapp {
 
@@ -16,8 +18,15 @@ std::shared_ptr<const Model> ToolModels::load(const ToolPaths& paths, const std:
   if (ec) return loadModel(file, registry);
   const std::string key = canonical.string() + "\n" + std::to_string(size) + "\n" + std::to_string(time);
   auto it = models_.find(key);
-  if (it == models_.end()) it = models_.emplace(key, loadModel(file, registry)).first;
-  return it->second;
+  if (it != models_.end()) return it->second;
+  // Another file with the same bytes (OpenSim's example setups name one model under two names).
+  std::ifstream in(canonical, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& [content, model] : byContent_)
+    if (content == bytes) return models_.emplace(key, model).first->second;
+  std::shared_ptr<const Model> model = loadModel(file, registry);
+  byContent_.emplace_back(std::move(bytes), model);
+  return models_.emplace(key, model).first->second;
 }
 
 std::shared_ptr<const Model> toolModel(const ToolPaths& paths, const std::string& modelOverride,

@@ -13,7 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(ToolModels, OneLoadPerFileAndAFreshOneWhenTheFileChanges) {
+TEST(ToolModels, OneLoadPerFileOrContentAndAFreshOneWhenTheFileChanges) {
   const std::string dir = test::tempDir("tool_models");
   const std::string a = dir + "/a.osim", b = dir + "/b.osim";
   fs::copy_file(test::sourceDir() + "/models/osim/komura2004_29dof86.osim", a);
@@ -25,8 +25,9 @@ TEST(ToolModels, OneLoadPerFileAndAFreshOneWhenTheFileChanges) {
   // The same file by another spelling of its path: the same model.
   paths.modelFile = dir + "/./a.osim";
   EXPECT_EQ(models.load(paths, "", test::builtinRegistry()).get(), first.get());
-  // Another file (same text), the override, a changed file: loaded anew.
-  EXPECT_NE(models.load(paths, b, test::builtinRegistry()).get(), first.get());
+  // Another file with the same bytes (here as the override): the same model.
+  EXPECT_EQ(models.load(paths, b, test::builtinRegistry()).get(), first.get());
+  // A changed file: loaded anew.
   std::ofstream(a, std::ios::app) << "\n<!-- edited -->\n";
   const auto edited = models.load(paths, "", test::builtinRegistry());
   EXPECT_NE(edited.get(), first.get());
