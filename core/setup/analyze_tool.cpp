@@ -219,6 +219,11 @@ ToolRun runAnalyzeTool(const AnalyzeToolSetup& s, const Registry& registry, cons
         write(t, a.name + "_" + t.name);
     }
   }
+  // Kinematics and MuscleAnalysis meet the same failed equilibria: each said once.
+  std::vector<std::string> once;
+  for (const auto& w : run.warnings)
+    if (std::find(once.begin(), once.end(), w) == once.end()) once.push_back(w);
+  run.warnings = once;
   char buf[200];
   std::snprintf(buf, sizeof buf, "AnalyzeTool '%s': %zu analyses, %d frames %.4f-%.4f s", s.name.c_str(), s.analyses.size(),
                 m.nframe(), m.time[0], m.time[m.nframe() - 1]);

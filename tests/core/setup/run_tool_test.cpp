@@ -64,6 +64,12 @@ TEST(RunToolSubject01, AnalyzeToolEqualsOpenSims) {
   const ToolRun r = runSetupFile(dir + "/subject01_walk1_analyze_setup.xml", test::builtinRegistry(), model);
   // Kinematics q, u, dudt; SO activation, force, controls; MuscleAnalysis 18 + 10 x (MomentArm, Moment).
   EXPECT_EQ(r.files.size(), 3u + 3u + 18u + 20u);
+  // OpenSim 4.6 cannot equilibrate the same two muscles at the same two frames ("unable to
+  // equilibrate muscles at time = 1.3999989399999029 / 1.4166655999999023") and leaves them at
+  // default_fiber_length: reported once each.
+  ASSERT_EQ(r.warnings.size(), 2u);
+  EXPECT_NE(r.warnings[0].find("t = 1.399999 s: muscle 'grac_r'"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[1].find("t = 1.416666 s: muscle 'flex_hal_r'"), std::string::npos) << r.warnings[1];
   const std::string out = dir + "/analyze_out/subject01_walk1_";
   auto cmp = [&](const std::string& name, int ncol = -1) {
     return maxDiff(readStorage(out + name), readStorage(ref + "/subject01_walk1_" + name), ncol);
