@@ -43,14 +43,16 @@ const char* const kRunToolHelp =
     "usage: gaitapp run-tool SETUP.xml [SETUP2.xml ...] [--model MODEL.osim]\n\n"
     "Runs an OpenSim 4.x setup file as `opensim-cmd run-tool` does: InverseKinematicsTool (marker IK\n"
     "from a .trc), InverseDynamicsTool, AnalyzeTool with StaticOptimization, Kinematics and\n"
-    "MuscleAnalysis (lengths, moment arms). Relative paths are relative to the setup file; results go\n"
+    "MuscleAnalysis (lengths, moment arms and moments, fiber and tendon states; Thelen2003Muscle).\n"
+    "Relative paths are relative to the setup file; results go\n"
     "to its results_directory with OpenSim's file names and columns. Every element is honoured or\n"
     "refused with one line naming file, line and element (docs/run_tool.md).\n"
     "Several setups run in order in one process, each whole before the next is read (a chain: IK,\n"
     "then ID and AnalyzeTool on its .mot), as `run-tool A && run-tool B` would; the first that fails\n"
     "ends the run.\n"
     "  --model FILE   use this model instead of the setup's model_file\n"
-    "Exit status 3 when static optimization could not meet some frames (listed).\n";
+    "Exit status 3 when static optimization could not meet some frames or a muscle's fiber could not\n"
+    "be put in equilibrium (listed).\n";
 const char* const kPrintSetupHelp =
     "usage: gaitapp print-setup TOOL\n\n"
     "Writes a template setup file (every element run-tool honours, with comments) to stdout, as\n"
