@@ -29,17 +29,6 @@ std::string temporaryBeside(const std::string& path) {
   return (p.parent_path() / name.str()).string();
 }
 
-// Flushes file contents to disk; errors become InputError.
-void fsyncFile(const std::string& tmp, const std::string& target) {
-  int fd = ::open(tmp.c_str(), O_RDONLY);
-  if (fd < 0 || ::fsync(fd) != 0) {
-    std::string why = std::strerror(errno);
-    if (fd >= 0) ::close(fd);
-    throw InputError(SourceLoc{target, 0, ""}, "cannot sync output file: " + why);
-  }
-  ::close(fd);
-}
-
 }  // namespace
 
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
@@ -57,8 +46,7 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
       out.flush();
       if (!out) throw InputError(SourceLoc{path, 0, ""}, "write failed (disk full?)");
     }
-    // Make it durable, then swap it in.
-    fsyncFile(tmp, path);
+    // Swap it in: atomic, not fsync'ed (docs/io.md "Atomic output").
     if (std::rename(tmp.c_str(), path.c_str()) != 0) {
       throw InputError(SourceLoc{path, 0, ""},
                        std::string("cannot rename temporary into place: ") + std::strerror(errno));

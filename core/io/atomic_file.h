@@ -1,15 +1,15 @@
 #pragma once
-// Atomic file output: content goes to a temporary file in the target's folder, is
-// fsync'ed, then renamed over the target. A writer that throws half-way leaves the
-// target untouched and removes the temporary.
+// Atomic file output: content goes to a temporary file in the target's folder, then is
+// renamed over the target. A writer that throws half-way (or a killed process) leaves the
+// target untouched and removes the temporary (or leaves it for the next writer to remove).
 #include <functional>
 #include <ostream>
 #include <string>
 
 namespace gaitapp {
 
-/// Calls `write` with a stream to a temporary beside `path`, then fsyncs and renames it to
-/// `path`. If `write` throws, or any step fails, the temporary is removed, `path` is left as
+/// Calls `write` with a stream to a temporary beside `path`, then renames it to `path` (no
+/// fsync: atomic, not durable across a power loss; docs/io.md). If `write` throws, or any step fails, the temporary is removed, `path` is left as
 /// it was, and the exception propagates (I/O failures become InputError naming `path`).
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
