@@ -181,9 +181,10 @@ ToolRun runAnalyzeTool(const AnalyzeToolSetup& s, const Registry& registry, cons
   }
   OutputDir out(s.paths.resultsDirectory);
   ToolRun run;
+  AtomicFileSet files;  // every analysis's files or none, made durable together at the end
   auto write = [&](const Table& t, const std::string& suffix) {
     run.files.push_back(out.file(s.name + "_" + suffix + ".sto"));
-    writeStorage(t, run.files.back());
+    writeStorage(t, run.files.back(), files);
   };
   std::string notes;
   for (const auto& a : s.analyses) {
@@ -209,7 +210,7 @@ ToolRun runAnalyzeTool(const AnalyzeToolSetup& s, const Registry& registry, cons
       write(staticOptimizationTable(r, "activation"), a.name + "_activation");
       write(staticOptimizationTable(r, "force"), a.name + "_force");
       run.files.push_back(out.file(s.name + "_" + a.name + "_controls.xml"));
-      writeControlSet(r, run.files.back());
+      writeControlSet(r, run.files.back(), files);
       for (const auto& issue : r.issues) run.warnings.push_back(issue.describe());
       notes += ", SO " + std::to_string(r.issues.size()) + " infeasible frames";
     } else {
@@ -224,6 +225,7 @@ ToolRun runAnalyzeTool(const AnalyzeToolSetup& s, const Registry& registry, cons
   for (const auto& w : run.warnings)
     if (std::find(once.begin(), once.end(), w) == once.end()) once.push_back(w);
   run.warnings = once;
+  files.commit();
   char buf[200];
   std::snprintf(buf, sizeof buf, "AnalyzeTool '%s': %zu analyses, %d frames %.4f-%.4f s", s.name.c_str(), s.analyses.size(),
                 m.nframe(), m.time[0], m.time[m.nframe() - 1]);

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/model/model_data.h"
+#include "core/setup/tool_output.h"
 
 namespace gaitapp {
 
@@ -21,10 +22,7 @@ Table muscleTable(const Model& model, const std::vector<int>& muscles, const Eig
   t.time = time;
   t.data = v;
   t.header["inDegrees"] = "no";
-  t.comments = {"", kMuscleAnalysisComment, "Units are S.I. units (second, meters, Newtons, ...)",
-                "If the header above contains a line with 'inDegrees', this indicates whether rotational values are "
-                "in degrees (yes) or radians (no).",
-                ""};
+  t.comments = unitsComments(kMuscleAnalysisComment);
   return t;
 }
 
