@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "core/io/atomic_file.h"
 #include "core/io/table.h"
 #include "core/dynamics/inverse_dynamics.h"
 #include "core/dynamics/kinematics_input.h"
@@ -57,5 +58,10 @@ Table generalizedForcesTable(const Model& model, const Eigen::VectorXd& time, co
 /// OpenSim's StaticOptimization files: `values` (r.activation or r.force) under the muscle
 /// names then the actuator names; which = "activation" or "force" sets OpenSim's name and comment.
 Table staticOptimizationTable(const SoResult& r, const std::string& which);
+
+/// StaticOptimization's <name>_StaticOptimization_controls.xml: OpenSim's ControlSet, one
+/// ControlLinear per muscle and actuator with a node (time, activation or control) per frame.
+/// Staged in `files` (committed with the run's other files).
+void writeControlSet(const SoResult& r, const std::string& path, AtomicFileSet& files);
 
 }  // namespace gaitapp
