@@ -58,7 +58,7 @@ std::vector<MusclePanel> supportLegPanels(const std::vector<std::string>& muscle
 
 double kneeFlexionSignOf(const Model& model) {
   const int k = model.coordinateIndex("knee_angle_r");
-  return k < 0 ? -1.0 : kneeFlexionSign(model.coordinates()[k]);
+  return k < 0 ? -1.0 : flexionSign(model.coordinates()[k]);
 }
 
 GaitRoles findGaitRoles(const Model& model, const RoleDeclarations& declared, const SourceLoc& modelLoc) {

@@ -40,7 +40,7 @@ struct GaitRoles {
                                                    // ball and tip corners, its mtp coordinate)
   std::vector<std::string> trunk;                  // pelvis_tilt .. pelvis_tz, lumbar_* (upright posture)
   std::array<std::string, 2> knee;                 // knee coordinates
-  double kneeFlexionSign = -1;                     // gait2392 -1, Rajagopal +1 (kneeFlexionSign)
+  double kneeFlexionSign = -1;                     // gait2392 -1, Rajagopal +1 (flexionSign of the knee)
   std::vector<std::string> driven;                 // muscle-driven coordinates (10)
   std::vector<MusclePanel> panels;                 // the report's 8 support-leg panels
 };

@@ -37,7 +37,7 @@ LegLength measureLegLength(const Model& model) {
   const int knee = model.coordinateIndex("knee_angle_r");
   if (knee < 0)
     throw InputError(SourceLoc{model.spec().file, 0, "CoordinateSet"}, "height from the legs needs the coordinate knee_angle_r");
-  const double sign = kneeFlexionSign(model.coordinates()[knee]);
+  const double sign = flexionSign(model.coordinates()[knee]);
   ModelData d(model);
   Eigen::VectorXd q = model.defaultCoordinates();
   LegLength leg;

@@ -34,7 +34,7 @@ PlanTargets::PlanTargets(const Model& model, const GaitPlan& plan, const FootMot
     std::vector<StancePhase> phases;
     stance_[s] = plan.stancePhases(s, t0, t1);
     const int ik = model.coordinateIndex(std::string("knee_angle_") + side[s]);
-    if (ik >= 0) kneeSign_[s] = kneeFlexionSign(model.coordinates()[ik]);
+    if (ik >= 0) kneeSign_[s] = flexionSign(model.coordinates()[ik]);
     for (const StanceKeyframes& k : stance_[s]) {
       StancePhase p;
       p.tIc = k.tIc;

@@ -35,6 +35,4 @@ double StanceKnee::at(double sigma) const {
   return th;
 }
 
-double kneeFlexionSign(const CoordinateInfo& knee) { return knee.rangeMax + knee.rangeMin > 0 ? 1 : -1; }
-
 }  // namespace gaitapp

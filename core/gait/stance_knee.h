@@ -27,7 +27,4 @@ struct StanceKnee {
 double smoothStep(double x0, double y0, double x1, double y1, double x);
 void smoothStep(double x0, double y0, double x1, double y1, double x, double& y, double& yd, double& ydd);
 
-/// The knee coordinate's sign of flexion: its range's long side (gait2392: -1, Rajagopal: +1).
-double kneeFlexionSign(const CoordinateInfo& knee);
-
 }  // namespace gaitapp

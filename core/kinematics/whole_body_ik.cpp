@@ -8,7 +8,6 @@
 #include <Eigen/Geometry>
 
 #include "core/common/error.h"
-#include "core/gait/stance_knee.h"
 
 namespace gaitapp {
 
@@ -346,7 +345,7 @@ void wholeBodyInitialState(const Model& model, WholeBodyIkData& w, const WholeBo
   // The knee flexed in the model's sign (its range's long side: gait2392 -1, Rajagopal +1).
   auto flex = [&](const std::string& name, double v) {
     const int i = model.coordinateIndex(name);
-    if (i >= 0) q[i] = v * kneeFlexionSign(model.coordinates()[i]);
+    if (i >= 0) q[i] = v * flexionSign(model.coordinates()[i]);
   };
   if (!seeded)
     for (const char* side : {"_r", "_l"}) {

@@ -43,6 +43,10 @@ struct CoordinateInfo {
   std::shared_ptr<const Function1D> coupling;  // coupled: q = coupling(q_independent)
 };
 
+/// The sign of a flexion coordinate's flexion: the long side of its range (the knee: gait2392
+/// -1, Rajagopal +1). One rule for every stage that bends or measures a knee.
+inline double flexionSign(const CoordinateInfo& c) { return c.rangeMax + c.rangeMin > 0 ? 1 : -1; }
+
 /// A body of the multibody tree (ground is index 0).
 struct BodyInfo {
   std::string name;
