@@ -3,6 +3,7 @@
 // the fiber length, the fiber velocity shared between fiber and tendon by their stiffnesses)
 // and the quantities of calcMuscleLengthInfo, calcFiberVelocityInfo and calcMuscleDynamicsInfo
 // at a given fiber length. docs/muscles.md, "Fiber state".
+#include <SimTKcommon.h>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,7 +13,6 @@
 namespace gaitapp {
 
 namespace {
-constexpr double kSignificantReal = 2.0097183471152322e-14;  // SimTK::SignificantReal (Eps^(7/8))
 constexpr double kSqrtEps = 1.4901161193847656e-08;          // SimTK::SqrtEps
 double signOf(double x) { return x > 0 ? 1 : x < 0 ? -1 : 0; }
 }  // namespace
@@ -41,7 +41,7 @@ double Thelen2003Muscle::equilibriumFiberLength(double ml, double dml, double ac
   const double ma = activation;
   const double tsl = hill_.tendonSlackLength, ofl = hill_.optimalFiberLength, fiso = hill_.maxIsometricForce;
   const double vmax = hill_.maxContractionVelocity, vol = ofl * std::sin(hill_.pennationAngleAtOptimal);
-  const double tol = std::max(1e-8 * fiso, kSignificantReal * 10);  // N, as OpenSim
+  const double tol = std::max(1e-8 * fiso, SimTK::SignificantReal * 10);  // N, as OpenSim
   const int maxIter = 20;
   double tl = tsl * 1.01, lce = pennation_.fiberLength(ml, tl), phi = 0, cosphi = 1;
   double tlN = tl / tsl, lceN = lce / ofl, fse = 0, fal = 0, fpe = 0, fv = 0;
@@ -79,7 +79,7 @@ double Thelen2003Muscle::equilibriumFiberLength(double ml, double dml, double ac
   // The musculotendon speed shared by fiber and tendon as their stiffnesses in series.
   auto velocity = [&] {
     double dtl = dml;
-    if (std::abs(dFmAT_dlceAT + dFt_d_tl) > kSignificantReal && tl > tsl)
+    if (std::abs(dFmAT_dlceAT + dFt_d_tl) > SimTK::SignificantReal && tl > tsl)
       dtl = dFmAT_dlceAT / (dFmAT_dlceAT + dFt_d_tl) * dml;
     const double dlceN = (dml - dtl) * cosphi / (vmax * ofl);
     fv = forceVelocity(ma, fal, dlceN, tol);
@@ -98,7 +98,7 @@ double Thelen2003Muscle::equilibriumFiberLength(double ml, double dml, double ac
       // Newton step on the fiber length, halved until the error decreases.
       for (double h = 1; std::abs(ferr) >= std::abs(ferrPrev);) {
         const double step = -h * ferrPrev / dferr_dlce;
-        if (std::abs(step) > kSignificantReal) {
+        if (std::abs(step) > SimTK::SignificantReal) {
           lce = lcePrev + step;
         } else {
           lce = lcePrev - signOf(step) * kSqrtEps;

@@ -1,5 +1,6 @@
 #include "plugins/muscles/thelen2003_muscle.h"
 
+#include <SimTKcommon.h>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,7 +9,6 @@
 namespace gaitapp {
 
 namespace {
-constexpr double kSignificantReal = 2.0097183471152322e-14;  // SimTK::SignificantReal (Eps^(7/8))
 const double kDefaultMaxPennation = std::acos(0.1);
 }  // namespace
 
@@ -94,7 +94,7 @@ double Thelen2003Muscle::forceVelocity(double a, double fal, double dlceN, doubl
   for (int iter = 0; std::abs(err) >= tolerance && iter < 100; ++iter) {
     err = normFiberVelocity(a, fal, fm) - dlceN;
     const double d = dNormFiberVelocity(a, fal, fm);
-    if (std::abs(d) > kSignificantReal) fm -= err / d;
+    if (std::abs(d) > SimTK::SignificantReal) fm -= err / d;
   }
   if (!(std::abs(err) < tolerance))
     throw NumericalError("muscle forces", 0, "Thelen2003Muscle force-velocity",
