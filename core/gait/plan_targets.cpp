@@ -26,8 +26,10 @@ FootMeasures measureFoot(const Model& model) {
 }
 
 PlanTargets::PlanTargets(const Model& model, const GaitPlan& plan, const FootMotionParams& foot,
-                         const FootMeasures& fm, double t0, double t1, const StanceKnee* knee)
-    : plan_(plan), kneeTask_(knee != nullptr), knee_(knee ? *knee : StanceKnee{}) {
+                         const FootMeasures& fm, double t0, double t1, const StanceKnee* knee,
+                         const TrunkPosture& trunk)
+    : plan_(plan), kneeTask_(knee != nullptr), knee_(knee ? *knee : StanceKnee{}), trunk_(trunk) {
+  cycle_ = plan.cycleTime();
   const char* side[2] = {"r", "l"};
   for (int s = 0; s < 2; ++s) {
     FootGeometry g = footGeometryFromModel(model, side[s]);
@@ -48,6 +50,9 @@ PlanTargets::PlanTargets(const Model& model, const GaitPlan& plan, const FootMot
     }
     feet_[s] = std::make_unique<FootTrajectory>(std::move(g), foot, std::move(phases));
   }
+  // The middle of a right stance phase (any: the roll target has the cycle's period).
+  const std::vector<StanceKeyframes> right = plan.stancePhases(0, 0.0, cycle_);
+  if (!right.empty()) rightStanceMid_ = 0.5 * (right.front().tIc + right.front().tTo);
 }
 
 void PlanTargets::eval(double t, TaskTargets& out) const {
@@ -62,6 +67,13 @@ void PlanTargets::eval(double t, TaskTargets& out) const {
   feet_[1]->eval(t, out.feet[1]);
   out.knees = KneeHeightTask{};
   if (kneeTask_) kneeTargets(t, out.knees);
+  // Whole-trunk posture: a constant pitch; the roll toward the stance leg (right + in
+  // the right stance, left in the left).
+  const double w = 2 * M_PI / cycle_, ph = w * (t - rightStanceMid_);
+  out.trunk.pitch = trunk_.pitch;
+  out.trunk.pitchRate = 0;
+  out.trunk.roll = trunk_.rollAmplitude * std::cos(ph);
+  out.trunk.rollRate = -trunk_.rollAmplitude * w * std::sin(ph);
 }
 
 // In single support of foot s (the other foot between its toe off and its next initial

@@ -30,9 +30,11 @@ class PlanTargets : public WholeBodyTargets {
  public:
   /// Foot trajectories covering [t0, t1]; `measures` is measureFoot(model) (measured once by
   /// the caller, e.g. the pipeline).
-  /// With `knee`, the stance knee follows it in single support (KneeHeightTask).
+  /// With `knee`, the stance knee follows it in single support (KneeHeightTask). `trunk`:
+  /// the whole-trunk posture targets (TaskTargets::trunk; used by the IK when its
+  /// trunkGroundGain > 0).
   PlanTargets(const Model& model, const GaitPlan& plan, const FootMotionParams& foot, const FootMeasures& measures,
-              double t0, double t1, const StanceKnee* knee = nullptr);
+              double t0, double t1, const StanceKnee* knee = nullptr, const TrunkPosture& trunk = {});
   /// The same, measuring the foot.
   PlanTargets(const Model& model, const GaitPlan& plan, const FootMotionParams& foot, double t0, double t1)
       : PlanTargets(model, plan, foot, measureFoot(model), t0, t1) {}
@@ -48,6 +50,8 @@ class PlanTargets : public WholeBodyTargets {
   bool kneeTask_ = false;
   StanceKnee knee_;
   std::array<double, 2> kneeSign_{{-1, -1}};             // model knee angle per unit flexion
+  TrunkPosture trunk_;
+  double rightStanceMid_ = 0, cycle_ = 1;               // t_r and T of TrunkPosture's roll, s
 };
 
 }  // namespace gaitapp

@@ -117,6 +117,8 @@ WholeBodyIkData::WholeBodyIkData(const Model& model, const WholeBodyIkSettings& 
   sagC0 = sagC1 = s.sagittalOffset;
   pitchRow.setZero(n);
   for (const char* name : {"pelvis_tilt", "lumbar_extension"}) pitchRow[model.coordinateIndex(name)] = 1;
+  rollRow.setZero(n);
+  for (const char* name : {"pelvis_list", "lumbar_bending"}) rollRow[model.coordinateIndex(name)] = 1;
 }
 
 void sagittalOffset(const WholeBodyIkData& w, double t, double& c, double& cdot) {
@@ -137,6 +139,35 @@ void sagittalOffset(const WholeBodyIkData& w, double t, double& c, double& cdot)
 namespace {
 
 enum class Level { kVelocity, kAcceleration };
+
+// Whole-trunk posture in ground (settings.trunkGroundGain > 0): the momentum that turns the
+// trunk toward its target, added to the angular momentum reference and its rate. The target
+// blends from the start angles: theta*(t) = start + (target(t) - start) b(t), b quintic 0 -> 1
+// over trunkGroundBlend. Delta h = I (theta_dot* + k (theta* - theta)); its rate
+// I (k (theta_dot* - theta_dot)) (the target's second derivative is left out).
+void trunkPostureMomentum(const WholeBodyIkData& w, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& u,
+                          Eigen::Vector3d& hRef, Eigen::Vector3d& hRefRate) {
+  const WholeBodyIkSettings& s = w.settings;
+  const TrunkTask& tt = w.targets.trunk;
+  const double tau = s.trunkGroundBlend, x = tau > 0 ? (t - w.trunkStartTime) / tau : 1.0;
+  double b = 1, bd = 0;
+  if (x <= 0) {
+    b = 0;
+  } else if (x < 1) {
+    b = x * x * x * (10 - 15 * x + 6 * x * x);
+    bd = 30 * x * x * (1 - x) * (1 - x) / tau;
+  }
+  const double k = s.trunkGroundGain;
+  auto add = [&](int comp, double inertia, const Eigen::VectorXd& dir, double start, double target, double rate) {
+    if (!(inertia > 0)) return;
+    const double th = start + (target - start) * b, thd = (target - start) * bd + rate * b;
+    const double now = dir.dot(q), nowRate = dir.dot(u);
+    hRef[comp] += inertia * (thd + k * (th - now));
+    hRefRate[comp] += inertia * k * (thd - nowRate);
+  };
+  add(0, w.trunkInertiaRoll, w.rollRow, w.trunkStartRoll, tt.roll, tt.rollRate);
+  add(2, w.trunkInertiaPitch, w.pitchRow, w.trunkStartPitch, tt.pitch, tt.pitchRate);
+}
 
 // Sets the state and fills J, r (hard tasks) and H, f (objective) at the given level.
 void assemble(const Model& model, WholeBodyIkData& w, const WholeBodyTargets& targets, double t,
@@ -175,8 +206,10 @@ void assemble(const Model& model, WholeBodyIkData& w, const WholeBodyTargets& ta
   // Angular momentum about the COG (eq. 18): frontal (x), sagittal (z), vertical (y) if hard.
   double sc = 0, scdot = 0;
   sagittalOffset(w, t, sc, scdot);
-  const Eigen::Vector3d hRef = tg.angMom + Eigen::Vector3d(0, 0, sc);
-  const Eigen::Vector3d hdot = tg.angMomRate + Eigen::Vector3d(0, 0, scdot) + s.kh * (hRef - c.angMom) - c.angBias;
+  Eigen::Vector3d hRef = tg.angMom + Eigen::Vector3d(0, 0, sc);
+  Eigen::Vector3d hRefRate = tg.angMomRate + Eigen::Vector3d(0, 0, scdot);
+  if (s.trunkGroundGain > 0) trunkPostureMomentum(w, t, q, u, hRef, hRefRate);
+  const Eigen::Vector3d hdot = hRefRate + s.kh * (hRef - c.angMom) - c.angBias;
   const int comp[3] = {0, 2, 1};
   const int nh = s.verticalMomentumHard ? 3 : 2;
   for (int k = 0; k < nh; ++k) {
@@ -281,16 +314,18 @@ void wholeBodyAcceleration(const Model& model, WholeBodyIkData& w, const WholeBo
   w.udot = udot;
 }
 
-double trunkPitchGain(WholeBodyIkData& w) {
-  // Sensitivity of the trunk pitch acceleration to the sagittal momentum rate (row 4):
-  // d udot = Y D S^-1 D e_4 (D the Jacobi scaling), projected on the pitch row.
+double momentumGain(WholeBodyIkData& w, int row, const Eigen::VectorXd& dir) {
+  // Sensitivity of the acceleration of dir . q to the rate of a momentum row:
+  // d udot = Y D S^-1 D e_row (D the Jacobi scaling), projected on dir.
   w.rs.setZero();
-  w.rs[4] = w.lambda[4];
+  w.rs[row] = w.lambda[row];
   w.ldltS.solveInPlace(w.rs);
   w.rs = w.rs.cwiseProduct(w.lambda);
   w.x0.noalias() = w.Y * w.rs;
-  return w.pitchRow.dot(w.x0);
+  return dir.dot(w.x0);
 }
+
+double trunkPitchGain(WholeBodyIkData& w) { return momentumGain(w, 4, w.pitchRow); }
 
 TaskErrors wholeBodyTaskErrors(const Model& model, WholeBodyIkData& w, const WholeBodyTargets& targets,
                                double t, const Eigen::VectorXd& q, const Eigen::VectorXd& u) {

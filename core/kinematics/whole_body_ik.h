@@ -42,6 +42,24 @@ struct KneeHeightTask {
 };
 constexpr double kKneeLever = 0.1;  // m per rad: the knee row's scale against cog.y
 
+/// The whole trunk's orientation in ground (docs/whole_body_ik.md, "Whole-trunk posture"):
+/// pitch = pelvis_tilt + lumbar_extension (+: leaning back), roll = pelvis_list +
+/// lumbar_bending (+: tilted to the right), to first order the thorax's angles from the
+/// vertical. Targets and their rates at one time; used when
+/// WholeBodyIkSettings::trunkGroundGain > 0.
+struct TrunkTask {
+  double pitch = 0, pitchRate = 0;  // rad, rad/s
+  double roll = 0, rollRate = 0;    // rad, rad/s
+};
+
+/// The whole-trunk posture a plan asks for (PlanTargets): a constant pitch, and a roll toward
+/// the stance leg, rollAmplitude cos(2 pi (t - t_r) / T) with t_r the middle of the right
+/// stance and T the gait cycle (+: leaning over the stance leg).
+struct TrunkPosture {
+  double pitch = 0;          // rad
+  double rollAmplitude = 0;  // rad
+};
+
 /// Task targets at one time, ground frame.
 struct TaskTargets {
   Eigen::Vector3d cog = Eigen::Vector3d::Zero();         // COG position, m
@@ -52,6 +70,7 @@ struct TaskTargets {
   std::array<FootState, 2> feet;                         // 0 = right, 1 = left: heel-point pose, twist, acc,
                                                          // mtp, and the toes frame in push-off
   KneeHeightTask knees;                                  // the stance knee in single support
+  TrunkTask trunk;                                       // whole-trunk posture in ground
 };
 
 /// Source of the targets (the EIPM planner plus the foot trajectories, or a synthetic plan).
@@ -73,6 +92,16 @@ struct WholeBodyIkSettings {
   // Targets of the trunk in that posture: lumbar_extension = trunkPitch (+: leaning back),
   // lumbar_bending = trunkRoll; the others 0 (rad). Optimization variables (docs/study.md).
   double trunkPitch = 0.0, trunkRoll = 0.0;
+  // Whole-trunk posture in ground (TaskTargets::trunk; docs/whole_body_ik.md, "Whole-trunk
+  // posture"). The trunk's absolute pitch and roll are set by the hard angular momentum rows,
+  // not by the posture springs (which act in their null space), so the target enters those
+  // rows: h_ref += I (theta_dot* + gain (theta* - theta)), I the trunk's effective inertia
+  // (1 / d(theta acceleration)/d(momentum rate), measured at the initial state). gain 0: off.
+  // The targets blend in from the initial state's trunk angles over trunkGroundBlend
+  // (quintic), so that a seeded start does not jump.
+  double trunkGroundGain = 0.0;     // 1/s
+  double trunkGroundBlend = 0.2;    // s
+  TrunkPosture trunkGround;         // read by PlanTargets
   // Every other coordinate: udot_des = -k (q - q_default) - d u, with a small weight.
   double regK = 25.0, regD = 10.0, regWeight = 0.2;
   // Vertical (ground y) angular momentum: a hard task when true, otherwise a soft task of
@@ -165,6 +194,12 @@ struct WholeBodyIkData {
   // Sagittal momentum constant c(t) = c0 + (c1 - c0) s((t - tBlend) / blend), s quintic.
   double sagC0 = 0, sagC1 = 0, sagBlendStart = -1e300;  // kg m^2/s, kg m^2/s, s
   Eigen::VectorXd pitchRow;              // ncoord: trunk pitch = pitchRow . q (pelvis_tilt + lumbar_extension)
+  Eigen::VectorXd rollRow;               // ncoord: trunk roll = rollRow . q (pelvis_list + lumbar_bending)
+  // Whole-trunk posture (settings.trunkGroundGain > 0): effective inertias about ground x
+  // (roll) and z (pitch), kg m^2, and the trunk angles at the start (rad), set by
+  // solveWholeBodyMotion after the initial state; inertia 0: not yet measured (no task).
+  double trunkInertiaRoll = 0, trunkInertiaPitch = 0;
+  double trunkStartRoll = 0, trunkStartPitch = 0, trunkStartTime = 0;
   Eigen::VectorXd udot;                  // ncoord: last solution
 };
 
@@ -192,6 +227,9 @@ void wholeBodyAcceleration(const Model& model, WholeBodyIkData& w, const WholeBo
 /// solve, 1/(kg m^2) (the sagittal momentum update's gain; computed only where it is used, at
 /// the output samples, not at every right-hand side). Uses w's scratch vectors.
 double trunkPitchGain(WholeBodyIkData& w);
+/// The same for any angular momentum row (3: frontal, ground x; 4: sagittal, ground z) and
+/// any coordinate combination dir . q.
+double momentumGain(WholeBodyIkData& w, int row, const Eigen::VectorXd& dir);
 
 /// Task errors at the state and targets of the last wholeBodyAcceleration call (no realize).
 TaskErrors wholeBodyTaskErrors(const Model& model, WholeBodyIkData& w);

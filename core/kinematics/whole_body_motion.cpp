@@ -121,6 +121,20 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
                  Eigen::VectorXd::Zero(n), nullptr};
   Eigen::VectorXd q, u;
   wholeBodyInitialState(model, w, targets, t0, q, u);
+  if (settings.trunkGroundGain > 0) {
+    // The trunk's effective inertias at the initial state (the last solve's factorization:
+    // the velocity-level system has the task Jacobian and weights of the acceleration one).
+    const double gRoll = momentumGain(w, 3, w.rollRow), gPitch = momentumGain(w, 4, w.pitchRow);
+    if (!(gRoll > 0 && gPitch > 0))
+      throw NumericalError(kStage, t0, "trunk posture",
+                           "the trunk does not turn with the angular momentum (gains " + std::to_string(gRoll) + ", " +
+                               std::to_string(gPitch) + " 1/(kg m^2))");
+    w.trunkInertiaRoll = 1 / gRoll;
+    w.trunkInertiaPitch = 1 / gPitch;
+    w.trunkStartRoll = w.rollRow.dot(q);
+    w.trunkStartPitch = w.pitchRow.dot(q);
+    w.trunkStartTime = t0;
+  }
 
   // Output grid.
   const double dt = 1.0 / settings.sampleRate;
@@ -154,7 +168,9 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
 
   // Sagittal momentum constant: re-estimated every sagittalPeriod (docs/whole_body_ik.md,
   // "Periodic motion"); the integration stops at each update and restarts from it.
-  const double P = settings.sagittalPeriod;
+  // With the whole-trunk posture task the trunk pitch is regulated directly: no drift to
+  // estimate (the estimate would undo the task's lean).
+  const double P = settings.trunkGroundGain > 0 ? 0.0 : settings.sagittalPeriod;
   if (P > 0 && !(settings.sagittalBlend < P))
     throw InputError(SourceLoc{"", 0, "whole-body IK"}, "sagittal_blend must be shorter than sagittal_period");
   double nextUpdate = P > 0 ? t0 + P : HUGE_VAL, pitchStart = w.pitchRow.dot(q), gainSum = 0;

@@ -29,7 +29,7 @@
     </bounds>
   </planner>
   <sample_rate>100</sample_rate>
-  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot><ik><posture_k>100</posture_k></ik><bounds><ik><posture_k>30 150</posture_k></ik></bounds></pipeline>
+  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot><ik><vertical_momentum_hard>true</vertical_momentum_hard><posture_k>100</posture_k></ik><bounds><ik><posture_k>30 150</posture_k></ik></bounds></pipeline>
   <weakness>
     <muscles>glut_med*_r glut_med*_l glut_min*_r glut_min*_l</muscles>
     <mode>weaken</mode>

@@ -29,7 +29,7 @@
     </bounds>
   </planner>
   <sample_rate>100</sample_rate>
-  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot><bounds><foot><l_s>0.1 0.4</l_s><clearance>0.005 0.03</clearance></foot></bounds></pipeline>
+  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot><ik><vertical_momentum_hard>true</vertical_momentum_hard></ik><bounds><foot><l_s>0.1 0.4</l_s><clearance>0.005 0.03</clearance></foot></bounds></pipeline>
   <weakness>
     <muscles>iliacus_r iliacus_l psoas_r psoas_l</muscles>
     <mode>weaken</mode>

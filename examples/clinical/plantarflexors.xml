@@ -29,7 +29,7 @@
     </bounds>
   </planner>
   <sample_rate>100</sample_rate>
-  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot><bounds><foot><pitch_to>-0.9 -0.3</pitch_to><l_s>0.1 0.4</l_s></foot></bounds></pipeline>
+  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot><ik><vertical_momentum_hard>true</vertical_momentum_hard></ik><bounds><foot><pitch_to>-0.9 -0.3</pitch_to><l_s>0.1 0.4</l_s></foot></bounds></pipeline>
   <weakness>
     <muscles>soleus_r soleus_l med_gas_r med_gas_l lat_gas_r lat_gas_l</muscles>
     <mode>weaken</mode>

@@ -29,7 +29,7 @@
     </bounds>
   </planner>
   <sample_rate>100</sample_rate>
-  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot><bounds><ik><trunk_pitch>-0.3 0.1</trunk_pitch></ik><foot><pitch_ic>0.1 0.4</pitch_ic></foot></bounds></pipeline>
+  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot><ik><vertical_momentum_hard>true</vertical_momentum_hard></ik><bounds><ik><trunk_pitch>-0.3 0.1</trunk_pitch></ik><foot><pitch_ic>0.1 0.4</pitch_ic></foot></bounds></pipeline>
   <weakness>
     <muscles>vas_*_r vas_*_l</muscles>
     <mode>weaken</mode>
