@@ -108,7 +108,7 @@ void GaitPipeline::measureHeightFromLegs(const Eigen::VectorXd& p0) {
   for (int pass = 0; pass < knee.iterations; ++pass) {
     std::unique_ptr<GaitPlan> plan = planOf(p0);
     const double T = plan->cycleTime();
-    PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, kRunIn * T, stanceKnee(), settings_.ik.trunkGround);
+    PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, kRunIn * T, stanceKnee(), settings_.ik.trunkTarget);
     WholeBodyIkSettings ik = runInSettings(T, kRunIn, 2 * kPerHalf / T, seedQ, seedU, seedOffset);
     ik.checkRanges = false;  // a knee past straight here only lowers the next pass's height
     const WholeBodyMotion wm = solveWholeBodyMotion(model_, targets, 0.0, kRunIn * T, ik);
@@ -127,7 +127,7 @@ void GaitPipeline::storeSteadyStart() {
   constexpr int kRunIn = 2;
   std::unique_ptr<GaitPlan> plan = planOf(initialParameters(planner_));
   const double T = plan->cycleTime();
-  PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, kRunIn * T, stanceKnee(), settings_.ik.trunkGround);
+  PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, kRunIn * T, stanceKnee(), settings_.ik.trunkTarget);
   // Samples at 0, T, 2T; the seed the study's settings hold (from rest by default).
   const WholeBodyIkSettings ik =
       runInSettings(T, kRunIn, 1.0 / T, settings_.ik.seedQ, settings_.ik.seedU, settings_.ik.sagittalOffset);
@@ -162,7 +162,7 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
   r.stepLength = plan->stepLength();
   r.stepWidth = plan->stepWidth();
   r.stanceFraction = plan->stanceFraction();
-  PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, t1, stanceKnee(), settings_.ik.trunkGround);
+  PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, t1, stanceKnee(), settings_.ik.trunkTarget);
   WholeBodyIkSettings ik = settings_.ik;
   // The run-in cycles estimate the sagittal momentum constant; the reported one keeps it fixed.
   if (settings_.adaptSagittalMomentum) {

@@ -32,7 +32,7 @@ class PlanTargets : public WholeBodyTargets {
   /// the caller, e.g. the pipeline).
   /// With `knee`, the stance knee follows it in single support (KneeHeightTask). `trunk`:
   /// the whole-trunk posture targets (TaskTargets::trunk; used by the IK when its
-  /// trunkGroundGain > 0).
+  /// trunkGroundTask).
   PlanTargets(const Model& model, const GaitPlan& plan, const FootMotionParams& foot, const FootMeasures& measures,
               double t0, double t1, const StanceKnee* knee = nullptr, const TrunkPosture& trunk = {});
   /// The same, measuring the foot.

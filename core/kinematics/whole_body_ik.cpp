@@ -140,7 +140,20 @@ namespace {
 
 enum class Level { kVelocity, kAcceleration };
 
-// Whole-trunk posture in ground (settings.trunkGroundGain > 0): the momentum that turns the
+// The whole-trunk targets' blend from the start: b quintic 0 -> 1 over trunkGroundBlend, and b'.
+void trunkBlend(const WholeBodyIkData& w, double t, double& b, double& bd) {
+  const double tau = w.settings.trunkGroundBlend, x = tau > 0 ? (t - w.trunkStartTime) / tau : 1.0;
+  b = 1;
+  bd = 0;
+  if (x <= 0) {
+    b = 0;
+  } else if (x < 1) {
+    b = x * x * x * (10 - 15 * x + 6 * x * x);
+    bd = 30 * x * x * (1 - x) * (1 - x) / tau;
+  }
+}
+
+// Whole-trunk posture in ground (settings.trunkGroundTask): the momentum that turns the
 // trunk toward its target, added to the angular momentum reference and its rate. The target
 // blends from the start angles: theta*(t) = start + (target(t) - start) b(t), b quintic 0 -> 1
 // over trunkGroundBlend. Delta h = I (theta_dot* + k (theta* - theta)); its rate
@@ -149,14 +162,8 @@ void trunkPostureMomentum(const WholeBodyIkData& w, double t, const Eigen::Vecto
                           Eigen::Vector3d& hRef, Eigen::Vector3d& hRefRate) {
   const WholeBodyIkSettings& s = w.settings;
   const TrunkTask& tt = w.targets.trunk;
-  const double tau = s.trunkGroundBlend, x = tau > 0 ? (t - w.trunkStartTime) / tau : 1.0;
-  double b = 1, bd = 0;
-  if (x <= 0) {
-    b = 0;
-  } else if (x < 1) {
-    b = x * x * x * (10 - 15 * x + 6 * x * x);
-    bd = 30 * x * x * (1 - x) * (1 - x) / tau;
-  }
+  double b = 0, bd = 0;
+  trunkBlend(w, t, b, bd);
   const double k = s.trunkGroundGain;
   auto add = [&](int comp, double inertia, const Eigen::VectorXd& dir, double start, double target, double rate) {
     if (!(inertia > 0)) return;
@@ -208,7 +215,7 @@ void assemble(const Model& model, WholeBodyIkData& w, const WholeBodyTargets& ta
   sagittalOffset(w, t, sc, scdot);
   Eigen::Vector3d hRef = tg.angMom + Eigen::Vector3d(0, 0, sc);
   Eigen::Vector3d hRefRate = tg.angMomRate + Eigen::Vector3d(0, 0, scdot);
-  if (s.trunkGroundGain > 0) trunkPostureMomentum(w, t, q, u, hRef, hRefRate);
+  if (s.trunkGroundTask) trunkPostureMomentum(w, t, q, u, hRef, hRefRate);
   const Eigen::Vector3d hdot = hRefRate + s.kh * (hRef - c.angMom) - c.angBias;
   const int comp[3] = {0, 2, 1};
   const int nh = s.verticalMomentumHard ? 3 : 2;

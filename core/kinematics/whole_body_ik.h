@@ -46,7 +46,7 @@ constexpr double kKneeLever = 0.1;  // m per rad: the knee row's scale against c
 /// pitch = pelvis_tilt + lumbar_extension (+: leaning back), roll = pelvis_list +
 /// lumbar_bending (+: tilted to the right), to first order the thorax's angles from the
 /// vertical. Targets and their rates at one time; used when
-/// WholeBodyIkSettings::trunkGroundGain > 0.
+/// WholeBodyIkSettings::trunkGroundTask.
 struct TrunkTask {
   double pitch = 0, pitchRate = 0;  // rad, rad/s
   double roll = 0, rollRate = 0;    // rad, rad/s
@@ -96,12 +96,16 @@ struct WholeBodyIkSettings {
   // posture"). The trunk's absolute pitch and roll are set by the hard angular momentum rows,
   // not by the posture springs (which act in their null space), so the target enters those
   // rows: h_ref += I (theta_dot* + gain (theta* - theta)), I the trunk's effective inertia
-  // (1 / d(theta acceleration)/d(momentum rate), measured at the initial state). gain 0: off.
-  // The targets blend in from the initial state's trunk angles over trunkGroundBlend
-  // (quintic), so that a seeded start does not jump.
-  double trunkGroundGain = 0.0;     // 1/s
-  double trunkGroundBlend = 0.2;    // s
-  TrunkPosture trunkGround;         // read by PlanTargets
+  // (1 / d(theta acceleration)/d(momentum rate), measured at the initial state). The targets
+  // blend in from the initial state's trunk angles over trunkGroundBlend (quintic), so that a
+  // seeded start does not jump; with gain 0 the task only turns the trunk by the blend (a
+  // feed-forward), with gain > 0 it also corrects the angle (and damps the plan's own trunk
+  // oscillation). The task replaces the sagittal momentum update (sagittalPeriod), which
+  // would undo a commanded lean.
+  bool trunkGroundTask = false;
+  double trunkGroundGain = 2.0;     // 1/s
+  double trunkGroundBlend = 0.3;    // s
+  TrunkPosture trunkTarget;         // read by PlanTargets
   // Every other coordinate: udot_des = -k (q - q_default) - d u, with a small weight.
   double regK = 25.0, regD = 10.0, regWeight = 0.2;
   // Vertical (ground y) angular momentum: a hard task when true, otherwise a soft task of
@@ -195,7 +199,7 @@ struct WholeBodyIkData {
   double sagC0 = 0, sagC1 = 0, sagBlendStart = -1e300;  // kg m^2/s, kg m^2/s, s
   Eigen::VectorXd pitchRow;              // ncoord: trunk pitch = pitchRow . q (pelvis_tilt + lumbar_extension)
   Eigen::VectorXd rollRow;               // ncoord: trunk roll = rollRow . q (pelvis_list + lumbar_bending)
-  // Whole-trunk posture (settings.trunkGroundGain > 0): effective inertias about ground x
+  // Whole-trunk posture (settings.trunkGroundTask): effective inertias about ground x
   // (roll) and z (pitch), kg m^2, and the trunk angles at the start (rad), set by
   // solveWholeBodyMotion after the initial state; inertia 0: not yet measured (no task).
   double trunkInertiaRoll = 0, trunkInertiaPitch = 0;

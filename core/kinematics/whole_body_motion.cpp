@@ -121,7 +121,7 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
                  Eigen::VectorXd::Zero(n), nullptr};
   Eigen::VectorXd q, u;
   wholeBodyInitialState(model, w, targets, t0, q, u);
-  if (settings.trunkGroundGain > 0) {
+  if (settings.trunkGroundTask) {
     // The trunk's effective inertias at the initial state (the last solve's factorization:
     // the velocity-level system has the task Jacobian and weights of the acceleration one).
     const double gRoll = momentumGain(w, 3, w.rollRow), gPitch = momentumGain(w, 4, w.pitchRow);
@@ -168,9 +168,9 @@ WholeBodyMotion solveWholeBodyMotion(const Model& model, const WholeBodyTargets&
 
   // Sagittal momentum constant: re-estimated every sagittalPeriod (docs/whole_body_ik.md,
   // "Periodic motion"); the integration stops at each update and restarts from it.
-  // With the whole-trunk posture task the trunk pitch is regulated directly: no drift to
-  // estimate (the estimate would undo the task's lean).
-  const double P = settings.trunkGroundGain > 0 ? 0.0 : settings.sagittalPeriod;
+  // With the whole-trunk posture task the trunk pitch is held by the task: no drift to
+  // estimate (the estimate would undo a commanded lean, docs/whole_body_ik.md).
+  const double P = settings.trunkGroundTask ? 0.0 : settings.sagittalPeriod;
   if (P > 0 && !(settings.sagittalBlend < P))
     throw InputError(SourceLoc{"", 0, "whole-body IK"}, "sagittal_blend must be shorter than sagittal_period");
   double nextUpdate = P > 0 ? t0 + P : HUGE_VAL, pitchStart = w.pitchRow.dot(q), gainSum = 0;

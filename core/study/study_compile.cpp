@@ -92,6 +92,7 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
   const std::pair<const char*, bool*> flags[] = {{"foot.toe_clearance", &s.foot.toeClearance},
                                                  {"include_passive", &s.includePassive},
                                                  {"ik.vertical_momentum_hard", &s.ik.verticalMomentumHard},
+                                                 {"ik.trunk_ground", &s.ik.trunkGroundTask},
                                                  {"ik.adapt_sagittal_momentum", &s.adaptSagittalMomentum},
                                                  {"height.from_legs", &heightFromLegs}};
   std::vector<std::string> known;

@@ -29,7 +29,7 @@
     </bounds>
   </planner>
   <sample_rate>100</sample_rate>
-  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot><ik><vertical_momentum_hard>true</vertical_momentum_hard><trunk_ground_gain>2</trunk_ground_gain><trunk_ground_blend>0.3</trunk_ground_blend></ik><bounds><ik><trunk_ground_pitch>-0.05 0.2</trunk_ground_pitch></ik></bounds></pipeline>
+  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot><ik><vertical_momentum_hard>true</vertical_momentum_hard><trunk_ground>true</trunk_ground></ik><bounds><ik><trunk_ground_pitch>-0.05 0.2</trunk_ground_pitch></ik></bounds></pipeline>
   <weakness>
     <muscles>glut_max*_r glut_max*_l</muscles>
     <mode>weaken</mode>

@@ -2,6 +2,9 @@
 // the muscles could not supply on each driven coordinate), docs/optimization.md:
 //   reserve_penalty          alpha = int_0^T sum_{r in rows} rho(tau_r(t) / tau_s) dt,  s
 //   muscle_capacity_penalty  the same over the rows the weakened muscles cross
+//   pelvis_residual_penalty  int_0^T sum_{pelvis coordinates} (tau_c(t) / s_c)^2 dt, s: the
+//                            residual the ground cannot supply (dynamic consistency), with
+//                            s_c = moment_scale (N m) or force_scale (N)
 // with rho(x) = x^2 (norm "squared", default: smooth where reserves switch on, so finite-
 // difference gradients stay continuous) or |x| (norm "abs"), tau_s the `scale` (N m).
 #include "plugins/objectives/reserve_objectives.h"
@@ -69,6 +72,45 @@ class ReservePenalty : public Objective {
   std::set<std::string> rows_;  // empty: every driven coordinate
 };
 
+// The pelvis residual (the generalized forces on the pelvis coordinates, pelvis_*, after the
+// ground-force split): zero for a dynamically consistent motion.
+class PelvisResidualPenalty : public Objective {
+ public:
+  explicit PelvisResidualPenalty(const PropertyMap& props)
+      : momentScale_(props.getDouble("moment_scale", 1.0)),
+        forceScale_(props.getDouble("force_scale", 3.7)),
+        label_(props.getString("label", "residual_penalty")) {
+    if (!(momentScale_ > 0)) throw InputError(props.locOf("moment_scale"), "moment_scale must be > 0 N m");
+    if (!(forceScale_ > 0)) throw InputError(props.locOf("force_scale"), "force_scale must be > 0 N");
+  }
+
+  void bind(const ObjectiveContext&) override {}
+
+  double evaluate(const GaitResult& r) const override {
+    const auto& names = r.motion.coordinates;
+    GAITAPP_DEMAND(r.tau.rows() == r.nframe() && r.tau.cols() == static_cast<Eigen::Index>(names.size()),
+                   "tau: expected " + std::to_string(r.nframe()) + " x " + std::to_string(names.size()));
+    std::vector<std::pair<Eigen::Index, double>> cols;  // column, 1 / scale
+    for (size_t c = 0; c < names.size(); ++c) {
+      const std::string& n = names[c];
+      if (n.rfind("pelvis_", 0) != 0) continue;
+      const bool translation = n == "pelvis_tx" || n == "pelvis_ty" || n == "pelvis_tz";
+      cols.push_back({static_cast<Eigen::Index>(c), 1.0 / (translation ? forceScale_ : momentScale_)});
+    }
+    return trapezoid(r.motion.time, [&](Eigen::Index i) {
+      double s = 0;
+      for (const auto& [c, inv] : cols) s += (r.tau(i, c) * inv) * (r.tau(i, c) * inv);
+      return s;
+    });
+  }
+
+  std::string label() const override { return label_; }
+
+ private:
+  double momentScale_, forceScale_;
+  std::string label_;
+};
+
 std::vector<ParamDoc> commonDocs(const std::string& label) {
   return {
       {"norm", "'squared': rho = (tau/scale)^2 (smooth); 'abs': rho = |tau|/scale", "-", "squared"},
@@ -97,6 +139,16 @@ void registerReserveObjectives(Registry& registry) {
   registry.objectives.add(c, [](const PropertyMap& p) {
     return std::unique_ptr<Objective>(new ReservePenalty(p, "capacity_penalty", true));
   });
+
+  PluginInfo e;
+  e.name = "pelvis_residual_penalty";
+  e.summary = "integral of the squared pelvis residuals (moments / moment_scale, forces / force_scale), s";
+  e.params = {
+      {"moment_scale", "pelvis residual moment that counts 1", "N m", "1", 1e-300, 1e300},
+      {"force_scale", "pelvis residual force that counts 1", "N", "3.7", 1e-300, 1e300},
+      {"label", "name of the term in progress lines and optimization.sto", "-", "residual_penalty"},
+  };
+  registry.objectives.add(e, [](const PropertyMap& p) { return std::unique_ptr<Objective>(new PelvisResidualPenalty(p)); });
 }
 
 }  // namespace gaitapp

@@ -118,8 +118,24 @@ TEST(MuscleCapacityPenalty, CountsOnlyTheWeakenedMusclesCoordinates) {
   EXPECT_THROW(make("muscle_capacity_penalty", props({}), context({})), InputError);
 }
 
+// The pelvis coordinates' generalized forces only, moments / moment_scale and forces /
+// force_scale, squared; hip torques do not count.
+TEST(PelvisResidualPenalty, SquaredPelvisMomentsAndForcesOverTheirScales) {
+  GaitResult r = gait(3, 1.0);
+  r.motion.coordinates = {"pelvis_tilt", "pelvis_tx", "hip_flexion_r"};
+  r.tau = Eigen::MatrixXd::Zero(3, 3);
+  r.tau.col(0).setConstant(2);    // N m
+  r.tau.col(1).setConstant(7.4);  // N
+  r.tau.col(2).setConstant(100);  // a joint torque, not a residual
+  EXPECT_NEAR(make("pelvis_residual_penalty", props({}))->evaluate(r), 4 + 4, 1e-12);
+  EXPECT_NEAR(make("pelvis_residual_penalty", props({{"moment_scale", "2"}, {"force_scale", "7.4"}}))->evaluate(r), 2,
+              1e-12);
+  EXPECT_THROW(make("pelvis_residual_penalty", props({{"force_scale", "0"}})), InputError);
+}
+
 TEST(ObjectivePlugins, AreRegisteredWithDocumentedParameters) {
-  for (const char* name : {"muscle_force_integral", "muscle_stress", "reserve_penalty", "muscle_capacity_penalty"}) {
+  for (const char* name :
+       {"muscle_force_integral", "muscle_stress", "reserve_penalty", "muscle_capacity_penalty", "pelvis_residual_penalty"}) {
     ASSERT_TRUE(test::builtinRegistry().objectives.has(name)) << name;
     const PluginInfo& info = test::builtinRegistry().objectives.info(name);
     EXPECT_FALSE(info.summary.empty());
