@@ -102,5 +102,54 @@ TEST(TrunkGroundPosture, ThePitchTargetLeansTheWholeTrunkAndTheRollTargetLeansOv
   fs::remove_all(dir);
 }
 
+
+// The clinical studies whose criteria are met today (docs/results.md, "Pathological gaits with
+// their clinical signatures"), run in full (each stalls within 20 iterations, 5-10 s with 2
+// threads): what they show, with margins; the rest of point 3 waits for issue 17's normal gait.
+nlohmann::json clinical(const std::string& dir, const std::string& name) {
+  std::string s = test::slurp(test::sourceDir() + "/examples/clinical/" + name + ".xml");
+  s = std::regex_replace(s, std::regex("<output>[^<]*</output>"), "");
+  const std::string file = dir + "/" + name + ".xml";
+  std::ofstream(file) << s;
+  const auto r = test::runGaitapp({file, "--out", dir + "/" + name, "--threads", "2", "--no-report"});
+  EXPECT_EQ(r.exitCode, 0) << name << ": " << r.err;
+  return nlohmann::json::parse(test::slurp(dir + "/" + name + "/summary.json"));
+}
+
+double percentLower(const nlohmann::json& sig, const char* key) {
+  const double n = sig["normal"][key].get<double>(), p = sig["pathological"][key].get<double>();
+  return 100 * (n - p) / n;
+}
+
+TEST(ClinicalStudies, HipAbductorsLeanOverTheStanceLegWithALowerAbductionMoment) {
+  const std::string dir = test::tempDir("clinical_hip_abductors");
+  const nlohmann::json s = clinical(dir, "hip_abductors");
+  const nlohmann::json& sig = s["signature"];
+  ASSERT_EQ(sig["group"], "hip abductors");
+  const double lean = sig["pathological"]["thorax_lean_toward_stance_deg"].get<double>();
+  const double lower = percentLower(sig, "peak_hip_abduction_moment_nm");
+  std::printf("hip abductors: lean %.2f deg (normal %.2f), peak abduction moment %.1f %% lower, status %s\n", lean,
+              sig["normal"]["thorax_lean_toward_stance_deg"].get<double>(), lower, s["status"].get<std::string>().c_str());
+  EXPECT_GE(lean, 3.0);    // issue 18: >= 3 deg toward the stance leg
+  EXPECT_GE(lower, 30.0);  // issue 18: >= 30 % lower
+  // Dynamically consistent (the infeasibility is the hip rotators' reserves, docs/results.md).
+  EXPECT_LE(s["pathological"]["max_pelvis_residual_moment_nm"].get<double>(), 2.0);
+  EXPECT_LE(s["pathological"]["max_pelvis_residual_force_n"].get<double>(), 7.4);
+  fs::remove_all(dir);
+}
+
+TEST(ClinicalStudies, GluteusMaximusAndHipFlexorStudiesAreFeasible) {
+  const std::string dir = test::tempDir("clinical_gmax_hip_flexors");
+  const nlohmann::json g = clinical(dir, "gmax"), f = clinical(dir, "hip_flexors");
+  const double lower = percentLower(g["signature"], "loading_response_peak_hip_extension_moment_nm");
+  std::printf("gmax: status %s, loading-response hip extension moment %.1f %% lower; hip flexors: status %s\n",
+              g["status"].get<std::string>().c_str(), lower, f["status"].get<std::string>().c_str());
+  EXPECT_EQ(g["status"], "feasible") << g["feasibility"].dump();
+  EXPECT_EQ(f["status"], "feasible") << f["feasibility"].dump();
+  EXPECT_GT(lower, 0.0);  // 31 % today (goal 30 %: docs/results.md)
+  EXPECT_EQ(f["signature"]["group"], "hip flexors");
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace gaitapp
