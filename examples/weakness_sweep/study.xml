@@ -27,7 +27,7 @@
     </bounds>
   </planner>
   <sample_rate>100</sample_rate>
-  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot><bounds><ik><trunk_pitch>-0.2 0.2</trunk_pitch></ik></bounds></pipeline>
+  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot><ik><vertical_momentum_hard>true</vertical_momentum_hard></ik><bounds><ik><trunk_pitch>-0.2 0.2</trunk_pitch></ik></bounds></pipeline>
   <weakness>
     <muscles>glut_med*_r glut_med*_l</muscles>
     <mode>weaken</mode>
