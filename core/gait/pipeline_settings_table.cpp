@@ -25,6 +25,8 @@ const std::vector<PipelineSettingDef>& pipelineSettingTable() {
        [](S& s) -> double& { return s.foot.lS; }},
       {"foot.apex_time", "heel apex, fraction of the swing", "-", 0.05, 0.95, kVar,
        [](S& s) -> double& { return s.foot.apexTime; }},
+      {"foot.acceleration_blend", "window blending out the foot trajectory's acceleration jumps (0: C1 cubics)", "s",
+       0.0, 0.2, kVar, [](S& s) -> double& { return s.foot.accelerationBlend; }},
       {"foot.half_width", "half width of the feet's contact corners", "m", 0.01, 0.2, kFixed,
        [](S& s) -> double& { return s.footHalfWidth; }},
       {"ik.kp", "task-space position gain", "1/s^2", 1.0, 1e4, kFixed, [](S& s) -> double& { return s.ik.kp; }},

@@ -9,6 +9,7 @@
 
 #include "core/common/error.h"
 #include "core/model/model_data.h"
+#include "core/plan/vertical_motion.h"
 
 namespace gaitapp {
 
@@ -22,6 +23,51 @@ void hermite(double t0, double p0, double v0, double t1, double p1, double v1, d
   p = (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * T * v0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * T * v1;
   v = ((6 * s2 - 6 * s) * p0 + (3 * s2 - 4 * s + 1) * T * v0 + (-6 * s2 + 6 * s) * p1 + (3 * s2 - 2 * s) * T * v1) / T;
   a = ((12 * s - 6) * p0 + (6 * s - 4) * T * v0 + (-12 * s + 6) * p1 + (6 * s - 2) * T * v1) / (T * T);
+}
+
+// Second derivative at the start and at the end of that cubic Hermite (T = t1 - t0).
+double hermiteStartAcc(double T, double p0, double v0, double p1, double v1) {
+  return (6 * (p1 - p0) - (4 * v0 + 2 * v1) * T) / (T * T);
+}
+double hermiteEndAcc(double T, double p0, double v0, double p1, double v1) {
+  return (6 * (p0 - p1) + (2 * v0 + 4 * v1) * T) / (T * T);
+}
+
+// Quintic Hermite on [t0, t1] through (p0, v0, a0) and (p1, v1, a1): value, rate, second derivative.
+void hermite5(double t0, double p0, double v0, double a0, double t1, double p1, double v1, double a1, double t,
+              double& p, double& v, double& a) {
+  const HeightSample h = quinticJoin(t0, HeightSample{p0, v0, a0}, t1, HeightSample{p1, v1, a1}, t);
+  p = h.z;
+  v = h.zd;
+  a = h.zdd;
+}
+
+// End acceleration of the rotation from rest (zero rate and acceleration) to (P, R) in the span
+// T that minimises the integral of its squared acceleration: the quintic Hermite
+// H5(0, 0, 0; P, R, A1) with A1 = (11 R T - 15 P) / (3 T^2) (docs/whole_body_ik.md section 2).
+double fromRestEndAcc(double T, double P, double R) { return (11 * R * T - 15 * P) / (3 * T * T); }
+
+// Blend of an acceleration jump (docs/whole_body_ik.md section 2, "Continuous accelerations"):
+// adds c(t) = A w^2 e(u / w), u = side (t - tk) in [0, w], e(s) = (s^2 - 3 s^3 + 3 s^4 - s^5) / 2,
+// which has zero value and rate at tk, acceleration A there, and zero value, rate and
+// acceleration at tk + side w. side +1: the window after tk, -1: before. Outside: nothing.
+void addBlend(double tk, double A, double w, int side, double t, double& p, double& v, double& a) {
+  const double u = side * (t - tk);
+  if (!(w > 0) || u < 0 || u > w) return;
+  const double s = u / w, s2 = s * s, s3 = s2 * s, s4 = s3 * s;
+  p += A * w * w * 0.5 * (s2 - 3 * s3 + 3 * s4 - s4 * s);
+  v += side * A * w * 0.5 * (2 * s - 9 * s2 + 12 * s3 - 5 * s4);
+  a += A * 0.5 * (2 - 18 * s + 36 * s2 - 20 * s3);
+}
+
+// A cubic Hermite piece on [t0, t1] whose acceleration is blended at both ends to a0 (start) and
+// a1 (end) over windows w0, w1 (w = 0: that end keeps the cubic's acceleration).
+void hermiteC2(double t0, double p0, double v0, double a0, double w0, double t1, double p1, double v1, double a1,
+               double w1, double t, double& p, double& v, double& a) {
+  hermite(t0, p0, v0, t1, p1, v1, t, p, v, a);
+  const double T = t1 - t0;
+  if (w0 > 0) addBlend(t0, a0 - hermiteStartAcc(T, p0, v0, p1, v1), w0, +1, t, p, v, a);
+  if (w1 > 0) addBlend(t1, a1 - hermiteEndAcc(T, p0, v0, p1, v1), w1, -1, t, p, v, a);
 }
 
 // Quintic smoothstep 0 -> 1 on [t0, t1] with zero rate and acceleration at both ends.
@@ -111,6 +157,8 @@ void checkFootMotionParams(const FootMotionParams& par) {
   check(par.mtpReturn > 0 && par.mtpReturn <= 1, "mtp_return",
         "mtp_return must lie in (0, 1], got " + std::to_string(par.mtpReturn));
   check(par.lS > 0, "l_s", "l_s must be > 0 m, got " + std::to_string(par.lS));
+  check(par.accelerationBlend >= 0 && par.accelerationBlend <= 0.2, "acceleration_blend",
+        "acceleration_blend must lie in [0, 0.2] s, got " + std::to_string(par.accelerationBlend));
 }
 
 FootTrajectory::FootTrajectory(FootGeometry geometry, FootMotionParams params, std::vector<StancePhase> phases)
@@ -132,6 +180,8 @@ FootTrajectory::FootTrajectory(FootGeometry geometry, FootMotionParams params, s
   rate_to_.assign(phases_.size(), 0.0);
   phid_to_.assign(phases_.size(), 0.0);
   psid_to_.assign(phases_.size(), 0.0);
+  phidd_to_.assign(phases_.size(), 0.0);
+  psidd_to_.assign(phases_.size(), 0.0);
   for (size_t k = 0; k < phases_.size(); ++k) {
     const StancePhase& p = phases_[k];
     GAITAPP_THROW_UNLESS(p.tIc < p.tFf && p.tFf <= p.tHr && p.tHr < p.tTo, loc,
@@ -146,12 +196,21 @@ FootTrajectory::FootTrajectory(FootGeometry geometry, FootMotionParams params, s
     pushOff(Eigen::Vector3d::Zero(), par_.mtpTo, roll ? 0.0 : 1.0, 0, psi_to_, roll ? 1.0 : 0.0, 0, unit);
     const double rate = v0 / unit.v.x();
     const double angle = roll ? psi_to_ : par_.mtpTo, span = (roll ? par_.tipRoll : 1.0) * (p.tTo - p.tHr);
-    GAITAPP_THROW_UNLESS(rate > 0 && rate * span < 3 * angle, (SourceLoc{"", 0, "foot.l_s"}),
+    // Monotone last rotation: the cubic from rest needs rate span < 3 angle, the C2 one from
+    // rest (fromRestEndAcc) rate span <= 45/13 angle (docs/whole_body_ik.md section 2).
+    const double monotone = par_.accelerationBlend > 0 ? 45.0 / 13.0 : 3.0;
+    GAITAPP_THROW_UNLESS(rate > 0 && rate * span < monotone * angle, (SourceLoc{"", 0, "foot.l_s"}),
                          phaseName(k) + ": lift-off speed l_s/T_swing = " + std::to_string(v0) +
                              " m/s is too fast for the " + (roll ? "toe-tip roll" : "heel rise") +
                              " (lower l_s, or raise |pitch_to| - mtp_to or tip_roll)");
     (roll ? psid_to_[k] : phid_to_[k]) = rate;
     rate_to_[k] = rate;
+    // Their accelerations at TO, where the swing takes them over (the push-off's blends end
+    // before TO).
+    const double T = p.tTo - p.tHr, S = par_.tipRoll * T;
+    const bool c2 = par_.accelerationBlend > 0;
+    phidd_to_[k] = c2 ? fromRestEndAcc(T, par_.mtpTo, phid_to_[k]) : hermiteEndAcc(T, 0, 0, par_.mtpTo, phid_to_[k]);
+    psidd_to_[k] = !roll ? 0.0 : c2 ? fromRestEndAcc(S, psi_to_, psid_to_[k]) : hermiteEndAcc(S, 0, 0, psi_to_, psid_to_[k]);
   }
   // Toe-off states and swing apex heights (need the toe-off rates above; the apex search
   // evaluates swing orientations, which do not read apex_).
@@ -181,18 +240,18 @@ double FootTrajectory::swingApex(int k) const {
   // Minimum foot clearance: the lowest foot point `clearance` above the ground at mid swing,
   // and raised further if some point would go below the ground elsewhere in the swing. The
   // heel height is linear in the apex (Hermite end-value basis), so each sample gives a bound.
+  // The heel height is affine in the apex y_a (Hermite end-value basis; the blends'
+  // amplitudes are linear in the end values too): y = y0(t) + y_a b(t), b = y(1) - y(0).
   const double tm = swingApexTime(k);
-  double apex = par_.ground + par_.clearance - lowestPointAbove(k, tm);
+  double y0, y1, v, acc;
+  swingHeight(k, tm, 0.0, y0, v, acc);
+  swingHeight(k, tm, 1.0, y1, v, acc);
+  double apex = (par_.ground + par_.clearance - lowestPointAbove(k, tm) - y0) / (y1 - y0);
   for (int i = 1; i < 40; ++i) {
     const double t = a.tTo + (b.tIc - a.tTo) * i / 40.0;
-    double y0, v, acc, basis, dummy;
-    if (t < tm) {
-      hermite(a.tTo, to.p.y(), to.v.y(), tm, 0, 0, t, y0, v, acc);  // apex-free part
-      hermite(a.tTo, 0, 0, tm, 1, 0, t, basis, dummy, dummy);       // d y / d apex
-    } else {
-      hermite(tm, 0, 0, b.tIc, par_.ground, 0, t, y0, v, acc);
-      hermite(tm, 1, 0, b.tIc, 0, 0, t, basis, dummy, dummy);
-    }
+    swingHeight(k, t, 0.0, y0, v, acc);
+    swingHeight(k, t, 1.0, y1, v, acc);
+    const double basis = y1 - y0;
     if (basis > 0.05) apex = std::max(apex, (par_.ground - lowestPointAbove(k, t) - y0) / basis);
   }
   return apex;
@@ -243,9 +302,19 @@ void FootTrajectory::pushOff(const Eigen::Vector3d& heelFlat, double phi, double
 }
 
 void FootTrajectory::pushOffAngles(const StancePhase& ph, int k, double t, double* phi, double* psi) const {
-  // phi: mtp dorsiflexion over [HR, TO]; psi: toe-tip roll over [t_sw, TO]; cubic Hermite, at rest at the start.
-  hermite(ph.tHr, 0, 0, ph.tTo, par_.mtpTo, phid_to_[k], t, phi[0], phi[1], phi[2]);
+  // phi: mtp dorsiflexion over [HR, TO]; psi: toe-tip roll over [t_sw, TO]; cubic Hermite, at
+  // rest at the start, their start acceleration blended to 0 (C2 from rest; blend 0: the cubic).
+  const double w = par_.accelerationBlend;
   const double tsw = tipRollStart(ph);
+  if (w > 0) {
+    hermite5(ph.tHr, 0, 0, 0, ph.tTo, par_.mtpTo, phid_to_[k], phidd_to_[k], t, phi[0], phi[1], phi[2]);
+    if (psi_to_ > 1e-12 && t > tsw)
+      hermite5(tsw, 0, 0, 0, ph.tTo, psi_to_, psid_to_[k], psidd_to_[k], t, psi[0], psi[1], psi[2]);
+    else
+      psi[0] = psi[1] = psi[2] = 0;
+    return;
+  }
+  hermite(ph.tHr, 0, 0, ph.tTo, par_.mtpTo, phid_to_[k], t, phi[0], phi[1], phi[2]);
   if (psi_to_ > 1e-12 && t > tsw)
     hermite(tsw, 0, 0, ph.tTo, psi_to_, psid_to_[k], t, psi[0], psi[1], psi[2]);
   else
@@ -277,20 +346,18 @@ void FootTrajectory::evalSwing(int k, double t, FootState& out) const {
   const StancePhase& b = phases_[k + 1];
   // Toe-off state (end of the stance rotation) and the next contact pose.
   const FootState& to = toeOff_[k];
-  const double tm = swingApexTime(k);
-  const double yApex = apex_[k];
-  hermite(a.tTo, to.p.x(), to.v.x(), b.tIc, b.x, 0, t, out.p.x(), out.v.x(), out.a.x());
-  hermite(a.tTo, to.p.z(), to.v.z(), b.tIc, b.z, 0, t, out.p.z(), out.v.z(), out.a.z());
-  if (t < tm)
-    hermite(a.tTo, to.p.y(), to.v.y(), tm, yApex, 0, t, out.p.y(), out.v.y(), out.a.y());
-  else
-    hermite(tm, yApex, 0, b.tIc, par_.ground, 0, t, out.p.y(), out.v.y(), out.a.y());
+  // Each cubic leaves with the toe-off acceleration and arrives with zero acceleration
+  // (blends; the landing rotation starts at rest).
+  const double w = std::min(par_.accelerationBlend, b.tIc - a.tTo);
+  hermiteC2(a.tTo, to.p.x(), to.v.x(), to.a.x(), w, b.tIc, b.x, 0, 0, w, t, out.p.x(), out.v.x(), out.a.x());
+  hermiteC2(a.tTo, to.p.z(), to.v.z(), to.a.z(), w, b.tIc, b.z, 0, 0, w, t, out.p.z(), out.v.z(), out.a.z());
+  swingHeight(k, t, apex_[k], out.p.y(), out.v.y(), out.a.y());
   // Orientation R = Rz(th) Rn(be) R_flat, continuing the push-off's A B R_flat: the mtp part
   // be about the axis n unwinds while the pitch th about ground z goes from -psi_to to pitch_ic.
   const Eigen::Vector3d& n = geom_.axis;
   double th, thd, thdd, be, bed, bedd;
-  hermite(a.tTo, -psi_to_, -psid_to_[k], b.tIc, par_.pitchIc, 0, t, th, thd, thdd);
-  hermite(a.tTo, par_.mtpTo, phid_to_[k], b.tIc, 0, 0, t, be, bed, bedd);
+  hermiteC2(a.tTo, -psi_to_, -psid_to_[k], -psidd_to_[k], w, b.tIc, par_.pitchIc, 0, 0, w, t, th, thd, thdd);
+  hermiteC2(a.tTo, par_.mtpTo, phid_to_[k], phidd_to_[k], w, b.tIc, 0, 0, 0, w, t, be, bed, bedd);
   const Eigen::Matrix3d Rz = rotZ(th);
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ(), wn = Rz * n;
   out.R = Rz * rotAbout(n, be) * geom_.R_flat;
@@ -299,12 +366,32 @@ void FootTrajectory::evalSwing(int k, double t, FootState& out) const {
   // The mtp returns from its toe-off angle to 0 in the first mtp_return of the swing.
   const double tr = swingMtpReturnTime(k);
   double ph = 0, phd = 0, phdd = 0;
-  if (t < tr) hermite(a.tTo, par_.mtpTo, phid_to_[k], tr, 0, 0, t, ph, phd, phdd);
+  if (t < tr) {
+    const double wr = std::min(par_.accelerationBlend, tr - a.tTo);
+    hermiteC2(a.tTo, par_.mtpTo, phid_to_[k], phidd_to_[k], wr, tr, 0, 0, 0, wr, t, ph, phd, phdd);
+  }
   out.mtp = geom_.mtpSign * ph;
   out.mtpV = geom_.mtpSign * phd;
   out.mtpA = geom_.mtpSign * phdd;
   out.stance = false;
   out.toes = false;
+}
+
+void FootTrajectory::swingHeight(int k, double t, double apex, double& y, double& v, double& a) const {
+  // Two cubic pieces through the apex (zero vertical rate at t_a): the first leaves with the
+  // toe-off acceleration, the second arrives with zero acceleration, and at t_a both blend to
+  // the mean of their accelerations there (blend 0: the cubics).
+  const StancePhase& pa = phases_[k];
+  const StancePhase& pb = phases_[k + 1];
+  const FootState& to = toeOff_[k];
+  const double tm = swingApexTime(k), bl = par_.accelerationBlend;
+  const double w0 = std::min(bl, tm - pa.tTo), w1 = std::min(bl, pb.tIc - tm);
+  const double am = 0.5 * (hermiteEndAcc(tm - pa.tTo, to.p.y(), to.v.y(), apex, 0) +
+                           hermiteStartAcc(pb.tIc - tm, apex, 0, par_.ground, 0));
+  if (t < tm)
+    hermiteC2(pa.tTo, to.p.y(), to.v.y(), to.a.y(), w0, tm, apex, 0, am, w0, t, y, v, a);
+  else
+    hermiteC2(tm, apex, 0, am, w1, pb.tIc, par_.ground, 0, 0, w1, t, y, v, a);
 }
 
 void FootTrajectory::eval(double t, FootState& out) const {

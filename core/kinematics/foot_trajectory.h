@@ -7,8 +7,11 @@
 // (mtp dorsiflexion phi); in the last part of HR->TO (tip_roll) the whole foot also pitches
 // about the toe-tip line (psi, about ground z), with phi + psi = |pitch_to| at TO. The
 // swing from TO to the next IC is a cubic spline (Hermite pieces) leaving with the forward
-// lift-off speed v0 = l_s / T_swing (paper) and arriving at rest. Walking is straight along
-// ground x. Derivation in docs/whole_body_ik.md section 2.
+// lift-off speed v0 = l_s / T_swing (paper) and arriving at rest. Every acceleration jump of
+// the cubic pieces (heel rise, tip-roll start, toe off, apex, mtp return, contact) is blended
+// out over acceleration_blend (a quintic correction on the side that moves), so that the
+// accelerations are continuous. Walking is straight along ground x. Derivation in
+// docs/whole_body_ik.md section 2.
 //
 // Frames (OpenSim ground): x forward, y up, z to the right. The foot frame is the calcn body
 // frame with its origin moved to the heel point (FootGeometry::heel); the toes frame is the
@@ -70,6 +73,9 @@ struct FootMotionParams {
   bool toeClearance = true;
   double apexTime = 0.2;    // when the heel passes its apex, fraction of the swing, (0, 1)
   double lS = 0.20;         // lift-off length: forward heel speed at TO = l_s / T_swing, m
+  double accelerationBlend = 0;  // > 0: continuous accelerations (C2): the push-off angles are quintics
+                                 // from rest and each other acceleration jump of the cubic pieces is
+                                 // blended out over this window, s; 0: the cubics (C1), the default
 };
 
 /// The kinematic state of one foot at one time (ground frame): the calcn frame, the mtp
@@ -130,6 +136,8 @@ class FootTrajectory {
   double lowestPointAbove(int k, double t) const;
   // Heel height at mid swing k (the minimum-foot-clearance rule, or the session-2 one), m.
   double swingApex(int k) const;
+  // Heel height, rate and acceleration in swing k at t for the apex height `apex` (affine in it).
+  void swingHeight(int k, double t, double apex, double& y, double& v, double& a) const;
   // mtp dorsiflexion phi and toe-tip roll psi of phase k at t in [t_hr, t_to].
   void pushOffAngles(const StancePhase& ph, int k, double t, double* phi, double* psi) const;
 
@@ -138,6 +146,7 @@ class FootTrajectory {
   std::vector<StancePhase> phases_;
   std::vector<double> rate_to_;      // calcn rotation rate at each TO, rad/s
   std::vector<double> phid_to_, psid_to_;  // mtp and tip-roll rates at each TO, rad/s
+  std::vector<double> phidd_to_, psidd_to_;  // their accelerations at each TO, rad/s^2
   double psi_to_ = 0;                // toe-tip pitch at TO, |pitch_to| - mtp_to, rad
   std::vector<double> apex_;         // heel height at the swing apex after phase k, m
   std::vector<FootState> toeOff_;    // foot state at each TO (start of the following swing)

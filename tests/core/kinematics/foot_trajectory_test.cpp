@@ -25,16 +25,19 @@ struct FootTrajectoryTest : ::testing::Test {
     return {{0.0, 0.08, 0.35, 0.66, 0.2, 0.08}, {1.1, 1.18, 1.45, 1.76, 1.2, 0.08}};
   }
   // Push-off with a visible mtp part and toe-tip roll.
-  static FootMotionParams params() {
+  static FootMotionParams params(double blend = 0) {
     FootMotionParams p;
+    p.accelerationBlend = blend;
     p.pitchTo = -0.7;
     p.mtpTo = 0.4;
     p.tipRoll = 0.4;
     return p;
   }
-  FootTrajectory make(const std::string& side = "r") const {
-    return FootTrajectory(footGeometryFromModel(*model, side), params(), phases());
+  FootTrajectory make(const std::string& side = "r", double blend = 0) const {
+    return FootTrajectory(footGeometryFromModel(*model, side), params(blend), phases());
   }
+  // The cubic pieces (C1, the default) and the continuous-acceleration trajectory.
+  static constexpr double kBlends[2] = {0.0, 0.03};
 };
 Model* FootTrajectoryTest::model = nullptr;
 
@@ -70,7 +73,9 @@ TEST_F(FootTrajectoryTest, MtpAxisMatchesTheModelFile) {
 }
 
 TEST_F(FootTrajectoryTest, DerivativesEqualFiniteDifferences) {
-  const FootTrajectory ft = make();
+ for (double blend : kBlends) {
+  SCOPED_TRACE(blend);
+  const FootTrajectory ft = make("r", blend);
   const double h = 1e-6;
   test::MaxError worstAl;
   test::MaxError worstV;
@@ -96,10 +101,13 @@ TEST_F(FootTrajectoryTest, DerivativesEqualFiniteDifferences) {
   EXPECT_TRUE(worstA.within(1e-4));
   EXPECT_TRUE(worstW.within(1e-6));
   EXPECT_TRUE(worstAl.within(1e-4));
+ }
 }
 
 TEST_F(FootTrajectoryTest, PoseAndVelocityAreContinuousAtKeyframes) {
-  const FootTrajectory ft = make();
+ for (double blend : kBlends) {
+  SCOPED_TRACE(blend);
+  const FootTrajectory ft = make("r", blend);
   const double e = 1e-9;
   int n = 0;
   for (const StancePhase& p : phases())
@@ -117,6 +125,82 @@ TEST_F(FootTrajectoryTest, PoseAndVelocityAreContinuousAtKeyframes) {
       ++n;
     }
   EXPECT_EQ(n, 11);
+ }
+}
+
+// Continuous accelerations (issue 17 criterion 4): with the blend, the heel's linear and the
+// calcn's angular acceleration, the mtp acceleration and (inside push-off) the toes' angular
+// acceleration agree on both sides of every place where a piece starts or ends -- keyframes,
+// the tip-roll start, the apex, the end of the mtp return and the ends of the blend windows --
+// while the cubic pieces jump there (this test fails on them).
+TEST_F(FootTrajectoryTest, AccelerationsContinuousWithTheBlendAndJumpingWithoutIt) {
+  const double e = 1e-8, w = kBlends[1];
+  for (double blend : kBlends) {
+    SCOPED_TRACE(blend);
+    const FootTrajectory ft = make("r", blend);
+    const StancePhase p = phases()[0], q = phases()[1];
+    const double tm = ft.swingApexTime(0), tr = ft.swingMtpReturnTime(0);
+    struct Knot {
+      double t;
+      bool cubicJumps;  // the cubic pieces' acceleration jumps here
+    };
+    const std::vector<Knot> knots = {{p.tFf, false},    {p.tHr, true},     {ft.tipRollStart(p), true}, {p.tTo, true},
+                                     {p.tTo + w, false}, {tm - w, false},  {tm, true},                 {tm + w, false},
+                                     {tr - w, false},    {tr, true},       {q.tIc - w, false},         {q.tIc, true},
+                                     {q.tFf, false},     {q.tHr, true},    {ft.tipRollStart(q), true}};
+    for (const Knot& k : knots) {
+      FootState a, b;
+      ft.eval(k.t - e, a);
+      ft.eval(k.t + e, b);
+      double jump = std::max({(a.a - b.a).norm(), (a.alpha - b.alpha).norm(), std::abs(a.mtpA - b.mtpA)});
+      if (a.toes && b.toes) jump = std::max(jump, (a.talpha - b.talpha).norm());
+      if (blend > 0)
+        EXPECT_LT(jump, 1e-3) << "t = " << k.t;
+      else if (k.cubicJumps)
+        EXPECT_GT(jump, 0.5) << "t = " << k.t;  // m/s^2 or rad/s^2
+    }
+  }
+}
+
+// The C2 push-off starts from rest (zero rate and acceleration at HR and at t_sw), keeps the
+// toe-off state's angles and rates, and rises monotonically; its lift-off bound is
+// rate span <= 45/13 angle against the cubic's 3 angle.
+TEST_F(FootTrajectoryTest, ContinuousPushOffStartsFromRestAndIsMonotone) {
+  const FootTrajectory c2 = make("r", 0.03), c1 = make("r", 0);
+  const StancePhase p = phases()[0];
+  const double tsw = c2.tipRollStart(p);
+  FootState s, o;
+  c2.eval(p.tHr + 1e-9, s);
+  EXPECT_LT(s.alpha.norm() + std::abs(s.mtpA), 1e-4);  // jerk x 1e-9 s
+  c2.eval(tsw + 1e-9, s);
+  EXPECT_LT(s.talpha.norm(), 1e-4);
+  c1.eval(tsw + 1e-9, o);
+  EXPECT_GT(o.talpha.norm(), 1.0);  // the cubic starts the roll with a step in acceleration
+  c2.eval(p.tTo, s);
+  c1.eval(p.tTo, o);
+  EXPECT_LT((s.p - o.p).norm() + (s.v - o.v).norm() + (s.R - o.R).norm() + (s.w - o.w).norm(), 1e-12);
+  double last = -1, lastMtp = -1;
+  for (double t = p.tHr; t <= p.tTo; t += 0.002) {
+    c2.eval(t, s);
+    const double roll = -rotVec(s.tR * c2.geometry().R_toes_flat.transpose()).z();
+    EXPECT_GE(roll, last - 1e-12) << t;
+    EXPECT_GE(s.mtp, lastMtp - 1e-12) << t;
+    last = roll;
+    lastMtp = s.mtp;
+  }
+  // A lift-off speed between the two bounds: refused by the cubic, accepted by the C2 push-off.
+  FootMotionParams par = params(0.03);
+  const FootTrajectory probe(footGeometryFromModel(*model, "r"), par, phases());
+  const double S = par.tipRoll * (p.tTo - p.tHr), Psi = -par.pitchTo - par.mtpTo;
+  const double ratio = probe.pitchRateAtToeOff(0) * S / Psi;  // rate span / angle at l_s = 0.2
+  // rate span = 3.1 angle (3.41 in the last phase, whose swing counts as 0.4 s instead of 0.44).
+  par.lS *= 3.1 / ratio;
+  EXPECT_NO_THROW(FootTrajectory(footGeometryFromModel(*model, "r"), par, phases()));
+  par.accelerationBlend = 0;
+  EXPECT_THROW(FootTrajectory(footGeometryFromModel(*model, "r"), par, phases()), InputError);
+  par.accelerationBlend = 0.03;
+  par.lS *= 3.6 / 3.1;
+  EXPECT_THROW(FootTrajectory(footGeometryFromModel(*model, "r"), par, phases()), InputError);
 }
 
 // Velocities by finite differences over a wide step across each switch (heel rise, start of
@@ -145,7 +229,9 @@ TEST_F(FootTrajectoryTest, FiniteDifferenceVelocitiesContinuousAcrossPushOffSwit
 }
 
 TEST_F(FootTrajectoryTest, StanceRotatesAboutHeelThenToesThenTipAndSwingArrivesAtRest) {
-  const FootTrajectory ft = make();
+ for (double blend : kBlends) {
+  SCOPED_TRACE(blend);
+  const FootTrajectory ft = make("r", blend);
   const FootGeometry& g = ft.geometry();
   const StancePhase p = phases()[0];
   const double tsw = ft.tipRollStart(p);
@@ -189,6 +275,7 @@ TEST_F(FootTrajectoryTest, StanceRotatesAboutHeelThenToesThenTipAndSwingArrivesA
   EXPECT_GT(s.p.y(), 0.05);
   ft.eval(1.1, s);
   EXPECT_LT(s.v.norm() + s.w.norm() + std::abs(s.mtp) + std::abs(s.mtpV), 1e-12);
+ }
 }
 
 // Minimum foot clearance: at the heel's apex the lowest of heel point, ball and toe tip is at
@@ -197,7 +284,9 @@ TEST_F(FootTrajectoryTest, StanceRotatesAboutHeelThenToesThenTipAndSwingArrivesA
 // calcn rotation about n with the toes still raises the heel, so the toes turn by -phi about n
 // relative to calcn).
 TEST_F(FootTrajectoryTest, MinimumFootClearanceAtMidSwingAndNothingBelowTheGround) {
-  FootMotionParams par = params();
+ for (double blend : kBlends) {
+  SCOPED_TRACE(blend);
+  FootMotionParams par = params(blend);
   par.clearance = 0.015;
   const FootTrajectory ft(footGeometryFromModel(*model, "r"), par, phases());
   const FootGeometry& g = ft.geometry();
@@ -228,6 +317,7 @@ TEST_F(FootTrajectoryTest, MinimumFootClearanceAtMidSwingAndNothingBelowTheGroun
   old.eval(phases()[0].tTo, to);
   old.eval(tm, s);
   EXPECT_NEAR(s.p.y(), to.p.y() + 0.015, 1e-12);
+ }
 }
 
 // The three push-off targets (calcn heel frame, toes tip frame, mtp angle) are one pose of the
