@@ -19,7 +19,10 @@
   </planner>
   <sample_rate>100</sample_rate>
   <cycles>1</cycles>  <!-- from the stored steady state: no run-in cycle needed (docs/whole_body_ik.md, "Steady start") -->
-  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.6</tip_roll><l_s>0.3</l_s></foot></pipeline>
+  <!-- issue 17: continuous foot accelerations (acceleration_blend, docs/whole_body_ik.md section 2); the
+       C2 roll from rest needs the longer tip_roll 0.65 (0.6: hip rotation reserves 14 %) -->
+  <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.65</tip_roll><l_s>0.3</l_s>
+    <acceleration_blend>0.1</acceleration_blend></foot></pipeline>
   <static_optimization>
     <reserve_optimal_force>1</reserve_optimal_force>
   </static_optimization>
