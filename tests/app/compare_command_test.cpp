@@ -112,7 +112,9 @@ TEST(CompareCommand, NormalGaitBesideSubject01AndPerry) {
     EXPECT_TRUE(criterion(j["criteria"], "hip_flexion_r_r")["met"].get<bool>());
     // Met on examples/normal_gait since session 7 (step 0.56 m, H 0.95 m, r 0.2 m, c_y 0.68): the knee
     // curve's shape (r 0.901), the pelvis list, tilt and rotation ranges (0.68, 1.41 and 0.72 of
-    // subject01's) and the frontal angular momentum (6.5 kg m^2/s peak to peak, 0.86 of its).
+    // subject01's) and the frontal angular momentum (6.5 kg m^2/s peak to peak, 0.86 of its);
+    // with the continuous foot of session 8 (acceleration_blend 0.1, tip_roll 0.65): r 0.901,
+    // ranges 0.69, 1.48 and 0.84, frontal 0.854.
     if (std::string(gold) == "normal_gait/normal")
       for (const char* k : {"knee_angle_r_r", "pelvis_list_range_ratio", "pelvis_tilt_range_ratio",
                             "pelvis_rotation_range_ratio", "frontal_angular_momentum_ratio"})
