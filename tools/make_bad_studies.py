@@ -211,6 +211,44 @@ bad("role_panel_matches_no_muscle.xml", [ROLES, ("<pelvis>pelvis</pelvis>", '<pa
 bad("unwritable_output_folder.xml", [("<output>out</output>", "<output>/dev/null/out</output>")], "<output>",
     "output folder is not writable")
 
+# Settings as optimization variables (issue 18, point 1; docs/study.md "Bounds"): a bound that
+# excludes the setting's value or leaves its range, and names that are not variables.
+C_Y_BOUND = "      <c_y>0.5 2.5</c_y>\n"
+bad("bounds_exclude_setting.xml", [(C_Y_BOUND, C_Y_BOUND + "      <step_length>0.6 0.7</step_length>\n")],
+    "<step_length>0.6", "step_length = 0.55 (its setting or default) is outside its bounds [0.6, 0.7] m")
+bad("bounds_leave_setting_range.xml", [(C_Y_BOUND, C_Y_BOUND + "      <step_length>0.1 0.7</step_length>\n")],
+    "<step_length>0.1", "bounds of step_length [0.1, 0.7] leave its range [0.2, 1.2] m")
+bad("bounds_not_a_variable.xml", [(C_Y_BOUND, C_Y_BOUND + "      <mass>70 80</mass>\n")], "<mass>",
+    "names 'mass', which is not a variable; variables: x_oto, x_hr, x_oic, v_oto, s, c_y, height, step_length, "
+    "pivot_height, vertical_amplitude")
+SO_LINE = "  <static_optimization><reserve_optimal_force>1</reserve_optimal_force></static_optimization>\n"
+
+
+def pipeline(xml):
+    return (SO_LINE, xml + SO_LINE)
+
+
+def pipeline_bounds(inner):
+    return pipeline("  <pipeline>\n    <bounds>" + inner + "</bounds>\n  </pipeline>\n")
+
+
+bad("pipeline_bounds_exclude_default.xml", [pipeline_bounds("<ik><trunk_pitch>0.1 0.2</trunk_pitch></ik>")],
+    "<trunk_pitch>", "ik.trunk_pitch = 0 (its setting or default) is outside its bounds [0.1, 0.2] rad")
+bad("pipeline_bounds_fixed_setting.xml", [pipeline_bounds("<foot><half_width>0.03 0.05</half_width></foot>")],
+    "<half_width>", "names 'foot.half_width', which is not a variable")
+bad("pipeline_bounds_one_number.xml", [pipeline_bounds("<ik><trunk_pitch>0.1</trunk_pitch></ik>")],
+    "<trunk_pitch>", "bounds of ik.trunk_pitch must be two numbers, min <= max")
+bad("pipeline_bounds_unknown.xml", [pipeline_bounds("<foot><width>0.1 0.2</width></foot>")],
+    "<width>", "names 'foot.width', which is not a variable; variables: foot.clearance, foot.pitch_ic")
+# Height from the legs (issue 17; docs/eipm.md "Height from the legs"): its settings' ranges.
+bad("height_harmonics_fraction.xml",
+    [pipeline("  <pipeline><height><from_legs>true</from_legs><harmonics>2.5</harmonics></height></pipeline>\n")],
+    "<harmonics>", "height.harmonics must be a whole number in [1, 30]")
+bad("height_knots_out_of_order.xml",
+    [pipeline("  <pipeline><height><from_legs>true</from_legs><peak_at>0.7</peak_at><min_at>0.6</min_at></height>"
+              "</pipeline>\n")],
+    "<pipeline><height>", "height: 0 < peak_at < min_at < 1 is needed")
+
 
 def main():
     CORPUS.write(OUT)
