@@ -20,7 +20,7 @@
   <sample_rate>100</sample_rate>
   <cycles>1</cycles>  <!-- from the stored steady state: no run-in cycle needed (docs/whole_body_ik.md, "Steady start") -->
   <!-- issue 17: continuous foot accelerations (acceleration_blend, docs/whole_body_ik.md section 2); the
-       C2 roll from rest needs the longer tip_roll 0.65 (0.6: hip rotation reserves 14 %) -->
+       C2 roll from rest needs the longer tip_roll 0.65 (0.6: reserves 14-25 % of the joint's peak) -->
   <pipeline><foot><clearance>0.01</clearance><apex_time>0.15</apex_time><tip_roll>0.65</tip_roll><l_s>0.3</l_s>
     <acceleration_blend>0.1</acceleration_blend></foot></pipeline>
   <static_optimization>
