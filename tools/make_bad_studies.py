@@ -126,6 +126,9 @@ FOOT = ("  <sample_rate>100</sample_rate>", "  <sample_rate>100</sample_rate>\n 
 bad("foot_apex_time_negative.xml", [FOOT, ("<apex_time>0.15<", "<apex_time>-1<")], "<apex_time>",
     "apex_time must lie in (0, 1), got -1")
 bad("foot_l_s_zero.xml", [FOOT, ("<l_s>0.3<", "<l_s>0<")], "<l_s>", "l_s must be > 0 m, got 0")
+bad("foot_acceleration_blend_too_long.xml",
+    [FOOT, ("<l_s>0.3</l_s>", "<l_s>0.3</l_s><acceleration_blend>0.5</acceleration_blend>")], "<acceleration_blend>",
+    "acceleration_blend must lie in [0, 0.2] s, got 0.5")
 bad("step_length_two_metres.xml", [("<step_length>0.55<", "<step_length>2<")], "<step_length>",
     "must be at most twice the COG height")
 bad("parameter_not_a_number.xml", [("<x_hr>0.12</x_hr>", "<x_hr>0,12</x_hr>")], "<x_hr>0,12",
