@@ -3,12 +3,15 @@
 // each step reading the previous step's output, as a user runs it: three `gaitapp run-tool`
 // processes against OpenSim 4.6 running the same three setup files (tools/bench/opensim_chain.py)
 // in the same benchmark run. Goal: the chain >= 100x faster than OpenSim's on the wall clock.
+// The statistic is the least time of repeated runs on each side (gaitapp 7, OpenSim 3), wall
+// and CPU taken separately, as in bench/process_bench.cpp (docs/testing.md, "Speed goals").
 #include "bench/chain_bench.h"
 
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -53,7 +56,7 @@ bool prepare(const std::string& ref, const std::string& dir) {
 std::map<std::string, ProcessTime> openSimChain(const std::string& dir) {
   std::map<std::string, ProcessTime> out;
   const std::string cmd =
-      "python3 " + std::string(GAITAPP_SOURCE_DIR) + "/tools/bench/opensim_chain.py '" + dir + "' 2>/dev/null";
+      "python3 " + std::string(GAITAPP_SOURCE_DIR) + "/tools/bench/opensim_chain.py '" + dir + "' 3 2>/dev/null";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return out;
   char line[512], key[64];
@@ -90,8 +93,12 @@ void benchChain(const std::string& ref, int reps) {
     fs::remove_all(tmp);
     return;
   }
-  std::printf("whole chain on subject01 through setup files: markers -> IK -> ID -> SO (gaitapp run-tool x3)\n");
-  // gaitapp: the chain `reps` times after a warm-up; per step, the run of median chain time.
+  double load[1] = {-1};
+  getloadavg(load, 1);
+  std::printf("whole chain on subject01 through setup files: markers -> IK -> ID -> SO (gaitapp run-tool x3; load %.1f)\n",
+              load[0]);
+  // gaitapp: the chain `reps` times after a warm-up; per step, the least wall and CPU times
+  // (medians printed too).
   std::vector<std::vector<ProcessTime>> runs;
   for (int r = 0; r <= reps; ++r) {
     std::vector<ProcessTime> chain;
@@ -105,54 +112,74 @@ void benchChain(const std::string& ref, int reps) {
     }
     if (r > 0) runs.push_back(chain);  // run 0 warms the page cache
   }
-  auto total = [](const std::vector<ProcessTime>& c, bool cpu) {
-    double s = 0;
-    for (const auto& t : c) s += cpu ? t.cpu : t.wall;
-    return s;
+  // Least and median of a list of times, as a ProcessTime (wall, cpu medians; best*).
+  auto summarize = [](std::vector<double> w, std::vector<double> c) {
+    std::sort(w.begin(), w.end());
+    std::sort(c.begin(), c.end());
+    return ProcessTime{w[w.size() / 2], c[c.size() / 2], w.front(), c.front()};
   };
-  std::sort(runs.begin(), runs.end(), [&](const auto& a, const auto& b) { return total(a, false) < total(b, false); });
-  const std::vector<ProcessTime>& median = runs[runs.size() / 2];
+  std::vector<ProcessTime> steps(3);
+  for (int i = 0; i < 3; ++i) {
+    std::vector<double> w, c;
+    for (const auto& chain : runs) w.push_back(chain[i].wall), c.push_back(chain[i].cpu);
+    steps[i] = summarize(w, c);
+  }
+  ProcessTime three;
+  {
+    std::vector<double> w, c;
+    for (const auto& chain : runs) {
+      w.push_back(chain[0].wall + chain[1].wall + chain[2].wall);
+      c.push_back(chain[0].cpu + chain[1].cpu + chain[2].cpu);
+    }
+    three = summarize(w, c);
+  }
   // The same chain in one process (`gaitapp run-tool IK.xml ID.xml SO.xml`), as OpenSim's
   // three tools run in one Python process.
-  std::vector<ProcessTime> single;
-  for (int r = 0; r <= reps; ++r) {
-    const ProcessTime t = runOnce({app, "run-tool", ours + "/" + kSteps[0], ours + "/" + kSteps[1], ours + "/" + kSteps[2]});
-    if (t.wall < 0) {
-      std::printf("gaitapp run-tool with the three setups: FAILED\n");
-      fs::remove_all(tmp);
-      return;
+  ProcessTime one;
+  {
+    std::vector<double> w, c;
+    for (int r = 0; r <= reps; ++r) {
+      const ProcessTime t =
+          runOnce({app, "run-tool", ours + "/" + kSteps[0], ours + "/" + kSteps[1], ours + "/" + kSteps[2]});
+      if (t.wall < 0) {
+        std::printf("gaitapp run-tool with the three setups: FAILED\n");
+        fs::remove_all(tmp);
+        return;
+      }
+      if (r > 0) w.push_back(t.wall), c.push_back(t.cpu);
     }
-    if (r > 0) single.push_back(t);
+    one = summarize(w, c);
   }
-  std::sort(single.begin(), single.end(), [](const ProcessTime& a, const ProcessTime& b) { return a.wall < b.wall; });
-  const ProcessTime one = single[single.size() / 2];
-  std::printf("measuring OpenSim 4.6 on the same setup files (one run)...\n");
+  std::printf("measuring OpenSim 4.6 on the same setup files (3 runs)...\n");
   const auto osim = openSimChain(theirs);
   for (int i = 0; i < 3; ++i) {
-    std::printf("  %-30s gaitapp %8.1f ms (cpu %7.1f ms)", kNames[i], median[i].wall * 1e3, median[i].cpu * 1e3);
+    std::printf("  %-30s gaitapp %8.1f ms (cpu %7.1f ms)", kNames[i], steps[i].bestWall * 1e3, steps[i].bestCpu * 1e3);
     auto it = osim.find(kKeys[i]);
     if (it != osim.end())
       std::printf("   OpenSim %9.1f ms (cpu %8.1f ms)   ratio %6.1fx (cpu %6.1fx)", it->second.wall * 1e3,
-                  it->second.cpu * 1e3, it->second.wall / median[i].wall, it->second.cpu / median[i].cpu);
+                  it->second.cpu * 1e3, it->second.wall / steps[i].bestWall, it->second.cpu / steps[i].bestCpu);
     std::printf("\n");
   }
-  const double wall = total(median, false), cpu = total(median, true);
   auto all = osim.find("chain_total");
   if (all == osim.end()) {
     std::printf("%-44s %10.1f ms (cpu %7.1f ms)   (OpenSim not available)\n", "chain IK -> ID -> SO, 3 processes",
-                wall * 1e3, cpu * 1e3);
-    std::printf("%-44s %10.1f ms (cpu %7.1f ms)\n", "chain IK -> ID -> SO, 1 process", one.wall * 1e3, one.cpu * 1e3);
+                three.bestWall * 1e3, three.bestCpu * 1e3);
+    std::printf("%-44s %10.1f ms (cpu %7.1f ms)\n", "chain IK -> ID -> SO, 1 process", one.bestWall * 1e3,
+                one.bestCpu * 1e3);
   } else {
+    const double ow = all->second.wall, oc = all->second.cpu;
     std::printf("%-44s %10.1f ms (cpu %7.1f ms)   OpenSim %9.1f ms (cpu %8.1f ms)   ratio %6.1fx (cpu %6.1fx)\n",
-                "chain IK -> ID -> SO, 3 processes", wall * 1e3, cpu * 1e3, all->second.wall * 1e3, all->second.cpu * 1e3,
-                all->second.wall / wall, all->second.cpu / cpu);
+                "chain IK -> ID -> SO, 3 processes", three.bestWall * 1e3, three.bestCpu * 1e3, ow * 1e3, oc * 1e3,
+                ow / three.bestWall, oc / three.bestCpu);
     // The goal is set on the one-process chain: OpenSim's three tools also run in one process
     // (its Python start and `import opensim` are not counted; gaitapp's start is).
-    const double ratio = all->second.wall / one.wall;
+    const double ratio = ow / one.bestWall;
     std::printf("%-44s %10.1f ms (cpu %7.1f ms)   OpenSim %9.1f ms (cpu %8.1f ms)   ratio %6.1fx (cpu %6.1fx)   "
                 "goal >= 100x %s\n",
-                "chain IK -> ID -> SO, 1 process", one.wall * 1e3, one.cpu * 1e3, all->second.wall * 1e3,
-                all->second.cpu * 1e3, ratio, all->second.cpu / one.cpu, ratio >= 100 ? "met" : "MISSED");
+                "chain IK -> ID -> SO, 1 process", one.bestWall * 1e3, one.bestCpu * 1e3, ow * 1e3, oc * 1e3, ratio,
+                oc / one.bestCpu, ratio >= 100 ? "met" : "MISSED");
+    std::printf("%-44s %10.1f ms (cpu %7.1f ms)   median of gaitapp's runs: ratio %.1fx (cpu %.1fx)\n", "",
+                one.wall * 1e3, one.cpu * 1e3, ow / one.wall, oc / one.cpu);
     // Both chains ran from the same files: how far apart their final muscle activations are.
     const std::string a = "/so_out/subject01_walk1_StaticOptimization_activation.sto";
     try {

@@ -7,6 +7,6 @@ namespace gaitapp {
 
 /// `ref`: the reference folder (opensim46: models/, subject01_walk1/; the IK setup and .trc
 /// from ../opensim-models/data/gait2392_pipeline). Prints per step and in all, with ratios.
-void benchChain(const std::string& ref, int reps = 5);
+void benchChain(const std::string& ref, int reps = 7);
 
 }  // namespace gaitapp

@@ -9,8 +9,8 @@
 namespace gaitapp {
 
 struct ProcessTime {
-  double wall = -1, cpu = -1;  // s; wall < 0: the run failed
-  double bestWall = -1;        // s: the fastest of several runs (OpenSim's baseline is its best of 3)
+  double wall = -1, cpu = -1;  // s; wall < 0: the run failed (of several runs: their medians)
+  double bestWall = -1, bestCpu = -1;  // s: of several runs, the least of each (the goals' statistic)
 };
 
 /// Wall (spawn to exit) and CPU (user + system) time of one run of argv, stdout and stderr to

@@ -8,9 +8,9 @@ Prints one line per measurement: `name seconds` (best of a few runs), for
   paths_one_pose    getLength + computeMomentArm (all muscles x all coordinates) at one pose
   rajagopal_*       the same two for Rajagopal2016 (../opensim-models, if present)
   so_per_frame      AnalyzeTool StaticOptimization on subject01 0.6-1.8 s, per frame
-  so_analyze_tool   the same AnalyzeTool run(), whole (73 frames)
-  so_analyze_tool_with_load   AnalyzeTool(setup) (which loads the model) + run()
-  so_analyze_tool_cpu         the CPU time (process_time) of that run(): a load-independent baseline
+  so_analyze_tool   the same AnalyzeTool run(), whole (73 frames), least of 3 runs
+  so_analyze_tool_with_load   AnalyzeTool(setup) (which loads the model) + run(), least of 3
+  so_analyze_tool_cpu         the CPU time (process_time) of run(), least of 3
 Exits 3 if opensim is not importable.
 """
 import os
@@ -109,17 +109,22 @@ for f in ["subject01_walk1_so_setup.xml", "subject01_walk1_grf.xml", "subject01_
 shutil.copy(os.path.join(models, "subject01_simbody_adjusted.osim"), work)
 cwd = os.getcwd()
 os.chdir(work)
-t_load = time.perf_counter()
-tool = osim.AnalyzeTool("subject01_walk1_so_setup.xml")
-t0 = time.perf_counter()
-c0 = time.process_time()
-tool.run()
-cpu = time.process_time() - c0
-elapsed = time.perf_counter() - t0
-with_load = time.perf_counter() - t_load
+# Least of 3 runs, each with a new tool (as gaitapp's least of repeated processes: on a shared
+# machine the other processes only ever add time; bench/process_bench.cpp).
+runs = []
+for _ in range(3):
+    t_load = time.perf_counter()
+    tool = osim.AnalyzeTool("subject01_walk1_so_setup.xml")
+    t0 = time.perf_counter()
+    c0 = time.process_time()
+    tool.run()
+    cpu = time.process_time() - c0
+    t1 = time.perf_counter()
+    runs.append((t1 - t0, t1 - t_load, cpu))
 os.chdir(cwd)
 shutil.rmtree(work, ignore_errors=True)
+elapsed = min(r[0] for r in runs)
 print("so_per_frame %.9g" % (elapsed / 73.0))
 print("so_analyze_tool %.9g" % elapsed)
-print("so_analyze_tool_with_load %.9g" % with_load)
-print("so_analyze_tool_cpu %.9g" % cpu)
+print("so_analyze_tool_with_load %.9g" % min(r[1] for r in runs))
+print("so_analyze_tool_cpu %.9g" % min(r[2] for r in runs))
