@@ -88,9 +88,7 @@ class FrameSolver {
     Ad_.resize(nx, nx);
     for (int it = 1; it <= settings_.maxIterations; ++it) {
       g.noalias() = J.transpose() * r;
-      // J^T J: its lower triangle only, all that the Cholesky factorisation reads.
-      A.setZero();
-      A.selfadjointView<Eigen::Lower>().rankUpdate(J.transpose());
+      normalMatrix(J, A);
       // Variables at a bound that the gradient pushes outward stay there.
       for (int f = 0; f < nx; ++f)
         if ((x[f] <= free_[f].lower && g[f] > 0) || (x[f] >= free_[f].upper && g[f] < 0))
@@ -136,6 +134,43 @@ class FrameSolver {
     }
     throw NumericalError("marker inverse kinematics", t, "coordinates",
                          "no convergence in " + std::to_string(settings_.maxIterations) + " iterations");
+  }
+
+  // A = J^T J, its lower triangle only (all that the Cholesky factorisation reads), from the
+  // nonzeros: a marker moves with the variables of its body's chain to the ground only (6-13 of
+  // subject01's 23), so each marker's three rows add the outer products of their few nonzero
+  // columns, and a coordinate task's row its one entry. docs/ik.md, "Speed".
+  void normalMatrix(const Eigen::MatrixXd& J, Eigen::MatrixXd& A) {
+    const int nr = static_cast<int>(J.rows()), nx = static_cast<int>(J.cols());
+    const int markerRows = 3 * static_cast<int>(active_.size());
+    A.setZero();
+    // Raw column-major storage: Eigen's element access is bounds-checked in this build (NDEBUG
+    // stays undefined for Simbody's headers), which cost more than the products.
+    const double* jd = J.data();
+    double* ad = A.data();
+    auto at = [&](int r, int f) { return jd[r + static_cast<Eigen::Index>(f) * nr]; };
+    nzCol_.resize(nx);
+    nzVal_.resize(3 * static_cast<size_t>(nx));
+    for (int r = 0; r < nr; r += r < markerRows ? 3 : 1) {
+      const int rows = r < markerRows ? 3 : 1;
+      int k = 0;
+      for (int f = 0; f < nx; ++f) {
+        bool any = false;
+        for (int d = 0; d < rows; ++d) any |= at(r + d, f) != 0;
+        if (!any) continue;
+        nzCol_[k] = f;
+        for (int d = 0; d < 3; ++d) nzVal_[3 * k + d] = d < rows ? at(r + d, f) : 0.0;
+        ++k;
+      }
+      for (int b = 0; b < k; ++b) {
+        double* col = ad + static_cast<Eigen::Index>(nzCol_[b]) * nx;
+        const double* vb = &nzVal_[3 * b];
+        for (int a = b; a < k; ++a) {
+          const double* va = &nzVal_[3 * a];
+          col[nzCol_[a]] += va[0] * vb[0] + va[1] * vb[1] + va[2] * vb[2];
+        }
+      }
+    }
   }
 
   const Eigen::VectorXd& q() const { return q_; }
@@ -284,6 +319,8 @@ class FrameSolver {
   std::vector<std::pair<int, double>> nonzero_;  // (mobility, du) of one variable (jacobian)
   std::vector<SimTK::Vec3> rel_;                  // marker stations from their body origins, ground axes
   std::vector<const SimTK::SpatialVec*> jrow_;    // J(body of active marker a, k) at [a nu + k]
+  std::vector<int> nzCol_;                        // the nonzero columns of one row (normalMatrix)
+  std::vector<double> nzVal_;                     // and their values, 3 per column (a marker's rows)
   std::vector<CompiledMarker> markers_;
   std::vector<CompiledCoordinateTask> tasks_;
   IkSettings settings_;
