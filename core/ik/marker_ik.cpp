@@ -144,8 +144,7 @@ class FrameSolver {
     const int nr = static_cast<int>(J.rows()), nx = static_cast<int>(J.cols());
     const int markerRows = 3 * static_cast<int>(active_.size());
     A.setZero();
-    // Raw column-major storage: Eigen's element access is bounds-checked in this build (NDEBUG
-    // stays undefined for Simbody's headers), which cost more than the products.
+    // J's and A's column-major storage directly, the nonzeros gathered in scratch reused per row.
     const double* jd = J.data();
     double* ad = A.data();
     auto at = [&](int r, int f) { return jd[r + static_cast<Eigen::Index>(f) * nr]; };
