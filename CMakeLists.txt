@@ -31,6 +31,8 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)  # compressed .vtp meshes (core/render/vtp_reader.cpp)
 find_package(SUNDIALS REQUIRED CONFIG COMPONENTS cvode nvecserial sunnonlinsolfixedpoint)
+# The banded LU of a table's splines (core/signal/gcv_spline.cpp); libSimTKmath loads it anyway.
+find_package(LAPACK REQUIRED)
 
 # Simbody's exported targets carry no link dependencies between them: link all three.
 add_library(gaitapp_simbody INTERFACE)

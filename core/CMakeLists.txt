@@ -30,7 +30,7 @@ target_include_directories(gaitapp_core PUBLIC
 target_compile_features(gaitapp_core PUBLIC cxx_std_17)
 target_link_options(gaitapp_core PRIVATE "LINKER:-Bsymbolic-functions")
 target_link_libraries(gaitapp_core PUBLIC gaitapp_simbody Eigen3::Eigen
-  PRIVATE tinyxml2::tinyxml2 Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE tinyxml2::tinyxml2 Threads::Threads LAPACK::LAPACK ${CMAKE_DL_LIBS})
 # Where the bundled model and examples are found (core/study/bundled_model.cpp): installed,
 # <libdir>/GAITAPP_DATA_FROM_LIBDIR (../share/gaitapp) from libgaitapp_core.so's folder, so that
 # the prefix may move; else the source tree, an absolute path, so it is defined for the one file

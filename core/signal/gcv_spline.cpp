@@ -4,6 +4,7 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
+#include <SimTKlapack.h>
 
 #include "core/common/error.h"
 
@@ -28,27 +29,49 @@ Eigen::Matrix<double, 3, 6> hermiteCoefficients(double h) {
 
 }  // namespace
 
-/// Builds and solves the banded system of the natural quintic smoothing spline.
+/// Builds and solves the 3n x 3n system of the natural quintic smoothing spline. The unknowns
+/// are (s_i, d_i, e_i) knot by knot, and so are the equations: at knot i the C3 and C4
+/// continuity conditions (at the two ends the natural conditions, third and fourth derivative
+/// zero), then its knot condition. An equation of knot i involves the unknowns of knots i-1, i
+/// and i+1 only: the matrix has 5 sub- and 5 super-diagonals. Two factorizations of that one
+/// system (docs/io.md, "GCV spline"):
+///  * Banded: LAPACK's banded LU with partial pivoting (dgbtrf, O(n)), all right-hand sides
+///    solved at once (dgbtrs: the same arithmetic per column as one at a time). The
+///    interpolation row is 2^20 s_i = 2^20 y_i, exact, and large enough that pivoting takes it
+///    for s_i, so s_i = y_i to the bit. A table's splines (GcvSplineSet: the kinematics of `so`,
+///    `id`, run-tool) use it.
+///  * Sparse: Eigen's SparseLU on the rows in their former order (end conditions, continuity,
+///    knot conditions), what every fit used before. GcvSpline::fit keeps it because the gait
+///    pipeline's optimizer follows the last bits of the motion's derivatives (sampled_motion.cpp):
+///    moving it moved examples/gmed_weakness from 25 iterations to a stop at 11 with an
+///    objective 17 % higher. Its rounding is 30x the banded one's in the second derivative
+///    (tests/core/signal/gcv_spline_test.cpp).
 struct GcvSplineFitter {
+  enum class Factorization { Sparse, Banded };
+  static constexpr int kl = 5, ku = 5, ldab = 2 * kl + ku + 1;
+  static constexpr double kBandedInterpolationRow = 1048576.0;  // 2^20
   const Eigen::VectorXd& x;
   Eigen::VectorXd w;
   double p;
   int n;
-  Eigen::SparseMatrix<double> M;  // 3n x 3n system
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  Factorization how;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;  // Sparse
+  Eigen::MatrixXd ab;  // Banded: ldab x 3n, LAPACK's band storage of the system, then its LU
+  std::vector<int> ipiv;
 
-  GcvSplineFitter(const Eigen::VectorXd& xx, const Eigen::VectorXd& ww, double pp)
-      : x(xx), w(ww), p(pp), n(static_cast<int>(xx.size())) {
+  GcvSplineFitter(const Eigen::VectorXd& xx, const Eigen::VectorXd& ww, double pp,
+                  Factorization f = Factorization::Sparse)
+      : x(xx), w(ww), p(pp), n(static_cast<int>(xx.size())), how(f) {
     build();
   }
 
-  // Row scalings keep the third/fourth/fifth-derivative rows comparable.
-  void build() {
+  // The system's entries, emit(row, column, value) with rows in knot order (3i + 0..2); an
+  // entry may come more than once (to be summed, in the order given). Row scalings keep the
+  // third/fourth/fifth-derivative rows comparable.
+  template <typename Emit>
+  void entries(double interpolationRow, Emit&& emit) const {
     const double hbar = (x[n - 1] - x[0]) / (n - 1);
-    std::vector<Eigen::Triplet<double>> trip;
-    trip.reserve(static_cast<size_t>(n) * 40);
-    int row = 0;
-    // Adds coef * (derivative `order` of interval k at side `right`) to row.
+    // Adds coef * (derivative `order` of interval k at side `right`) to row r.
     auto addDeriv = [&](int r, int k, int order, bool right, double scale) {
       const double h = x[k + 1] - x[k];
       Eigen::Matrix<double, 3, 6> a = hermiteCoefficients(h);
@@ -58,58 +81,99 @@ struct GcvSplineFitter {
       if (order == 4 && right) c = (24 * a.row(1) + 120 * a.row(2)) / (h * h * h * h);
       if (order == 4 && !right) c = 24 * a.row(1) / (h * h * h * h);
       if (order == 5) c = 120 * a.row(2) / (h * h * h * h * h);
-      for (int j = 0; j < 6; ++j) trip.emplace_back(r, 3 * k + j, scale * c(j));
+      for (int j = 0; j < 6; ++j) emit(r, 3 * k + j, scale * c(j));
     };
     const double s3 = hbar * hbar * hbar, s4 = s3 * hbar, s5 = s4 * hbar;
-    // Natural end conditions: s''' = s'''' = 0 at both ends.
-    addDeriv(row++, 0, 3, false, s3);
-    addDeriv(row++, 0, 4, false, s4);
-    addDeriv(row++, n - 2, 3, true, s3);
-    addDeriv(row++, n - 2, 4, true, s4);
-    // C3 and C4 continuity at interior knots.
-    for (int i = 1; i < n - 1; ++i) {
-      addDeriv(row, i - 1, 3, true, s3);
-      addDeriv(row++, i, 3, false, -s3);
-      addDeriv(row, i - 1, 4, true, s4);
-      addDeriv(row++, i, 4, false, -s4);
-    }
-    // Knot conditions: interpolation (p = 0) or the fifth-derivative jump
-    // p * (s5(x_i+) - s5(x_i-)) = -w_i (y_i - s_i).
     for (int i = 0; i < n; ++i) {
+      const int row = 3 * i;
+      if (i == 0) {  // natural end conditions: third and fourth derivatives zero
+        addDeriv(row, 0, 3, false, s3);
+        addDeriv(row + 1, 0, 4, false, s4);
+      } else if (i == n - 1) {
+        addDeriv(row, n - 2, 3, true, s3);
+        addDeriv(row + 1, n - 2, 4, true, s4);
+      } else {  // C3 and C4 continuity at interior knots
+        addDeriv(row, i - 1, 3, true, s3);
+        addDeriv(row, i, 3, false, -s3);
+        addDeriv(row + 1, i - 1, 4, true, s4);
+        addDeriv(row + 1, i, 4, false, -s4);
+      }
+      // Knot condition: interpolation (p = 0) or the fifth-derivative jump
+      // p * (s5(x_i+) - s5(x_i-)) = -w_i (y_i - s_i), scaled by hbar^5 / p.
       if (p == 0.0) {
-        trip.emplace_back(row++, 3 * i, 1.0);
+        emit(row + 2, 3 * i, interpolationRow);
         continue;
       }
-      const double sc = s5 / p;  // rows scaled by hbar^5 / p... expressed as below
-      if (i < n - 1) addDeriv(row, i, 5, false, s5);
-      if (i > 0) addDeriv(row, i - 1, 5, false, -s5);
-      trip.emplace_back(row++, 3 * i, -w[i] * sc);
+      const double sc = s5 / p;
+      if (i < n - 1) addDeriv(row + 2, i, 5, false, s5);
+      if (i > 0) addDeriv(row + 2, i - 1, 5, false, -s5);
+      emit(row + 2, 3 * i, -w[i] * sc);
     }
-    GAITAPP_DEMAND(row == 3 * n, "spline system is not square");
-    M.resize(3 * n, 3 * n);
-    M.setFromTriplets(trip.begin(), trip.end());
-    lu.compute(M);
-    GAITAPP_DEMAND(lu.info() == Eigen::Success, "spline system factorization failed");
   }
 
-  // Right-hand side for data y.
-  Eigen::VectorXd rhs(const Eigen::VectorXd& y) const {
+  // The sparse path's row of knot-ordered row r: end conditions, continuity, knot conditions.
+  int sparseRow(int r) const {
+    const int i = r / 3, t = r % 3;
+    if (t == 2) return 2 * (n - 2) + 4 + i;
+    if (i == 0) return t;
+    if (i == n - 1) return 2 + t;
+    return 4 + 2 * (i - 1) + t;
+  }
+
+  void build() {
+    const int size = 3 * n;
+    if (how == Factorization::Sparse) {
+      std::vector<Eigen::Triplet<double>> trip;
+      trip.reserve(static_cast<size_t>(n) * 40);
+      entries(1.0, [&](int r, int c, double v) { trip.emplace_back(sparseRow(r), c, v); });
+      Eigen::SparseMatrix<double> M(size, size);
+      M.setFromTriplets(trip.begin(), trip.end());
+      lu.compute(M);
+      GAITAPP_DEMAND(lu.info() == Eigen::Success, "spline system factorization failed");
+      return;
+    }
+    ab.setZero(ldab, size);
+    // A(r, c) lives at ab(kl + ku + r - c, c) (dgbtrf's layout, 0-based).
+    entries(kBandedInterpolationRow, [&](int r, int c, double v) {
+      GAITAPP_DEMAND(c - r <= ku && r - c <= kl, "spline system entry outside its band");
+      ab(kl + ku + r - c, c) += v;
+    });
+    ipiv.resize(size);
+    int info = 0;
+    dgbtrf_(size, size, kl, ku, ab.data(), ldab, ipiv.data(), info);
+    GAITAPP_DEMAND(info == 0, "spline system factorization failed");
+  }
+
+  // The solutions (3n x m: s, d, e per knot) for the data columns Y (n x m).
+  Eigen::MatrixXd solve(const Eigen::Ref<const Eigen::MatrixXd>& y) const {
     const double hbar = (x[n - 1] - x[0]) / (n - 1);
     const double s5 = std::pow(hbar, 5);
-    Eigen::VectorXd b = Eigen::VectorXd::Zero(3 * n);
-    for (int i = 0; i < n; ++i) b[2 * (n - 2) + 4 + i] = (p == 0.0) ? y[i] : -w[i] * y[i] * s5 / p;
-    return b;
+    const bool banded = how == Factorization::Banded;
+    const double interpolationRow = banded ? kBandedInterpolationRow : 1.0;
+    Eigen::MatrixXd z = Eigen::MatrixXd::Zero(3 * n, y.cols());
+    for (int j = 0; j < y.cols(); ++j)
+      for (int i = 0; i < n; ++i)
+        z(banded ? 3 * i + 2 : sparseRow(3 * i + 2), j) =
+            (p == 0.0) ? interpolationRow * y(i, j) : -w[i] * y(i, j) * s5 / p;
+    if (!banded) {
+      for (int j = 0; j < z.cols(); ++j) z.col(j) = lu.solve(z.col(j).eval());
+      return z;
+    }
+    const int size = 3 * n, nrhs = static_cast<int>(z.cols());
+    int info = 0;
+    // dgbtrs reads the factors only (its prototype lacks the const).
+    dgbtrs_('N', size, kl, ku, nrhs, const_cast<double*>(ab.data()), ldab, ipiv.data(), z.data(), size, info);
+    GAITAPP_DEMAND(info == 0, "spline system solve failed");
+    return z;
   }
 
-  Eigen::VectorXd solve(const Eigen::VectorXd& y) { return lu.solve(rhs(y)); }
-
   // Trace of the influence matrix dS/dy, one solve per data point.
-  double traceInfluence() {
+  double traceInfluence() const {
     double tr = 0;
     Eigen::VectorXd e = Eigen::VectorXd::Zero(n);
     for (int i = 0; i < n; ++i) {
       e[i] = 1.0;
-      tr += solve(e)[3 * i];
+      tr += solve(e)(3 * i, 0);
       e[i] = 0.0;
     }
     return tr;
@@ -146,7 +210,7 @@ GcvSpline GcvSpline::fitWithSmoothing(const Eigen::VectorXd& x, const Eigen::Vec
   const int n = static_cast<int>(x.size());
   Eigen::VectorXd w = weights.size() == n ? weights : Eigen::VectorXd::Ones(n);
   GcvSplineFitter f(x, w, p);
-  return fromSolution(x, f.solve(y), p);
+  return fromSolution(x, f.solve(y).col(0), p);
 }
 
 GcvSpline GcvSpline::fit(const Eigen::VectorXd& x, const Eigen::VectorXd& y, double errorVariance) {
@@ -156,7 +220,7 @@ GcvSpline GcvSpline::fit(const Eigen::VectorXd& x, const Eigen::VectorXd& y, dou
   // Criterion at log p: GCV (variance unknown) or estimated true MSE (variance known).
   auto criterion = [&](double logp, double* trace) {
     GcvSplineFitter f(x, w, std::exp(logp));
-    Eigen::VectorXd z = f.solve(y);
+    const Eigen::VectorXd z = f.solve(y).col(0);
     double rss = 0;
     for (int i = 0; i < n; ++i) rss += (y[i] - z[3 * i]) * (y[i] - z[3 * i]);
     double trA = f.traceInfluence();
@@ -227,12 +291,12 @@ GcvSplineSet::GcvSplineSet(const Table& table, double errorVariance) : layout_(t
                      "a quintic spline needs at least 6 rows, got " + std::to_string(table.nrow()));
   }
   if (errorVariance == 0.0 && table.ncol() > 0) {
-    // Interpolating splines on one time column share one system: factorized once, solved per
-    // column (the same numbers as fitting each column alone).
+    // Interpolating splines on one time column share one system: factorized once (banded LU),
+    // all columns solved together.
     for (int c = 0; c < table.ncol(); ++c) GcvSpline::checkFitInputs(table.time, table.data.col(c), 0.0);
-    GcvSplineFitter f(table.time, Eigen::VectorXd::Ones(table.nrow()), 0.0);
-    for (int c = 0; c < table.ncol(); ++c)
-      splines_.push_back(GcvSpline::fromSolution(table.time, f.solve(table.data.col(c)), 0.0));
+    const GcvSplineFitter f(table.time, Eigen::VectorXd::Ones(table.nrow()), 0.0, GcvSplineFitter::Factorization::Banded);
+    const Eigen::MatrixXd z = f.solve(table.data);
+    for (int c = 0; c < table.ncol(); ++c) splines_.push_back(GcvSpline::fromSolution(table.time, z.col(c), 0.0));
   } else {
     for (int c = 0; c < table.ncol(); ++c) splines_.push_back(GcvSpline::fit(table.time, table.data.col(c), errorVariance));
   }

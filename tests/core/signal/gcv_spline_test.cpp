@@ -35,6 +35,75 @@ TEST(GcvSpline, InterpolatesAndDifferentiatesSmoothFunction) {
   EXPECT_TRUE(e2.within(1e-6));
 }
 
+// A table's splines (banded LU, docs/io.md "GCV spline") at the size of subject01's padded 6 Hz
+// kinematics (211 rows padded to 421 knots): interpolation holds to the bit at the knots and the
+// second derivative is within 5e-8 of the truth. The banded LU gives 0 and 1.4e-8 here; the
+// sparse LU of GcvSpline::fit gave 1.3e-11 and 4.4e-7 (rounding, not approximation: udot, and
+// so the SO forces, carry it).
+TEST(GcvSpline, TableOfFourHundredKnotsIsExactAtKnotsAndAccurateInSecondDerivative) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> jitter(-0.004, 0.004);
+  const int n = 421;
+  Table t;
+  t.time.resize(n);
+  t.labels = {"y"};
+  t.data.resize(n, 1);
+  for (int i = 0; i < n; ++i) t.time[i] = 0.01 * i + (i > 0 && i < n - 1 ? jitter(rng) : 0.0);
+  for (int i = 0; i < n; ++i) t.data(i, 0) = std::sin(2 * t.time[i]) + 0.3 * t.time[i] * t.time[i];
+  const GcvSplineSet set(t);
+  const GcvSpline& s = set.spline(0);
+  test::MaxError eKnot, e1, e2;
+  for (int i = 0; i < n; ++i) eKnot.add(std::abs(s.eval(t.time[i]) - t.data(i, 0)));
+  for (double x = 0.3; x <= t.time[n - 1] - 0.3; x += 0.00731) {
+    e1.add(std::abs(s.eval(x, 1) - (2 * std::cos(2 * x) + 0.6 * x)));
+    e2.add(std::abs(s.eval(x, 2) - (-4 * std::sin(2 * x) + 0.6)));
+  }
+  EXPECT_TRUE(eKnot.within(0.0));
+  EXPECT_TRUE(e1.within(2e-10));
+  EXPECT_TRUE(e2.within(5e-8));
+}
+
+// A table's columns are solved together (one factorization, all right-hand sides in one
+// dgbtrs): each column's spline is the table of that column alone, to the bit.
+TEST(GcvSpline, TableColumnsEqualTheirOneColumnTables) {
+  Table t;
+  const int n = 40;
+  t.time = Eigen::VectorXd::LinSpaced(n, 0, 1.3);
+  t.time[7] += 0.004;
+  t.labels = {"a", "b", "c"};
+  t.data.resize(n, 3);
+  for (int i = 0; i < n; ++i) {
+    const double x = t.time[i];
+    t.data.row(i) << std::sin(3 * x), std::exp(x) - x * x, std::cos(7 * x) * x;
+  }
+  const GcvSplineSet set(t);
+  for (int c = 0; c < 3; ++c) {
+    Table one = t;
+    one.labels = {t.labels[c]};
+    one.data = t.data.col(c);
+    const GcvSplineSet alone(one);
+    for (double x = 0; x <= 1.3; x += 0.0173)
+      for (int order = 0; order <= 2; ++order) EXPECT_EQ(set.spline(c).eval(x, order), alone.spline(0).eval(x, order));
+  }
+}
+
+// The banded and the sparse factorization solve one system: they agree to rounding.
+TEST(GcvSpline, TableSplinesAgreeWithSingleFitsToRounding) {
+  const int n = 60;
+  Table t;
+  t.time = Eigen::VectorXd::LinSpaced(n, 0, 2);
+  t.labels = {"y"};
+  t.data = t.time.array().sin().matrix() + 0.1 * t.time.array().square().matrix();
+  const GcvSpline banded = GcvSplineSet(t).spline(0), sparse = GcvSpline::fit(t.time, t.data.col(0));
+  test::MaxError e0, e2;
+  for (double x = 0; x <= 2; x += 0.0137) {
+    e0.add(std::abs(banded.eval(x) - sparse.eval(x)));
+    e2.add(std::abs(banded.eval(x, 2) - sparse.eval(x, 2)));
+  }
+  EXPECT_TRUE(e0.within(1e-12));
+  EXPECT_TRUE(e2.within(1e-8));
+}
+
 TEST(GcvSpline, DerivativesAgreeWithFiniteDifferences) {
   const int n = 30;
   Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(n, 0, 3);
