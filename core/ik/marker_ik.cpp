@@ -286,18 +286,27 @@ class FrameSolver {
         if (markers_[active_[e]].mobod == b) same = e;
       for (int k = 0; k < nu; ++k) jrow_[a * nu + k] = same < a ? jrow_[same * nu + k] : &data_.J(b, k);
     }
+    // Each marker's residual weight, once (it was a division and a square root per variable).
+    rowScale_.resize(active_.size());
+    for (size_t a = 0; a < active_.size(); ++a) rowScale_[a] = std::sqrt(markers_[active_[a]].weight / wtot);
     SimTK::Vector du;
     for (size_t f = 0; f < free_.size(); ++f) {
       mobilityTerms(q, static_cast<int>(f), du);
       for (size_t a = 0; a < active_.size(); ++a) {
+        // Mobilities outside the chain from the marker's body to the ground have a zero
+        // Jacobian block: skipped (adding their +-0 left v as it was), and when all of the
+        // variable's are, its entries stay the zeros J was set to.
         SimTK::Vec3 v(0);
+        bool moves = false;
         for (const auto& [k, d] : nonzero_) {
           const SimTK::SpatialVec& Jk = *jrow_[a * nu + k];
+          if (Jk[0][0] == 0 && Jk[0][1] == 0 && Jk[0][2] == 0 && Jk[1][0] == 0 && Jk[1][1] == 0 && Jk[1][2] == 0)
+            continue;
+          moves = true;
           v += d * (Jk[1] + Jk[0] % rel[a]);
         }
-        const CompiledMarker& mk = markers_[active_[a]];
-        const double s = std::sqrt(mk.weight / wtot);
-        for (int d = 0; d < 3; ++d) J(3 * a + d, f) = s * v[d];
+        if (!moves) continue;
+        for (int d = 0; d < 3; ++d) J(3 * a + d, f) = rowScale_[a] * v[d];
       }
       const int row0 = 3 * static_cast<int>(active_.size());
       for (size_t j = 0; j < tasks_.size(); ++j) {
@@ -318,6 +327,7 @@ class FrameSolver {
   std::vector<std::pair<int, double>> nonzero_;  // (mobility, du) of one variable (jacobian)
   std::vector<SimTK::Vec3> rel_;                  // marker stations from their body origins, ground axes
   std::vector<const SimTK::SpatialVec*> jrow_;    // J(body of active marker a, k) at [a nu + k]
+  std::vector<double> rowScale_;                  // sqrt(w / W) of each active marker (jacobian)
   std::vector<int> nzCol_;                        // the nonzero columns of one row (normalMatrix)
   std::vector<double> nzVal_;                     // and their values, 3 per column (a marker's rows)
   std::vector<CompiledMarker> markers_;
