@@ -85,7 +85,21 @@ SourceLoc PropertyMap::locOf(const std::string& key) const {
 double PropertyMap::getDouble(const std::string& key, double defaultValue) const {
   auto it = values.find(key);
   if (it == values.end()) return defaultValue;
-  return parseDouble(it->second.text, locOf(key));
+  // A plain finite number between white space: std::from_chars (the same double as strtod),
+  // without building the error location; anything else goes to parseDouble (strtod and its
+  // messages). A tenth of a model's load went to this location and string trimming.
+  const std::string& t = it->second.text;
+  auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+  const char* b = t.data();
+  const char* e = b + t.size();
+  while (b < e && space(*b)) ++b;
+  while (e > b && space(e[-1])) --e;
+  double v = 0;
+  if (b < e) {
+    const auto r = std::from_chars(b, e, v);
+    if (r.ec == std::errc() && r.ptr == e && std::isfinite(v)) return v;
+  }
+  return parseDouble(t, locOf(key));
 }
 
 double PropertyMap::requireDouble(const std::string& key) const {
