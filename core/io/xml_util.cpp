@@ -73,11 +73,13 @@ SourceLoc locOf(const std::string& file, const XMLElement* e) {
 
 std::string text(const XMLElement* e) {
   if (!e || !e->GetText()) return "";
-  std::string s = e->GetText();
-  const char* ws = " \t\r\n";
-  auto b = s.find_first_not_of(ws);
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(ws) - b + 1);
+  // Trimmed of " \t\r\n" in place, one string made (not a copy, then its substring).
+  auto ws = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+  const char* b = e->GetText();
+  const char* end = b + std::strlen(b);
+  while (b < end && ws(*b)) ++b;
+  while (end > b && ws(end[-1])) --end;
+  return std::string(b, end);
 }
 
 const XMLElement* child(const XMLElement* e, const char* name) {
