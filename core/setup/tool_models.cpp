@@ -20,8 +20,12 @@ std::shared_ptr<const Model> ToolModels::load(const ToolPaths& paths, const std:
   auto it = models_.find(key);
   if (it != models_.end()) return it->second;
   // Another file with the same bytes (OpenSim's example setups name one model under two names).
+  // Read whole (an istreambuf_iterator copy took 28 instructions a byte: 17 M for the 0.6 MB
+  // model); a file that changed size meanwhile reads short and matches no other.
   std::ifstream in(canonical, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes(static_cast<size_t>(size), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  bytes.resize(static_cast<size_t>(in.gcount()));
   for (const auto& [content, model] : byContent_)
     if (content == bytes) return models_.emplace(key, model).first->second;
   std::shared_ptr<const Model> model = loadModel(file, registry);
