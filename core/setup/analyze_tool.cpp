@@ -162,7 +162,7 @@ void checkMuscleStates(const Model& model, const AnalysisSetup& a) {
 ToolRun runAnalyzeTool(const AnalyzeToolSetup& s, const Registry& registry, const std::string& modelOverride, ToolModels* models) {
   const std::shared_ptr<const Model> model = toolModel(s.paths, modelOverride, registry, models);
   TrialInputs in;
-  readTrialInputs(*model, s.coordinatesFile, s.lowpassHz, s.initialTime, s.finalTime, s.externalLoadsFile, in);
+  readTrialInputs(*model, s.coordinatesFile, s.lowpassHz, s.initialTime, s.finalTime, s.externalLoadsFile, in, models);
   const Motion& m = in.motion;
   std::vector<BoundActuator> actuators;
   for (const auto& f : s.forceSetFiles) {

@@ -66,7 +66,7 @@ ToolRun runIdTool(const IdToolSetup& s, const Registry& registry, const std::str
   const std::shared_ptr<const Model> model = toolModel(s.paths, modelOverride, registry, models);
   requireForcesExcluded(*model, s.forcesToExclude, s.excludeLoc);
   TrialInputs in;
-  readTrialInputs(*model, s.coordinatesFile, s.lowpassHz, s.startTime, s.endTime, s.externalLoadsFile, in);
+  readTrialInputs(*model, s.coordinatesFile, s.lowpassHz, s.startTime, s.endTime, s.externalLoadsFile, in, models);
   const Motion& m = in.motion;
   OutputDir out(s.paths.resultsDirectory);
   const Eigen::MatrixXd tau = inverseDynamicsOverMotion(*model, m, in.loadsOrNull());

@@ -6,8 +6,8 @@
 
 #include "core/common/version.h"
 #include "core/io/atomic_file.h"
-
 #include "core/dynamics/kinematics_input.h"
+#include "core/setup/tool_models.h"
 
 namespace gaitapp {
 
@@ -62,26 +62,43 @@ Motion selectFrames(const Motion& m, const std::vector<int>& rows) {
   return s;
 }
 
-void readMotionLoads(const Model& model, const std::string& file, const std::string& motionFile, TrialInputs& out) {
-  out.haveLoads = !file.empty();
-  if (!out.haveLoads) return;
-  out.loadsSpec = readExternalLoads(file);
+namespace {
+// out.loads from out.loadsSpec, checked to cover out.motion's times (which motionFile holds).
+void bindMotionLoads(const Model& model, const std::string& motionFile, TrialInputs& out) {
   const Motion& m = out.motion;
   requireTimeRange(out.loadsSpec.data, m.time[0], m.time[m.nframe() - 1], "motion " + motionFile);
   out.loads = bindExternalLoads(model, out.loadsSpec);
 }
+}  // namespace
+
+void readMotionLoads(const Model& model, const std::string& file, const std::string& motionFile, TrialInputs& out) {
+  out.haveLoads = !file.empty();
+  if (!out.haveLoads) return;
+  out.loadsSpec = readExternalLoads(file);
+  bindMotionLoads(model, motionFile, out);
+}
 
 void readTrialInputs(const Model& model, const std::string& coordinatesFile, double lowpassHz, double startTime,
-                     double endTime, const std::string& externalLoadsFile, TrialInputs& out) {
-  KinematicsOptions k;
-  k.coordinatesFile = coordinatesFile;
-  k.lowpassHz = lowpassHz;
+                     double endTime, const std::string& externalLoadsFile, TrialInputs& out, ToolModels* shared) {
   // OpenSim's tools run from the last frame at or before the start time to the last at or
   // before the end time (Storage::findIndex), e.g. 0.59999926 s for a start of 0.6 s.
-  Motion all = readKinematics(model, k);
-  const std::vector<int> rows = framesAtOrBefore(all.time, startTime, endTime);
-  out.motion = selectFrames(all, rows);
-  readMotionLoads(model, externalLoadsFile, coordinatesFile, out);
+  auto select = [&](const Motion& all) { out.motion = selectFrames(all, framesAtOrBefore(all.time, startTime, endTime)); };
+  if (shared) {
+    select(shared->kinematics(model, coordinatesFile, lowpassHz));
+  } else {
+    KinematicsOptions k;
+    k.coordinatesFile = coordinatesFile;
+    k.lowpassHz = lowpassHz;
+    select(readKinematics(model, k));
+  }
+  if (!shared) {
+    readMotionLoads(model, externalLoadsFile, coordinatesFile, out);
+    return;
+  }
+  out.haveLoads = !externalLoadsFile.empty();
+  if (!out.haveLoads) return;
+  out.loadsSpec = shared->externalLoads(externalLoadsFile);
+  bindMotionLoads(model, coordinatesFile, out);
 }
 
 void readTrialInputs(const Model& model, const KinematicsOptions& k, const std::string& externalLoadsFile,

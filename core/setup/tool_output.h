@@ -15,6 +15,8 @@
 
 namespace gaitapp {
 
+class ToolModels;  // core/setup/tool_models.h: models and inputs shared by the setups of one run
+
 /// The comment lines OpenSim's tools put in a storage header: a blank line, `what` (if any),
 /// the units line, the inDegrees line, a blank line.
 std::vector<std::string> unitsComments(const std::string& what = "");
@@ -39,9 +41,11 @@ struct TrialInputs {
 std::vector<int> framesAtOrBefore(const Eigen::VectorXd& time, double startTime, double endTime);
 /// The motion at those rows.
 Motion selectFrames(const Motion& m, const std::vector<int>& rows);
-/// A tool's trial (OpenSim's frame selection, framesAtOrBefore) and its loads ("": none).
+/// A tool's trial (OpenSim's frame selection, framesAtOrBefore) and its loads ("": none). With
+/// `shared`, the kinematics and the loads are read once per run (ToolModels, shared by setups).
 void readTrialInputs(const Model& model, const std::string& coordinatesFile, double lowpassHz, double startTime,
-                     double endTime, const std::string& externalLoadsFile, TrialInputs& out);
+                     double endTime, const std::string& externalLoadsFile, TrialInputs& out,
+                     ToolModels* shared = nullptr);
 /// A command's trial (`gaitapp so`, `id`: the frames within k's [startTime, endTime]) and its
 /// loads ("": none). The one reader of trial inputs with the tools' (readMotionLoads).
 void readTrialInputs(const Model& model, const KinematicsOptions& k, const std::string& externalLoadsFile,

@@ -1,6 +1,10 @@
 // `gaitapp run-tool`, `print-setup` and `--version` from the command line.
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -63,8 +67,26 @@ TEST(RunToolCommand, ChainOfSetupsInOneProcess) {
   EXPECT_EQ(test::occurrences(r.out, "wrote "), 2 + 1 + 3) << r.out;  // .mot + errors; ID; activation, force, controls
   const std::string mot = test::slurp(dir + "/subject01_walk1_ik.mot");
   EXPECT_NE(mot.find("nRows=121"), std::string::npos);
-  for (const char* f : {"/id_out/subject01_walk1_InverseDynamics.sto", "/so_out/subject01_walk1_StaticOptimization_activation.sto"})
+  const char* outputs[] = {"/id_out/subject01_walk1_InverseDynamics.sto",
+                           "/so_out/subject01_walk1_StaticOptimization_activation.sto",
+                           "/so_out/subject01_walk1_StaticOptimization_force.sto"};
+  // The setups of one run share the model, the kinematics and the ground reactions they read
+  // (core/setup/tool_models.h): the same bytes as each setup in a process of its own, but the
+  // version stamp.
+  auto unstamped = [](const std::string& path) {
+    std::string out, text = test::slurp(path);
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("gaitapp_version=", 0) != 0) out += line + "\n";
+    return out;
+  };
+  std::vector<std::string> together;
+  for (const char* f : outputs) {
     EXPECT_TRUE(fs::exists(dir + f)) << f;
+    together.push_back(unstamped(dir + f));
+  }
+  for (const std::string& setup : {id, so}) ASSERT_EQ(test::runGaitapp({"run-tool", setup}).exitCode, 0) << setup;
+  for (size_t i = 0; i < std::size(outputs); ++i) EXPECT_EQ(unstamped(dir + outputs[i]), together[i]) << outputs[i];
   fs::remove_all(dir);
 }
 
