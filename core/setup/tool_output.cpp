@@ -147,6 +147,12 @@ void writeControlSet(const SoResult& r, const std::string& path, AtomicFileSet& 
     char num[32];
     o.append(num, std::to_chars(num, num + sizeof num, v, std::chars_format::general, 17).ptr);
   };
+  // Each frame's time, formatted once (it is written under every control).
+  std::vector<std::string> times(static_cast<size_t>(r.time.size()));
+  for (int f = 0; f < r.time.size(); ++f) {
+    char num[32];
+    times[f].assign(num, std::to_chars(num, num + sizeof num, r.time[f], std::chars_format::general, 17).ptr);
+  }
   o += "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n<!-- " + versionLine() + " -->\n";
   o += "<OpenSimDocument Version=\"40600\">\n\t<ControlSet name=\"Control Set\">\n\t\t<objects>\n";
   for (size_t j = 0; j < names.size(); ++j) {
@@ -157,7 +163,7 @@ void writeControlSet(const SoResult& r, const std::string& path, AtomicFileSet& 
          "\t\t\t\t<filter_on>false</filter_on>\n\t\t\t\t<use_steps>false</use_steps>\n\t\t\t\t<x_nodes>\n";
     for (int f = 0; f < r.time.size(); ++f) {
       o += "\t\t\t\t\t<ControlLinearNode>\n\t\t\t\t\t\t<t>";
-      g17(r.time[f]);
+      o += times[f];
       o += "</t>\n\t\t\t\t\t\t<value>";
       g17(r.activation(f, j));
       o += "</value>\n\t\t\t\t\t</ControlLinearNode>\n";
