@@ -135,18 +135,17 @@ void parseRows(Table& t, const std::vector<std::string>& lines, size_t first, bo
   const size_t nfield = t.labels.size() + 1;
   std::vector<double> values;
   std::vector<int> rowLines;
-  std::vector<std::pair<size_t, size_t>> spans;  // whitespace-separated: fields in place
-  std::vector<std::string> f;                    // tab-separated: trimmed copies
+  std::vector<std::pair<size_t, size_t>> spans;  // the fields in place (tab- or whitespace-separated)
   values.reserve(lines.size() > first ? (lines.size() - first) * nfield : 0);
   for (size_t i = first; i < lines.size(); ++i) {
-    if (trimBlanks(lines[i]).empty()) continue;
+    if (isBlank(lines[i])) continue;
     const int lineNo = static_cast<int>(i) + 1;
     if (tabs) {
-      f = splitTabs(lines[i]);
+      splitTabSpans(lines[i], spans);
     } else {
       whitespaceFields(lines[i], spans);
     }
-    const size_t nf = tabs ? f.size() : spans.size();
+    const size_t nf = spans.size();
     if (nf != nfield) {
       throw InputError(SourceLoc{path, lineNo, ""},
                        "row has " + std::to_string(nf) + " fields, expected " + std::to_string(nfield) +
@@ -154,8 +153,8 @@ void parseRows(Table& t, const std::vector<std::string>& lines, size_t first, bo
     }
     const char* text = lines[i].data();
     for (size_t c = 0; c < nfield; ++c) {
-      const char* b = tabs ? f[c].data() : text + spans[c].first;
-      const char* e = tabs ? b + f[c].size() : text + spans[c].second;
+      const char* b = text + spans[c].first;
+      const char* e = text + spans[c].second;
       values.push_back(parseField(b, e, path, lineNo, c == 0 ? t.firstLabel : t.labels[c - 1]));
     }
     // Time must increase strictly.
@@ -259,7 +258,7 @@ Table parseStorage(const std::string& text, const std::string& path) {
   }
   // Label row: first non-blank line after endheader.
   size_t li = end + 1;
-  while (li < lines.size() && trimBlanks(lines[li]).empty()) ++li;
+  while (li < lines.size() && isBlank(lines[li])) ++li;
   if (li == lines.size()) throw InputError(SourceLoc{path, static_cast<int>(end) + 1, ""}, "no column labels after endheader");
   setLabels(t, splitWhitespace(lines[li]), path, static_cast<int>(li) + 1);
   t.labelLine = static_cast<int>(li) + 1;

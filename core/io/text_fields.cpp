@@ -12,6 +12,32 @@ std::string trimBlanks(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+namespace {
+bool blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+}  // namespace
+
+bool isBlank(const std::string& s) {
+  for (char c : s)
+    if (!blank(c)) return false;
+  return true;
+}
+
+void splitTabSpans(const std::string& line, std::vector<std::pair<size_t, size_t>>& spans) {
+  spans.clear();
+  const size_t n = !line.empty() && line.back() == '\r' ? line.size() - 1 : line.size();
+  size_t b = 0;
+  for (;;) {
+    size_t e = line.find('\t', b);
+    if (e == std::string::npos || e > n) e = n;
+    size_t fb = b, fe = e;
+    while (fb < fe && blank(line[fb])) ++fb;
+    while (fe > fb && blank(line[fe - 1])) --fe;
+    spans.emplace_back(fb, fe);
+    if (e == n) break;
+    b = e + 1;
+  }
+}
+
 std::vector<std::string> splitTabs(std::string line) {
   if (!line.empty() && line.back() == '\r') line.pop_back();
   std::vector<std::string> out;

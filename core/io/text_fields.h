@@ -2,6 +2,7 @@
 // Splitting and trimming the text lines of the table readers (.sto/.mot/TSV, .trc), and the
 // numbers in them read and written fast (std::from_chars / std::to_chars).
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gaitapp {
@@ -9,9 +10,14 @@ namespace gaitapp {
 /// `s` without leading and trailing blanks (space, tab, CR, LF).
 std::string trimBlanks(const std::string& s);
 
+/// Whether `s` is blanks only (trimBlanks(s).empty(), without the copy).
+bool isBlank(const std::string& s);
+
 /// The fields of a line split on single tabs, each trimmed of blanks; a trailing '\r' is
 /// dropped, and a trailing tab gives a last empty field.
 std::vector<std::string> splitTabs(std::string line);
+/// The same fields as [begin, end) offsets into `line` (no copies), into `spans`.
+void splitTabSpans(const std::string& line, std::vector<std::pair<size_t, size_t>>& spans);
 
 /// The number a whole field spells, exactly as strtod reads it: std::from_chars (correctly
 /// rounded, as strtod is, and several times faster) where it takes the whole field, strtod

@@ -104,27 +104,38 @@ MarkerTrajectories parseTrc(const std::string& text, const std::string& path) {
 
   std::vector<std::vector<double>> rows;
   std::vector<double> times;
+  std::vector<std::pair<size_t, size_t>> spans;
   size_t i = 5;
-  while (i < lines.size() && trimBlanks(lines[i]).empty()) ++i;  // blank lines before the data
+  while (i < lines.size() && isBlank(lines[i])) ++i;  // blank lines before the data
   const size_t expected = 2 + 3 * static_cast<size_t>(numMarkers);
   for (; i < lines.size(); ++i) {
     const int ln = static_cast<int>(i) + 1;
-    if (trimBlanks(lines[i]).empty()) break;  // a blank line ends the data, as in OpenSim
-    std::vector<std::string> f = fields(lines[i]);
-    if (f.size() > expected || f.size() < 2)
-      throw InputError(SourceLoc{path, ln, ""}, "expected " + std::to_string(expected) + " fields, got " + std::to_string(f.size()));
-    f.resize(expected);  // trailing empty fields: missing markers
-    const double t = number(f[1], path, ln, "Time");
+    const std::string& line = lines[i];
+    if (isBlank(line)) break;  // a blank line ends the data, as in OpenSim
+    // The fields in place (fields() without the copies): trailing empty ones dropped.
+    splitTabSpans(line, spans);
+    while (!spans.empty() && spans.back().first == spans.back().second) spans.pop_back();
+    if (spans.size() > expected || spans.size() < 2)
+      throw InputError(SourceLoc{path, ln, ""}, "expected " + std::to_string(expected) + " fields, got " + std::to_string(spans.size()));
+    spans.resize(expected, {0, 0});  // trailing empty fields: missing markers
+    auto empty = [&](size_t k) { return spans[k].first == spans[k].second; };
+    auto value = [&](size_t k, const std::string& what) {
+      double v = 0;
+      const char* b = line.data() + spans[k].first;
+      if (parseDouble(b, line.data() + spans[k].second, v) && std::isfinite(v)) return v;
+      return number(line.substr(spans[k].first, spans[k].second - spans[k].first), path, ln, what);  // its error
+    };
+    const double t = value(1, "Time");
     if (!times.empty() && !(t > times.back()))
       throw InputError(SourceLoc{path, ln, "Time"}, "time does not increase");
     std::vector<double> r(3 * numMarkers, std::numeric_limits<double>::quiet_NaN());
     for (int k = 0; k < numMarkers; ++k) {
-      const std::string* c = &f[2 + 3 * k];
-      if (c[0].empty() && c[1].empty() && c[2].empty()) continue;
+      const size_t c = 2 + 3 * static_cast<size_t>(k);
+      if (empty(c) && empty(c + 1) && empty(c + 2)) continue;
       for (int d = 0; d < 3; ++d) {
-        if (c[d].empty())
+        if (empty(c + d))
           throw InputError(SourceLoc{path, ln, m.names[k]}, "marker has some but not all of x, y, z");
-        r[3 * k + d] = scale * number(c[d], path, ln, m.names[k]);
+        r[3 * k + d] = scale * value(c + d, m.names[k]);
       }
     }
     rows.push_back(std::move(r));
