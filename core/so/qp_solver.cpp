@@ -116,7 +116,8 @@ void BoxEqualityQp::buildNormalMatrix(const Problem& p, double shift) {
   }
 }
 
-// Cholesky with diagonal pivoting, P'MP = L L', stopping at the numerical rank.
+// Cholesky with diagonal pivoting, P'MP = L L', stopping at the numerical rank. Only the lower
+// triangle is kept (the trailing block is symmetric: its upper half was the same numbers).
 int BoxEqualityQp::factorPivoted() {
   L_ = M_;
   for (int j = 0; j < m_; ++j) perm_[j] = j;
@@ -129,18 +130,21 @@ int BoxEqualityQp::factorPivoted() {
       if (L_(i, i) > L_(piv, piv)) piv = i;
     if (!(L_(piv, piv) > thresh)) break;
     if (piv != j) {
-      L_.row(j).swap(L_.row(piv));
-      L_.col(j).swap(L_.col(piv));
+      // Rows j and piv of the columns done; the symmetric swap of j and piv in the lower
+      // triangle of the trailing block (LAPACK's dsyswapr).
+      for (int c = 0; c < j; ++c) std::swap(L_(j, c), L_(piv, c));
+      std::swap(L_(j, j), L_(piv, piv));
+      for (int i = j + 1; i < piv; ++i) std::swap(L_(i, j), L_(piv, i));
+      for (int i = piv + 1; i < m_; ++i) std::swap(L_(i, j), L_(i, piv));
       std::swap(perm_[j], perm_[piv]);
     }
-    // Column j of L and the Schur complement of the trailing block.
+    // Column j of L and the Schur complement of the trailing block, its lower triangle.
     const double djj = std::sqrt(L_(j, j));
     L_(j, j) = djj;
     const int rem = m_ - j - 1;
     if (rem == 0) continue;
     L_.col(j).tail(rem) /= djj;
-    L_.bottomRightCorner(rem, rem).noalias() -=
-        L_.col(j).tail(rem) * L_.col(j).tail(rem).transpose();
+    for (int c = j + 1; c < m_; ++c) L_.col(c).tail(m_ - c) -= L_.col(j).tail(m_ - c) * L_(c, j);
   }
   rank_ = j;
   return rank_;
