@@ -5,7 +5,8 @@
 # render stack (a check that the pattern finds what it should). Fails naming the offender.
 # The gaitapp launcher itself loads no gaitapp library (app/main.cpp). Neither the core nor the
 # commands library loads Ipopt or MUMPS (libgaitapp_optimize.so, loaded by the first
-# optimizeGait call).
+# optimizeGait call). The launcher defines no dynamic symbol (it loads the commands with
+# RTLD_DEEPBIND).
 # usage: check_links.sh CORE_LIB COMMANDS_LIB REPORT_LIB GAITAPP_EXE
 set -u
 heavy='lib(OSMesa|GL|GLX|EGL|LLVM|avcodec|avformat|avutil|swscale|plplot|freetype|png16|mpi|open-pal|open-rte|pmix)[.-]'
@@ -41,5 +42,15 @@ if ldd "$4" | grep -q "libgaitapp"; then
   status=1
 else
   echo "ok: $4 loads $(ldd "$4" | wc -l) libraries, no gaitapp library"
+fi
+# app/main.cpp loads the commands with RTLD_DEEPBIND: a symbol the launcher defined (a copy
+# relocation of stderr, say) would then have two instances. It must define none.
+defined=$(nm -D --defined-only "$4" 2>/dev/null)
+if [ -n "$defined" ]; then
+  echo "FAIL: $4 defines dynamic symbols, which RTLD_DEEPBIND would duplicate in the commands:"
+  echo "$defined"
+  status=1
+else
+  echo "ok: $4 defines no dynamic symbol"
 fi
 exit $status
