@@ -105,7 +105,9 @@ void benchPipeline(const Registry& registry, int reps, bool stages, const std::s
   if (!dumpPath.empty()) dump(dumpPath, pipeline.evaluate(p0, ws));
 
   // Issue 17: one cycle from rest (the session-4 mode, baseline) against one cycle from the
-  // stored steady state (PipelineSettings::steadyStart), measured in the same run.
+  // stored run-in state (session 6: PipelineSettings::periodicStart false) and from the
+  // periodic start (the default: solved once per pipeline, moved to first order in p), measured
+  // in the same run; each evaluated at p0 and at p0 + 2 % of each parameter.
   {
     PipelineSettings s1 = settings;
     s1.cycles = 1;
@@ -113,15 +115,30 @@ void benchPipeline(const Registry& registry, int reps, bool stages, const std::s
     GaitPipeline rest(*model, *planner, s1);
     PipelineWorkspace wr(rest);
     s1.steadyStart = true;
-    std::unique_ptr<GaitPipeline> steady;
-    const Timing tBuild = time(reps, 1, [&] { steady = std::make_unique<GaitPipeline>(*model, *planner, s1); });
-    PipelineWorkspace wsd(*steady);
-    const Timing tRest = time(reps, 1, [&] { rest.evaluate(p0, wr); });
-    const Timing tSteady = time(reps, 1, [&] { steady->evaluate(p0, wsd); });
-    line("  one cycle from rest (baseline)", tRest, 0);
-    line("  one cycle from the stored steady state", tSteady, 0);
-    line("  (once per pipeline: storing the steady state)", tBuild, 0);
-    std::printf("  steady / rest = %.3f cpu, %.3f wall (goal <= 1.2)\n", tSteady.cpu / tRest.cpu, tSteady.wall / tRest.wall);
+    s1.periodicStart = false;
+    std::unique_ptr<GaitPipeline> runIn, periodic;
+    const Timing tRunIn = time(reps, 1, [&] { runIn = std::make_unique<GaitPipeline>(*model, *planner, s1); });
+    s1.periodicStart = true;
+    const Timing tPeriodic = time(reps, 1, [&] { periodic = std::make_unique<GaitPipeline>(*model, *planner, s1); });
+    PipelineWorkspace wi(*runIn), wp(*periodic);
+    Eigen::VectorXd p1 = p0;
+    for (Eigen::Index i = 0; i < p1.size(); ++i) p1[i] += p1[i] != 0 ? 0.02 * p1[i] : 0.002;
+    for (const Eigen::VectorXd* p : {&p0, &p1}) {
+      const Timing tRest = time(reps, 1, [&] { rest.evaluate(*p, wr); });
+      const Timing tRunInEval = time(reps, 1, [&] { runIn->evaluate(*p, wi); });
+      const Timing tSteady = time(reps, 1, [&] { periodic->evaluate(*p, wp); });
+      std::printf("  at %s:\n", p == &p0 ? "p0" : "p0 + 2 % of each parameter");
+      line("  one cycle from rest (baseline)", tRest, 0);
+      line("  one cycle from the run-in's state", tRunInEval, 0);
+      line("  one cycle from the periodic start", tSteady, 0);
+      std::printf("  periodic / rest = %.3f cpu, %.3f wall (goal <= 1.2); run-in / rest = %.3f cpu\n",
+                  tSteady.cpu / tRest.cpu, tSteady.wall / tRest.wall, tRunInEval.cpu / tRest.cpu);
+    }
+    line("  (once per pipeline: the run-in's state)", tRunIn, 0);
+    std::snprintf(label, sizeof label, "  (once per pipeline: the periodic start, %d cycles)", periodic->steadyStart()->cycles);
+    line(label, tPeriodic, 0);
+    std::printf("  periodic start: closure %.3f (from the run-in's state %.3f) deg or mm at p0\n",
+                periodic->steadyStart()->closure, periodic->steadyStart()->closureRunIn);
   }
   if (!stages) return;
 

@@ -7,6 +7,7 @@
 #include "core/gait/double_support_share.h"
 #include "core/gait/gait_roles.h"
 #include "core/gait/leg_height.h"
+#include "core/gait/periodic_start.h"
 #include "core/gait/plan_targets.h"
 
 namespace gaitapp {
@@ -63,6 +64,11 @@ GaitPipeline::GaitPipeline(const Model& model, const Planner& planner, PipelineS
     settings_.ik.seedU = st.u;
     settings_.ik.sagittalOffset = st.sagittalOffset;
     steadyStartWarning_ = st.warning;
+    p0_ = st.p0;
+    dzdp_ = st.dzdp;
+    closureRunIn_ = st.closureRunIn;
+    closure_ = st.closure;
+    periodicCycles_ = st.cycles;
   } else if (settings_.steadyStart) {
     try {
       storeSteadyStart();
@@ -136,11 +142,75 @@ void GaitPipeline::storeSteadyStart() {
   settings_.ik.seedQ = wm.q.row(last).transpose();
   settings_.ik.seedU = wm.u.row(last).transpose();
   settings_.ik.sagittalOffset = wm.sagittalOffset[last];
+  if (settings_.periodicStart) solvePeriodicStart();
+}
+
+// Newton on the cycle map at p0 from the run-in's state (docs/whole_body_ik.md, "Periodic
+// start"): one cycle [0, T] with the sagittal constant fixed, sampled at 0 and T only.
+void GaitPipeline::solvePeriodicStart() {
+  const int n = model_.ncoord();
+  const int tx = model_.coordinateIndex("pelvis_tx");
+  const CycleFunction cycle = [&](const Eigen::VectorXd& p, const Eigen::VectorXd& z) {
+    std::unique_ptr<GaitPlan> plan = planOf(p);
+    const double T = plan->cycleTime();
+    PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, T, stanceKnee());
+    WholeBodyIkSettings ik = runInSettings(T, 1, 1.0 / T, z.head(n), z.segment(n, n), z[2 * n]);
+    ik.sagittalPeriod = 0;
+    const WholeBodyMotion wm = solveWholeBodyMotion(model_, targets, 0.0, T, ik);
+    CycleEnds e;
+    e.start.resize(2 * n);
+    e.end.resize(2 * n);
+    e.start << wm.q.row(0).transpose(), wm.u.row(0).transpose();
+    e.end << wm.q.row(1).transpose(), wm.u.row(1).transpose();
+    PlanSample a, b;
+    plan->sample(0.0, a);
+    plan->sample(T, b);
+    if (tx >= 0) e.end[tx] -= b.cog.x() - a.cog.x();
+    return e;
+  };
+  Eigen::VectorXd scale(n);
+  std::vector<int> inert;  // the pelvis translations: the start puts the COG on its target
+  for (int c = 0; c < n; ++c) {
+    const CoordinateInfo& ci = model_.coordinates()[c];
+    scale[c] = ci.motionType == MotionType::Rotational ? 180 / M_PI : 1000;
+    if (ci.body == pelvis_ && ci.motionType != MotionType::Rotational) inert.push_back(c);
+  }
+  Eigen::VectorXd z0(2 * n + 1);
+  z0 << settings_.ik.seedQ, settings_.ik.seedU, settings_.ik.sagittalOffset;
+  PeriodicStartOptions o;
+  if (!settings_.linearStart) o.parameterStep = 0;
+  p0_ = initialParameters(planner_);
+  const PeriodicStart ps = gaitapp::solvePeriodicStart(cycle, p0_, z0, scale, inert, o);
+  settings_.ik.seedQ = ps.z.head(n);
+  settings_.ik.seedU = ps.z.segment(n, n);
+  settings_.ik.sagittalOffset = ps.z[2 * n];
+  dzdp_ = ps.dzdp;
+  closureRunIn_ = ps.closure0;
+  closure_ = ps.closure;
+  periodicCycles_ = ps.cycles;
+}
+
+WholeBodyIkSettings GaitPipeline::startSettings(const Eigen::VectorXd& p) const {
+  WholeBodyIkSettings ik = settings_.ik;
+  // The periodic start at p: the one at p0 to first order in p - p0.
+  if (dzdp_.size() > 0 && p.size() == dzdp_.cols() && p0_.size() == p.size()) {
+    const int n = model_.ncoord();
+    const Eigen::VectorXd dz = dzdp_ * (p - p0_);
+    ik.seedQ += dz.head(n);
+    ik.seedU += dz.segment(n, n);
+    ik.sagittalOffset += dz[2 * n];
+  }
+  return ik;
 }
 
 std::shared_ptr<const SteadyStart> GaitPipeline::steadyStart() const {
-  return std::make_shared<const SteadyStart>(
-      SteadyStart{settings_.ik.seedQ, settings_.ik.seedU, settings_.ik.sagittalOffset, steadyStartWarning_});
+  SteadyStart s{settings_.ik.seedQ, settings_.ik.seedU, settings_.ik.sagittalOffset, steadyStartWarning_};
+  s.p0 = p0_;
+  s.dzdp = dzdp_;
+  s.closureRunIn = closureRunIn_;
+  s.closure = closure_;
+  s.cycles = periodicCycles_;
+  return std::make_shared<const SteadyStart>(std::move(s));
 }
 
 GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& ws) const {
@@ -163,7 +233,7 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
   r.stepWidth = plan->stepWidth();
   r.stanceFraction = plan->stanceFraction();
   PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, t1, stanceKnee());
-  WholeBodyIkSettings ik = settings_.ik;
+  WholeBodyIkSettings ik = startSettings(p);
   // The run-in cycles estimate the sagittal momentum constant; the reported one keeps it fixed.
   if (settings_.adaptSagittalMomentum) {
     ik.sagittalPeriod = 0.5 * T;

@@ -24,6 +24,13 @@ struct SteadyStart {
   Eigen::VectorXd q, u;       // ncoord each: seedQ, seedU of the IK
   double sagittalOffset = 0;  // the sagittal momentum constant at that state
   std::string warning;        // "" when the run-in succeeded; else the seeds are the settings' own
+  // With PipelineSettings::periodicStart (docs/whole_body_ik.md, "Periodic start"): (q, u,
+  // sagittalOffset) is the periodic state at p0 and an evaluation at p starts from it plus
+  // dzdp (p - p0) (z = (q, u, c); empty dzdp: from it as it is).
+  Eigen::VectorXd p0;
+  Eigen::MatrixXd dzdp;       // (2 ncoord + 1) x np
+  double closureRunIn = 0, closure = 0;  // deg or mm: the cycle from the run-in's state, from (q, u, c)
+  int cycles = 0;             // IK cycles the periodic solve integrated
 };
 
 struct PipelineSettings {
@@ -43,6 +50,11 @@ struct PipelineSettings {
   // pipeline the healthy one's: the run-in is kinematics only, the same for both) instead of
   // computing it again.
   std::shared_ptr<const SteadyStart> storedSteadyStart;
+  // With steadyStart: the stored state is the periodic one at p0 (Newton on the cycle map,
+  // core/gait/periodic_start.h), and with linearStart each evaluation starts from its
+  // first-order change with p; false: the run-in's state for every p (session 6).
+  bool periodicStart = true;
+  bool linearStart = true;
   // The COG height from the legs (docs/eipm.md, "Height from the legs"): measured once when
   // the pipeline is built, on a run-in at the planner's initial p in which the carrying leg's
   // knee follows `knee` and the legs set the height; every evaluation then plans with that
@@ -93,12 +105,21 @@ class GaitPipeline {
   /// kinematics to reuse (PipelineSettings::storedSteadyStart).
   std::shared_ptr<const SteadyStart> steadyStart() const;
 
+  /// The IK settings an evaluation at p starts with: the study's, seeded with the steady start
+  /// (with PipelineSettings::linearStart, moved to first order in p - p0).
+  WholeBodyIkSettings startSettings(const Eigen::VectorXd& p) const;
+
   /// Evaluates p. Throws InputError (no plan for p) or NumericalError (the body cannot
   /// follow the plan: stage, time, quantity).
   GaitResult evaluate(const Eigen::VectorXd& p, PipelineWorkspace& ws) const;
 
  private:
   void storeSteadyStart();  // settings_.ik.seedQ, seed_u, sagittal_offset
+  void solvePeriodicStart();  // from the run-in's state: the periodic one at p0 (and dzdp_)
+  Eigen::VectorXd p0_;      // with periodicStart: where periodic_ was solved
+  Eigen::MatrixXd dzdp_;    // its change with p (empty: none)
+  double closureRunIn_ = 0, closure_ = 0;
+  int periodicCycles_ = 0;
   void measureHeightFromLegs(const Eigen::VectorXd& p0);  // height_
   std::unique_ptr<GaitPlan> planOf(const Eigen::VectorXd& p) const;  // with height_ if set
   WholeBodyIkSettings runInSettings(double T, int cycles, double rate, const Eigen::VectorXd& seedQ,

@@ -93,6 +93,8 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
                                                  {"include_passive", &s.includePassive},
                                                  {"ik.vertical_momentum_hard", &s.ik.verticalMomentumHard},
                                                  {"ik.adapt_sagittal_momentum", &s.adaptSagittalMomentum},
+                                                 {"steady.periodic", &s.periodicStart},
+                                                 {"steady.linear", &s.linearStart},
                                                  {"height.from_legs", &heightFromLegs}};
   std::vector<std::string> known;
   for (const PipelineSettingDef& d : pipelineSettingTable()) known.push_back(d.key);

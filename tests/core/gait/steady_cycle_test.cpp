@@ -1,8 +1,9 @@
-// Steady cycle (issue 17, criterion 1): with the stored steady start (PipelineSettings::
-// steadyStart, docs/whole_body_ik.md "Steady start") the normal gaits of examples/normal_gait
-// and examples/gmed_weakness end where they start: every coordinate within 0.5 deg (0.5 mm),
-// pelvis_tx within 1 mm of the stride's advance (criterion 1 asks 0.5: not yet). From rest (the
-// session-4 mode) they do not.
+// Steady cycle (issue 17, criterion 1): with the periodic start (PipelineSettings::steadyStart,
+// periodicStart, linearStart; docs/whole_body_ik.md "Steady start", "Periodic start") the normal
+// gaits of examples/normal_gait and examples/gmed_weakness end where they start: every
+// coordinate within 0.5 deg (0.5 mm) after the stride's advance, pelvis_tx included. So does a
+// cycle the GMED study's optimizer evaluates a fifth of the way to its optimum (the run-in's
+// stored state of session 6 misses it). From rest (the session-4 mode) they do not.
 #include <cmath>
 
 #include "core/gait/gait_pipeline.h"
@@ -15,22 +16,20 @@ namespace gaitapp {
 namespace {
 
 struct Mismatch {
-  double worst = 0;  // deg or mm, over every coordinate but pelvis_tx
+  double worst = 0;  // deg or mm, over every coordinate (pelvis_tx less the planned advance)
   std::string coordinate;
   double advance = 0;  // pelvis_tx's advance less the planned COG advance, mm
 };
 
-// The IK of one evaluated cycle [0, T] as the pipeline runs it, sampled at 0 and T exactly;
-// the largest start-to-end difference (pelvis_tx less the planned COG advance).
-Mismatch cycleMismatch(const test::ExampleStudy& e, bool steady) {
-  PipelineSettings ps = makePipelineSettings(e.study, {});
-  ps.steadyStart = steady;
-  ps.cycles = 1;
+// The IK of one evaluated cycle [0, T] at p as the pipeline runs it (its start settings),
+// sampled at 0 and T exactly; the largest start-to-end difference (pelvis_tx less the planned
+// COG advance).
+Mismatch cycleMismatch(const test::ExampleStudy& e, const PipelineSettings& ps, const Eigen::VectorXd& p) {
   GaitPipeline pipeline(*e.model, *e.planner, ps);
-  auto plan = e.planner->plan(e.p0);
+  auto plan = e.planner->plan(p);
   const double T = plan->cycleTime();
   PlanTargets targets(*e.model, *plan, pipeline.settings().foot, 0.0, T);
-  WholeBodyIkSettings ik = pipeline.settings().ik;
+  WholeBodyIkSettings ik = pipeline.startSettings(p);
   ik.sampleRate = 1.0 / T;
   const WholeBodyMotion wm = solveWholeBodyMotion(*e.model, targets, 0.0, T, ik);
   PlanSample a, b;
@@ -43,22 +42,27 @@ Mismatch cycleMismatch(const test::ExampleStudy& e, bool steady) {
     if (ci.name == "pelvis_tx") d -= b.cog.x() - a.cog.x();
     d *= ci.motionType == MotionType::Rotational ? 180 / M_PI : 1000;
     if (ci.name == "pelvis_tx") m.advance = d;
-    else if (std::abs(d) > m.worst) m.worst = std::abs(d), m.coordinate = ci.name;
+    if (std::abs(d) > m.worst) m.worst = std::abs(d), m.coordinate = ci.name;
   }
   return m;
 }
 
+PipelineSettings oneCycle(const test::ExampleStudy& e, bool steady, bool periodic = true) {
+  PipelineSettings ps = makePipelineSettings(e.study, {});
+  ps.steadyStart = steady;
+  ps.periodicStart = periodic;
+  ps.cycles = 1;
+  return ps;
+}
+
 void expectSteady(const std::string& example) {
   const test::ExampleStudy& e = test::exampleStudy(example);
-  const Mismatch steady = cycleMismatch(e, true), rest = cycleMismatch(e, false);
-  std::printf("%s: cycle end - start, worst coordinate: from the steady state %.3f (%s), pelvis_tx advance %+.3f mm; "
+  const Mismatch steady = cycleMismatch(e, oneCycle(e, true), e.p0), rest = cycleMismatch(e, oneCycle(e, false), e.p0);
+  std::printf("%s: cycle end - start, worst coordinate: from the periodic start %.3f (%s), pelvis_tx advance %+.3f mm; "
               "from rest %.3f (%s), %+.3f mm (deg or mm)\n",
               example.c_str(), steady.worst, steady.coordinate.c_str(), steady.advance, rest.worst,
               rest.coordinate.c_str(), rest.advance);
   EXPECT_LE(steady.worst, 0.5) << steady.coordinate;
-  // Criterion 1 asks 0.5 mm of pelvis_tx too: measured -0.85 mm (a slow drift of the pelvis
-  // against the COG, 0.75 mm with a 4-cycle seed); held here to what is reached.
-  EXPECT_LE(std::abs(steady.advance), 1.0);
   EXPECT_GT(rest.worst, 0.5) << "from rest is no longer unsteady: the test no longer tells the modes apart";
 }
 
@@ -89,6 +93,28 @@ TEST(SteadyStart, AWeakenedPipelineGivenTheHealthyOnesIsTheOneThatComputesItsOwn
 
 TEST(SteadyCycle, NormalGaitExampleEndsWhereItStarts) { expectSteady("normal_gait"); }
 TEST(SteadyCycle, GmedStudyNormalGaitEndsWhereItStarts) { expectSteady("gmed_weakness"); }
+
+// A cycle the optimizer evaluates away from p0: a fifth of the way from the GMED study's p0 to
+// the optimum it reached in session 6 (x_oto, x_hr, x_oic, v_oto, s, c_y). From the periodic
+// start moved to first order in p it closes within 0.5 deg / mm; from the run-in's state of
+// session 6 (periodicStart false) it does not. Not yet farther: a quarter of the way 0.59, the
+// optimum itself 6.6 (the change of the periodic state with p is far from linear there).
+TEST(SteadyCycle, GmedStudyCycleAwayFromP0EndsWhereItStarts) {
+  const test::ExampleStudy& e = test::exampleStudy("gmed_weakness");
+  const std::pair<const char*, double> optimum[] = {{"x_oto", -0.13824}, {"x_hr", 0.15922}, {"x_oic", 0.25364},
+                                                    {"v_oto", 1.11313}, {"s", 0.11990},    {"c_y", 0.50008}};
+  Eigen::VectorXd p = e.p0;
+  for (size_t i = 0; i < e.planner->parameters().size(); ++i)
+    for (const auto& [name, v] : optimum)
+      if (e.planner->parameters()[i].name == name) p[i] += 0.2 * (v - e.p0[i]);
+  ASSERT_NE(p, e.p0);
+  const Mismatch periodic = cycleMismatch(e, oneCycle(e, true), p), runIn = cycleMismatch(e, oneCycle(e, true, false), p);
+  std::printf("GMED study, a fifth of the way to its optimum: from the periodic start %.3f (%s), from the run-in's "
+              "state %.3f (%s) (deg or mm)\n",
+              periodic.worst, periodic.coordinate.c_str(), runIn.worst, runIn.coordinate.c_str());
+  EXPECT_LE(periodic.worst, 0.5) << periodic.coordinate;
+  EXPECT_GT(runIn.worst, 0.5) << "the run-in's state closes too: the test no longer tells the starts apart";
+}
 
 }  // namespace
 }  // namespace gaitapp
