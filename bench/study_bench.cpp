@@ -58,6 +58,21 @@ void benchGmedStudy() {
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const StudyRun one = runStudy(study, out, 1);
   const StudyRun all = cores > 1 ? runStudy(study, out, cores) : one;
+  // Issue 17, criterion 6: the same study with the session-6 start (the run-in's state for
+  // every p: <steady><periodic>false</periodic></steady>), one thread, in the same run.
+  const std::string runInStudy = (std::filesystem::temp_directory_path() / "gaitapp_bench_gmed_run_in.xml").string();
+  {
+    std::ifstream in(study);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string xml = text.str();
+    const std::string tag = "<pipeline>";
+    const size_t at = xml.find(tag);
+    if (at != std::string::npos) xml.insert(at + tag.size(), "<steady><periodic>false</periodic></steady>");
+    std::ofstream(runInStudy) << xml;
+  }
+  const StudyRun runIn = runStudy(runInStudy, out, 1);
+  std::filesystem::remove(runInStudy);
   std::filesystem::remove_all(out);
   if (!one.ok || !all.ok) {
     std::printf("GMED study: FAILED to run (%s)\n", study.c_str());
@@ -65,6 +80,10 @@ void benchGmedStudy() {
   }
   std::printf("GMED study, 1 thread: %.2f s, %ld evaluations (%.0f /s)\n", one.wall, one.evaluations,
               one.evaluations / one.wall);
+  if (runIn.ok)
+    std::printf("GMED study, 1 thread, the run-in's start (session 6): %.2f s, %ld evaluations; periodic / run-in = "
+                "%.2f (goal <= 1.5)\n",
+                runIn.wall, runIn.evaluations, one.wall / runIn.wall);
   std::printf("%-44s %10.2f s    goal %8.1f s   %s   (stretch goal 5 s: %s)   speed-up over 1 thread %.2fx\n",
               ("GMED study, " + std::to_string(cores) + " threads, no video").c_str(), all.wall, 20.0,
               all.wall <= 20.0 ? "met " : "MISSED", all.wall <= 5.0 ? "met" : "missed", one.wall / all.wall);
