@@ -84,10 +84,11 @@ void expectExampleCriteria(const std::string& gold, bool normalCadence) {
   // Session 7: examples/normal_gait walks at 119 steps/min (step 0.56 m; the GMED study keeps
   // 0.52 m and 131 steps/min, docs/results.md "Cadence and frontal momentum").
   if (normalCadence) EXPECT_TRUE(criterion(rows, "cadence")["met"].get<bool>());
-  // Criterion 1 on examples/normal_gait since session 7: the reported cycle closes within
-  // 0.5 deg / 0.5 mm on every coordinate (0.40 mm, pelvis_tx; the GMED study's normal gait:
-  // 0.86 mm, its optimum's cycle 8.8 mm: not met there).
-  if (normalCadence) EXPECT_TRUE(criterion(rows, "closure_worst")["met"].get<bool>());
+  // Criterion 1 on both normal gaits: the reported cycle closes within 0.5 deg / 0.5 mm on every
+  // coordinate, since the periodic start (docs/whole_body_ik.md 4b) also on the GMED study's
+  // (0.86 mm pelvis_tx -> 0.12 deg ankle_angle_r; examples/normal_gait 0.40 -> 0.27; the GMED optimum's
+  // cycle 6.6: not met).
+  EXPECT_TRUE(criterion(rows, "closure_worst")["met"].get<bool>()) << m["closure"]["worst"];
 }
 
 TEST(CompareCommand, NormalGaitExampleCriteria) { expectExampleCriteria("normal_gait", true); }
