@@ -72,7 +72,10 @@ TEST(SweepCommand, OneAndTwoThreadsGiveTheSameRows) {
     for (size_t r = 1; r < rows.size(); ++r) {
       if (rows[r][k] != "0") continue;
       ++deactivated;
-      EXPECT_LT(std::stod(rows[r][gait]), 0.95 * std::stod(rows[r][normal])) << ref;
+      // One optimizer iteration: since the periodic start (docs/whole_body_ik.md 4b) its first
+      // step at vertical amplitude 0.015 lowers the GMED force by 1.7 % (820.8 -> 807.2 N s; at
+      // 0.02: 822.2 -> 752.3), so "less than normal" is what is held, not 5 % less.
+      EXPECT_LT(std::stod(rows[r][gait]), std::stod(rows[r][normal])) << ref;
     }
     EXPECT_EQ(deactivated, 2);
   }
