@@ -102,14 +102,18 @@ namespace gaitapp::app {
 // `gaitapp so`: OpenSim-compatible static optimization files.
 int runSo(Registry& registry, const std::vector<std::string>& args) {
   Options o("so", {{"model"}, {"coordinates"}, {"speeds"}, {"accelerations"}, {"external-loads"}, {"actuators"},
-                   {"lowpass"}, {"start"}, {"end"}, {"activation-exponent"}, {"include-passive", false}, {"out"}},
+                   {"lowpass"}, {"start"}, {"end"}, {"activation-exponent"}, {"include-passive", false}, {"tendon"}, {"out"}},
             args);
   if (!o.positional().empty()) throw UsageError("so: unexpected argument '" + o.positional()[0] + "'");
+  const std::string tendon = o.get("tendon", "rigid");
+  if (tendon != "rigid" && tendon != "compliant")
+    throw UsageError("so: --tendon must be rigid or compliant, got '" + tendon + "'");
   auto model = loadModel(o.require("model"), registry);
   const KinematicsOptions k = kinematicsOptions(o);
   SoOptions so;
   so.activationExponent = o.getDouble("activation-exponent", 2.0);
   so.includePassive = o.has("include-passive");
+  so.tendon = tendon == "compliant" ? SoTendon::Compliant : SoTendon::Rigid;
   // Everything is read and checked before the output folder is touched.
   TrialInputs in;
   readTrialInputs(*model, k, externalLoadsFile(o, "so"), in);
@@ -131,6 +135,21 @@ int runSo(Registry& registry, const std::vector<std::string>& args) {
   AtomicFileSet files;
   writeStorage(staticOptimizationTable(r, "activation"), out.file(base + "activation.sto"), files);
   writeStorage(staticOptimizationTable(r, "force"), out.file(base + "force.sto"), files);
+  if (so.tendon == SoTendon::Compliant) {
+    // The equilibrium fiber lengths (rigid-tendon ones for the muscles the file makes rigid).
+    Table fl;
+    fl.name = "FiberLength";
+    fl.labels = r.muscleNames;
+    fl.time = r.time;
+    fl.data = r.fiberLength;
+    fl.header["inDegrees"] = "no";
+    fl.comments = {"Fiber lengths (m) of static optimization with compliant tendons.", ""};
+    writeStorage(fl, out.file(base + "fiber_length.sto"), files);
+    std::printf("compliant tendons: %d muscles in fiber-tendon equilibrium, %.2f QP solves per frame, "
+                "max equilibrium residual %.1e F0\n",
+                r.compliantMuscles, m.nframe() ? double(r.tendonIterations) / m.nframe() : 0.0,
+                r.maxEquilibriumResidual);
+  }
   files.commit();
   std::printf("wrote %s and %s (%d frames, %zu infeasible)\n", out.file(base + "activation.sto").c_str(),
               out.file(base + "force.sto").c_str(), m.nframe(), r.issues.size());

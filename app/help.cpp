@@ -119,11 +119,15 @@ const std::map<std::string, CommandHelp>& commandHelp() {
        {"static optimization: muscle forces from a motion (OpenSim-compatible files)",
         "usage: gaitapp so --model M --coordinates FILE [--speeds F --accelerations F] [--lowpass HZ]\n"
         "                  [--external-loads XML] [--actuators XML] [--activation-exponent P]\n"
-        "                  [--include-passive] [--start T] [--end T] --out DIR\n\n"
+        "                  [--include-passive] [--tendon rigid|compliant] [--start T] [--end T] --out DIR\n\n"
         "Per frame: minimize sum a^P over muscles and actuator controls subject to the\n"
         "inverse-dynamics torques of every unlocked coordinate and the activation/control bounds.\n"
         "Muscle force = a * (rigid-tendon force at full activation) as OpenSim does;\n"
         "--include-passive adds the passive fiber force (the paper's F_min..F_max bounds).\n"
+        "--tendon compliant puts every muscle whose model has a compliant tendon\n"
+        "(Millard2012EquilibriumMuscle with ignore_tendon_compliance false) in fiber-tendon\n"
+        "equilibrium at each frame (passive fiber force included; the rest get passive + a * max),\n"
+        "and also writes _fiber_length.sto. Default rigid (OpenSim's StaticOptimization).\n"
         "  --actuators XML   OpenSim ForceSet of CoordinateActuator/PointActuator/TorqueActuator\n"
         "  --out DIR         writes DIR/<model>_StaticOptimization_activation.sto and _force.sto\n"
         "Frames that cannot be met are reported (time, coordinate, shortfall); exit status 3.\n"}},

@@ -10,6 +10,10 @@ double MuscleModel::equilibriumFiberLength(double, double, double) const {
   throw InternalError("MuscleModel::equilibriumFiberLength", typeName(), "this muscle model has no fiber state");
 }
 
+TendonEquilibrium MuscleModel::tendonEquilibrium(double, double, double, double) const {
+  throw InternalError("MuscleModel::tendonEquilibrium", typeName(), "this muscle model has no compliant tendon");
+}
+
 FiberState MuscleModel::fiberState(double, double, double, double) const {
   throw InternalError("MuscleModel::fiberState", typeName(), "this muscle model has no fiber state");
 }

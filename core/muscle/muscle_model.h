@@ -41,6 +41,18 @@ struct FiberState {
   double fiberActivePower = 0, fiberPassivePower = 0, tendonPower = 0, musclePower = 0;
 };
 
+/// A compliant-tendon muscle in fiber-tendon equilibrium at activation a, for static
+/// optimization with compliant tendons (docs/static_optimization.md, "Compliant tendons").
+struct TendonEquilibrium {
+  double force = 0;          // tendon force = fiber force along the tendon, N
+  double dForceDa = 0;       // dF/da by implicit differentiation of the equilibrium, N
+  double fiberLength = 0;    // m
+  double fiberVelocity = 0;  // m/s: the rigid-tendon estimate, held fixed (not a function of a)
+  double residual = 0;       // fiber force along the tendon - tendon force at fiberLength, N
+  bool atMinFiberLength = false;  // no root: the fiber sits at its minimum length (dF/da = 0)
+  int iterations = 0;        // safeguarded Newton iterations
+};
+
 class MuscleModel {
  public:
   virtual ~MuscleModel() = default;
@@ -60,6 +72,13 @@ class MuscleModel {
   /// dlM/dt (m/s) from the fiber-tendon equilibrium at activation a.
   virtual double fiberVelocity(double lMT, double vMT, double activation,
                                double fiberLength) const = 0;
+
+  // --- Compliant tendon in static optimization; models without it answer false ---
+  virtual bool hasCompliantTendon() const { return false; }
+  /// Fiber-tendon equilibrium at musculotendon length lMT (m), lengthening speed vMT (m/s)
+  /// and activation a. fiberLengthGuess (m, <= 0: none) only seeds the root search.
+  virtual TendonEquilibrium tendonEquilibrium(double lMT, double vMT, double activation,
+                                              double fiberLengthGuess) const;
 
   // --- Fiber state (OpenSim's MuscleAnalysis); models without it answer false ---
   virtual bool hasFiberState() const { return false; }

@@ -1,5 +1,6 @@
 #include "core/so/static_optimization.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -7,6 +8,10 @@ namespace gaitapp {
 
 std::string SoIssue::describe() const {
   std::ostringstream os;
+  if (!note.empty()) {
+    os << "static optimization at t=" << time << " s: " << note;
+    return os.str();
+  }
   os << "static optimization at t=" << time << " s: coordinate " << coordinate << " short by " << shortfall;
   return os.str();
 }
@@ -58,6 +63,14 @@ StaticOptimizer::StaticOptimizer(const Model& model, std::vector<BoundActuator> 
     ub_[nm + k] = actuators_[k].spec.maxControl;
   }
   x0_ = x_;
+  compliant_.assign(nm, 0);
+  if (options_.tendon == SoTendon::Compliant)
+    for (int m = 0; m < nm; ++m)
+      compliant_[m] = model.muscles()[m].appliesForce && model.muscles()[m].model->hasCompliantTendon();
+  force_ = Eigen::VectorXd::Zero(nm);
+  guess_ = Eigen::VectorXd::Constant(nm, -1.0);
+  frame_.fiberLength = Eigen::VectorXd::Zero(nm);
+  frame_.equilibriumResidual = Eigen::VectorXd::Zero(nm);
   frame_.activation.resize(nm);
   frame_.muscleForce.resize(nm);
   frame_.control.resize(na);
@@ -66,21 +79,82 @@ StaticOptimizer::StaticOptimizer(const Model& model, std::vector<BoundActuator> 
 
 const SoFrame& StaticOptimizer::solveFrame(double time, const Eigen::VectorXd& udot, const std::vector<BodyLoad>& loads) {
   const int nm = model_.nmuscle(), na = static_cast<int>(actuators_.size());
+  const bool compliantRun = options_.tendon == SoTendon::Compliant;
   // Geometry, muscle force capacity, actuator moment arms and the torques to supply.
   computeMusclePaths(model_, data_, paths_);
   for (int m = 0; m < nm; ++m) {
     const MuscleInfo& mi = model_.muscles()[m];
+    frame_.equilibriumResidual[m] = 0;
     if (!mi.appliesForce) {
       fopt_[m] = passive_[m] = 0;
+      frame_.fiberLength[m] = 0;
       continue;
     }
+    // The rigid-tendon capacity; for a compliant muscle it is the first linearization.
     RigidTendonForce f = mi.model->rigidTendonForce(paths_.length[m], paths_.speed[m]);
     const double k = options_.muscleForceScale.empty() ? 1.0 : options_.muscleForceScale[m];
     fopt_[m] = k * f.activeMax;
-    passive_[m] = options_.includePassive ? k * f.passive : 0.0;
+    passive_[m] = (options_.includePassive || compliantRun) ? k * f.passive : 0.0;
+    frame_.fiberLength[m] = f.fiberLength;
   }
   actuatorMomentArms(model_, data_, actuators_, actData_, G_);
   inverseDynamics(model_, data_, id_, udot, loads, frame_.tau);
+  // Compliant tendons: F(a) is nonlinear; solve the QP linearized at the last activations
+  // (first: the previous frame's) until the activations and the true torque balance settle
+  // (docs/static_optimization.md).
+  frame_.tendonIterations = 1;
+  frame_.tendonConverged = true;
+  if (!compliantRun) {
+    solveQp(time);
+    for (int m = 0; m < nm; ++m) force_[m] = passive_[m] + x_[m] * fopt_[m];
+  } else {
+    frame_.tendonConverged = false;
+    frame_.tendonIterations = 0;
+    double tauScale = 1;
+    for (int j : rows_) tauScale = std::max(tauScale, 1 + std::abs(frame_.tau[j]));
+    evaluateCompliant();
+    Eigen::VectorXd prev(x_.size());
+    while (frame_.tendonIterations < options_.maxTendonIterations) {
+      prev = x_;
+      solveQp(time);
+      ++frame_.tendonIterations;
+      evaluateCompliant();
+      const double step = (x_ - prev).cwiseAbs().maxCoeff();
+      // A linearization can be infeasible where the true F(a) is not (a muscle near full
+      // activation); the next one, about the least-squares compromise, may not be. An
+      // infeasible fixed point is reported as the frame's infeasibility.
+      if (!qp_.status().converged()) {
+        if (step <= options_.tendonTolerance) break;
+        continue;
+      }
+      double residual = 0;
+      for (int j : rows_) {
+        double g = frame_.tau[j];
+        for (int m = 0; m < nm; ++m) g -= paths_.momentArm(m, j) * force_[m];
+        for (int k = 0; k < na; ++k) g -= G_(j, k) * x_[nm + k];
+        residual = std::max(residual, std::abs(g));
+      }
+      if (step <= options_.tendonTolerance && residual <= options_.tendonTolerance * tauScale) {
+        frame_.tendonConverged = true;
+        break;
+      }
+    }
+  }
+  frame_.status = qp_.status();
+  frame_.time = time;
+  for (int m = 0; m < nm; ++m) {
+    frame_.activation[m] = x_[m];
+    frame_.muscleForce[m] = force_[m];
+  }
+  for (int k = 0; k < na; ++k) {
+    frame_.control[k] = x_[nm + k];
+    frame_.actuatorForce[k] = x_[nm + k] * actuators_[k].spec.optimalForce;
+  }
+  return frame_;
+}
+
+void StaticOptimizer::solveQp(double time) {
+  const int nm = model_.nmuscle(), na = static_cast<int>(actuators_.size());
   for (int i = 0; i < static_cast<int>(rows_.size()); ++i) {
     const int j = rows_[i];
     double passiveTorque = 0;
@@ -109,22 +183,31 @@ const SoFrame& StaticOptimizer::solveFrame(double time, const Eigen::VectorXd& u
       if ((x_ - prev).cwiseAbs().maxCoeff() < 1e-10) break;
     }
   }
-  frame_.status = qp_.status();
-  frame_.time = time;
-  for (int m = 0; m < nm; ++m) {
-    frame_.activation[m] = x_[m];
-    frame_.muscleForce[m] = passive_[m] + x_[m] * fopt_[m];
+}
+
+// F_m(a) ~ F_m(x_m) + dF/da (a - x_m): the QP's slope fopt_ and offset passive_; force_ = F(x_).
+void StaticOptimizer::evaluateCompliant() {
+  for (int m = 0; m < model_.nmuscle(); ++m) {
+    if (!compliant_[m]) {
+      force_[m] = passive_[m] + x_[m] * fopt_[m];  // linear: exact
+      continue;
+    }
+    const TendonEquilibrium e =
+        model_.muscles()[m].model->tendonEquilibrium(paths_.length[m], paths_.speed[m], x_[m], guess_[m]);
+    const double k = options_.muscleForceScale.empty() ? 1.0 : options_.muscleForceScale[m];
+    guess_[m] = e.fiberLength;
+    force_[m] = k * e.force;
+    fopt_[m] = k * e.dForceDa;
+    passive_[m] = k * (e.force - e.dForceDa * x_[m]);
+    frame_.fiberLength[m] = e.fiberLength;
+    frame_.equilibriumResidual[m] = k * e.residual;
   }
-  for (int k = 0; k < na; ++k) {
-    frame_.control[k] = x_[nm + k];
-    frame_.actuatorForce[k] = x_[nm + k] * actuators_[k].spec.optimalForce;
-  }
-  return frame_;
 }
 
 void StaticOptimizer::resetWarmStart() {
   qp_.resetWarmStart();
   x_ = x0_;
+  guess_.setConstant(-1.0);
 }
 
 Eigen::VectorXd StaticOptimizer::suppliedGeneralizedForce() const {
@@ -144,6 +227,10 @@ SoResult runStaticOptimization(const Model& model, const Motion& motion, const B
   r.activation.resize(motion.nframe(), nm + na);
   r.force.resize(motion.nframe(), nm + na);
   r.tau.resize(motion.nframe(), model.ncoord());
+  r.fiberLength.resize(motion.nframe(), nm);
+  for (int m = 0; m < nm; ++m)
+    r.compliantMuscles += options.tendon == SoTendon::Compliant && model.muscles()[m].appliesForce &&
+                          model.muscles()[m].model->hasCompliantTendon();
   std::vector<BodyLoad> bl;
   for (int f = 0; f < motion.nframe(); ++f) {
     setCoordinatesAndSpeeds(model, so.data(), motion.q.row(f).transpose(), motion.u.row(f).transpose());
@@ -152,6 +239,17 @@ SoResult runStaticOptimization(const Model& model, const Motion& motion, const B
     r.activation.row(f) << fr.activation.transpose(), fr.control.transpose();
     r.force.row(f) << fr.muscleForce.transpose(), fr.actuatorForce.transpose();
     r.tau.row(f) = fr.tau.transpose();
+    r.fiberLength.row(f) = fr.fiberLength.transpose();
+    r.tendonIterations += fr.tendonIterations;
+    for (int m = 0; m < nm; ++m)
+      r.maxEquilibriumResidual = std::max(r.maxEquilibriumResidual,
+          std::abs(fr.equilibriumResidual[m]) / model.muscles()[m].model->params().maxIsometricForce);
+    if (fr.status.converged() && !fr.tendonConverged) {
+      SoIssue issue;
+      issue.time = motion.time[f];
+      issue.note = "the compliant-tendon linearizations did not converge";
+      r.issues.push_back(issue);
+    }
     if (fr.status.converged()) {
       r.maxEqualityResidual = std::max(r.maxEqualityResidual, fr.status.equalityResidual);
     } else {

@@ -18,12 +18,23 @@
 
 namespace gaitapp {
 
+/// How muscle force depends on activation in SO (docs/static_optimization.md).
+enum class SoTendon {
+  Rigid,      // OpenSim's StaticOptimization: F = a activeMax (+ passive with includePassive)
+  Compliant,  // each compliant-tendon muscle in fiber-tendon equilibrium, F(a) nonlinear,
+              // passive fiber force included; muscles the file makes rigid: passive + a activeMax
+};
+
 struct SoOptions {
   double activationExponent = 2;  // p: 2 is the QP; other p by iteratively reweighted QPs
   bool includePassive = false;    // true: F = passive + a*activeMax (paper's F_min..F_max)
   std::vector<int> drivenCoordinates;  // rows; empty = every unlocked independent coordinate
   int maxReweightIterations = 50;      // p != 2 only
   std::vector<double> muscleForceScale;  // nmuscle force scale (weakness: F0 x k); empty = 1
+  SoTendon tendon = SoTendon::Rigid;
+  int maxTendonIterations = 50;       // compliant: sequential linearizations of F(a) per frame
+  double tendonTolerance = 1e-10;     // compliant: stop when max |da| and the true torque
+                                      // residual / (1 + |tau|_inf) are below this
 };
 
 /// One frame's solution.
@@ -34,6 +45,10 @@ struct SoFrame {
   Eigen::VectorXd control;         // nact, -
   Eigen::VectorXd actuatorForce;   // nact, control * optimal force, N or N m
   Eigen::VectorXd tau;             // ncoord, inverse-dynamics generalized forces, N m or N
+  Eigen::VectorXd fiberLength;     // nmuscle, m: equilibrium (compliant) or rigid-tendon fiber length
+  Eigen::VectorXd equilibriumResidual;  // nmuscle, N: fiber force along tendon - tendon force (compliant only, else 0)
+  int tendonIterations = 0;        // compliant: linearizations (QP solves) this frame
+  bool tendonConverged = true;     // compliant: the linearizations met tendonTolerance
   QpStatus status;
 };
 
@@ -42,6 +57,7 @@ struct SoIssue {
   double time = 0;
   std::string coordinate;
   double shortfall = 0;  // N m or N: tau - what the actuators can supply
+  std::string note;      // set instead of coordinate/shortfall for other failures
   std::string describe() const;
 };
 
@@ -79,6 +95,10 @@ class StaticOptimizer {
   Eigen::MatrixXd G_;           // ncoord x nact actuator generalized forces per unit control
   Eigen::MatrixXd A_;           // nrow x (nmuscle + nact)
   Eigen::VectorXd b_, w_, c_, lb_, ub_, x_, x0_, fopt_, passive_;
+  std::vector<char> compliant_;       // nmuscle: in fiber-tendon equilibrium this run
+  Eigen::VectorXd force_, guess_;     // nmuscle: F at x_, N; last equilibrium fiber length, m
+  void solveQp(double time);          // fills A_, b_ from fopt_, passive_ and solves (p != 2: reweighted)
+  void evaluateCompliant();           // F(x_), dF/da at x_ for compliant muscles -> fopt_, passive_, force_
   SoFrame frame_;
 };
 
@@ -88,8 +108,12 @@ struct SoResult {
   Eigen::MatrixXd activation;   // nframe x (nmuscle + nact): activations, then controls
   Eigen::MatrixXd force;        // nframe x (nmuscle + nact): N (muscles), N or N m (actuators)
   Eigen::MatrixXd tau;          // nframe x ncoord
-  std::vector<SoIssue> issues;  // infeasible frames
+  Eigen::MatrixXd fiberLength;  // nframe x nmuscle, m
+  std::vector<SoIssue> issues;  // infeasible frames (and, compliant, frames whose linearizations did not converge)
   double maxEqualityResidual = 0;  // over feasible frames, N m or N
+  double maxEquilibriumResidual = 0;  // compliant: max |fiber force along tendon - tendon force| / F0
+  int compliantMuscles = 0;           // muscles in fiber-tendon equilibrium
+  int tendonIterations = 0;           // compliant: QP solves over all frames
 };
 
 /// Runs static optimization over a motion (loads may be null).

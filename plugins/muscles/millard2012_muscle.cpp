@@ -23,6 +23,7 @@ Millard2012Muscle::Millard2012Muscle(const ForceSpec& spec) {
   activation_.minActivation = r.inRange("minimum_activation", 0.01, 0, false, 1, true);
   useActivationDynamics_ = !p.getBool("ignore_activation_dynamics", false);
   const bool rigidTendon = p.getBool("ignore_tendon_compliance", false);
+  rigidTendon_ = rigidTendon;
   hill_ = readHillParameters(spec, activation_.minActivation);
   damping_ = r.nonNegative("fiber_damping", 0.1);
   if (damping_ < kMinDamping) damping_ = 0;

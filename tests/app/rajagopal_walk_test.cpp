@@ -3,6 +3,7 @@
 // golden files by tools/make_rajagopal_walk_golden.py in tests/data/rajagopal_walk/ (every 6th
 // frame of the 238).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,7 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include "core/io/actuator_set.h"
 #include "core/io/table.h"
+#include "core/setup/tool_output.h"
+#include "core/so/static_optimization.h"
 #include "core/model/model.h"
 #include "max_error.h"
 #include "test_support.h"
@@ -127,6 +131,131 @@ TEST(RajagopalWalk, StaticOptimizationMatchesOpenSim) {
   }
   std::cout << "residuals vs OpenSim's ID: " << worstResidual << "\n";
   EXPECT_TRUE(worstResidual.within(1e-5));
+  fs::remove_all(out);
+}
+
+
+// Static optimization with compliant tendons (--tendon compliant) on the same trial: every
+// frame meets the inverse dynamics with the true (nonlinear) muscle forces, each compliant
+// muscle's fiber is in equilibrium with its tendon at the solution, dF/da equals a central
+// difference, and the activations and time per frame are printed against rigid tendons.
+TEST(RajagopalWalk, CompliantTendonStaticOptimization) {
+  GAITAPP_REQUIRE_SHARED(models, "reference/opensim-models/models/Rajagopal2016.osim");
+  GAITAPP_REQUIRE_SHARED(trial, "reference/opensim-models/data/rajagopal2016_walk");
+  const std::string out = test::tempDir("rajagopal_so_compliant");
+  auto model = loadModel(models, test::builtinRegistry());
+  KinematicsOptions k;
+  k.coordinatesFile = trial + "/coordinates.mot";
+  k.lowpassHz = 6;
+  TrialInputs in;
+  readTrialInputs(*model, k, loadsFile(trial, out), in);
+  std::vector<ActuatorSpec> specs = modelCoordinateActuators(*model);
+  for (const ActuatorSpec& a : readActuatorSet(kGolden + "/residual_actuators.xml")) specs.push_back(a);
+  const std::vector<BoundActuator> acts = bindActuators(*model, specs);
+  SoOptions rigidOptions, passiveOptions, compliantOptions;
+  passiveOptions.includePassive = true;
+  compliantOptions.tendon = SoTendon::Compliant;
+  StaticOptimizer rigid(*model, acts, rigidOptions), passive(*model, acts, passiveOptions),
+      compliant(*model, acts, compliantOptions);
+  const Motion& mo = in.motion;
+  const int nm = model->nmuscle();
+  int ncompliant = 0;
+  for (int m = 0; m < nm; ++m) ncompliant += model->muscles()[m].model->hasCompliantTendon();
+  EXPECT_EQ(ncompliant, 46);
+  using Clock = std::chrono::steady_clock;
+  double tRigid = 0, tCompliant = 0;
+  int qps = 0, maxQps = 0, infeasible = 0, rigidInfeasible = 0;
+  double worstShortfall = 0;
+  std::string worstShortfallAt;
+  test::MaxError balance, equilibrium, equilibriumRel, slope, daRigid, daPassive;
+  Eigen::VectorXd sqRigid = Eigen::VectorXd::Zero(nm), lnRigid = sqRigid, lnCompliant = sqRigid;
+  std::vector<BodyLoad> bl;
+  for (int f = 0; f < mo.nframe(); ++f) {
+    const Eigen::VectorXd q = mo.q.row(f).transpose(), u = mo.u.row(f).transpose(), ud = mo.udot.row(f).transpose();
+    auto solve = [&](StaticOptimizer& so) -> const SoFrame& {
+      setCoordinatesAndSpeeds(*model, so.data(), q, u);
+      sampleBodyLoads(*model, so.data(), *in.loadsOrNull(), mo.time[f], bl);
+      return so.solveFrame(mo.time[f], ud, bl);
+    };
+    const auto t0 = Clock::now();
+    const SoFrame& fr = solve(rigid);
+    const auto t1 = Clock::now();
+    const SoFrame& fc = solve(compliant);
+    const auto t2 = Clock::now();
+    const SoFrame& fp = solve(passive);
+    tRigid += std::chrono::duration<double>(t1 - t0).count();
+    tCompliant += std::chrono::duration<double>(t2 - t1).count();
+    const std::string when = "t = " + std::to_string(mo.time[f]);
+    if (!fc.status.converged()) {
+      // Reported, not met: the muscles cannot supply tau within a <= 1 (see the docs).
+      Eigen::Index j = 0;
+      const double s = fc.status.shortfall.cwiseAbs().maxCoeff(&j);
+      if (s > worstShortfall) {
+        worstShortfall = s;
+        worstShortfallAt = model->coordinates()[compliant.rows()[j]].name + " " + when;
+      }
+      ++infeasible;
+      if (!fr.status.converged()) ++rigidInfeasible;
+      continue;
+    }
+    ASSERT_TRUE(fc.tendonConverged) << when;
+    qps += fc.tendonIterations;
+    maxQps = std::max(maxQps, fc.tendonIterations);
+    // sum r F(a) + G c = tau on every driven row, with F the solved equilibrium forces.
+    const Eigen::VectorXd supplied = compliant.suppliedGeneralizedForce();
+    double tauMax = 0;
+    for (int j : compliant.rows()) tauMax = std::max(tauMax, std::abs(fc.tau[j]));
+    for (int j : compliant.rows())
+      balance.add((supplied[j] - fc.tau[j]) / (1 + tauMax), [&] { return model->coordinates()[j].name + " " + when; });
+    for (int m = 0; m < nm; ++m) {
+      const MuscleModel& mm = *model->muscles()[m].model;
+      const double f0 = mm.params().maxIsometricForce;
+      const double da = fc.activation[m] - fr.activation[m];
+      daRigid.add(da, [&] { return model->muscles()[m].name + " " + when; });
+      daPassive.add(fc.activation[m] - fp.activation[m], [&] { return model->muscles()[m].name + " " + when; });
+      sqRigid[m] += da * da;
+      lnRigid[m] += fr.fiberLength[m] / mm.params().optimalFiberLength;
+      lnCompliant[m] += fc.fiberLength[m] / mm.params().optimalFiberLength;
+      if (!mm.hasCompliantTendon()) continue;
+      equilibrium.add(fc.equilibriumResidual[m] / f0, [&] { return model->muscles()[m].name + " " + when; });
+      equilibriumRel.add(fc.equilibriumResidual[m] / std::max(fc.muscleForce[m], 1e-3 * f0),
+                         [&] { return model->muscles()[m].name + " " + when; });
+      if (f % 20 == 0) {
+        // dF/da at the solution against a central difference of the solved F(a).
+        const double l = compliant.paths().length[m], v = compliant.paths().speed[m], a = fc.activation[m];
+        const TendonEquilibrium e = mm.tendonEquilibrium(l, v, a, -1);
+        EXPECT_NEAR(e.force, fc.muscleForce[m], 1e-9 * f0) << model->muscles()[m].name << " " << when;
+        EXPECT_NEAR(e.fiberLength, fc.fiberLength[m], 1e-12) << model->muscles()[m].name << " " << when;
+        const double h = 1e-6;
+        const double fd = (mm.tendonEquilibrium(l, v, a + h, -1).force - mm.tendonEquilibrium(l, v, a - h, -1).force) / (2 * h);
+        slope.add((e.dForceDa - fd) / f0, [&] { return model->muscles()[m].name + " " + when; });
+      }
+    }
+  }
+  int worstMuscle = 0;
+  sqRigid.maxCoeff(&worstMuscle);
+  const int nf = mo.nframe();
+  std::cout << "Rajagopal walk SO, compliant tendons (" << ncompliant << " muscles), " << nf << " frames:\n"
+            << "  infeasible frames " << infeasible << " (rigid-tendon SO infeasible at " << rigidInfeasible
+            << " of them), worst shortfall " << worstShortfall << " N m at " << worstShortfallAt << "\n"
+            << "  feasible frames: sum rF + G c - tau / (1 + |tau|) " << balance << "\n"
+            << "  equilibrium residual / F0 " << equilibrium << ", / max(F, 1e-3 F0) " << equilibriumRel << "\n"
+            << "  dF/da - central difference / F0 " << slope << "\n"
+            << "  activation compliant - rigid: max " << daRigid << "; worst RMS "
+            << std::sqrt(sqRigid[worstMuscle] / nf) << " (" << model->muscles()[worstMuscle].name
+            << ": mean fiber length / l0 rigid " << lnRigid[worstMuscle] / nf << ", compliant "
+            << lnCompliant[worstMuscle] / nf << ")\n"
+            << "  activation compliant - rigid with passive: max " << daPassive << "\n"
+            << "  QP solves per frame " << double(qps) / nf << " (max " << maxQps << ")\n"
+            << "  time per frame: rigid " << 1e3 * tRigid / nf << " ms, compliant " << 1e3 * tCompliant / nf
+            << " ms, ratio " << tCompliant / tRigid << "\n";
+  EXPECT_EQ(nf, 238);
+  EXPECT_TRUE(balance.within(1e-9));
+  EXPECT_TRUE(equilibrium.within(1e-12));
+  EXPECT_TRUE(equilibriumRel.within(1e-9));
+  EXPECT_TRUE(slope.within(1e-6));
+  // Tendon compliance and passive force do move the solution (not a no-op option).
+  EXPECT_GT(daRigid.value(), 0.01);
   fs::remove_all(out);
 }
 
