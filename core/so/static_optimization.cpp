@@ -68,6 +68,9 @@ StaticOptimizer::StaticOptimizer(const Model& model, std::vector<BoundActuator> 
     for (int m = 0; m < nm; ++m)
       compliant_[m] = model.muscles()[m].appliesForce && model.muscles()[m].model->hasCompliantTendon();
   force_ = Eigen::VectorXd::Zero(nm);
+  slope_ = prevSlope_ = prevX_ = curvature_ = Eigen::VectorXd::Zero(nm);
+  hessW_ = Eigen::VectorXd::Ones(n);
+  hessC_ = Eigen::VectorXd::Zero(n);
   guess_ = Eigen::VectorXd::Constant(nm, -1.0);
   frame_.fiberLength = Eigen::VectorXd::Zero(nm);
   frame_.equilibriumResidual = Eigen::VectorXd::Zero(nm);
@@ -104,8 +107,8 @@ const SoFrame& StaticOptimizer::solveFrame(double time, const Eigen::VectorXd& u
   // (docs/static_optimization.md).
   frame_.tendonIterations = 1;
   frame_.tendonConverged = true;
-  if (!compliantRun) {
-    solveQp(time);
+  if (std::find(compliant_.begin(), compliant_.end(), 1) == compliant_.end()) {
+    solveQp(time);  // rigid tendons (with the passive force when compliant was asked for)
     for (int m = 0; m < nm; ++m) force_[m] = passive_[m] + x_[m] * fopt_[m];
   } else {
     frame_.tendonConverged = false;
@@ -113,13 +116,18 @@ const SoFrame& StaticOptimizer::solveFrame(double time, const Eigen::VectorXd& u
     double tauScale = 1;
     for (int j : rows_) tauScale = std::max(tauScale, 1 + std::abs(frame_.tau[j]));
     evaluateCompliant();
+    curvature_.setZero();
+    hessW_.setOnes();
+    hessC_.setZero();
     Eigen::VectorXd prev(x_.size());
     while (frame_.tendonIterations < options_.maxTendonIterations) {
       prev = x_;
+      prevSlope_ = slope_;
       solveQp(time);
       ++frame_.tendonIterations;
       evaluateCompliant();
       const double step = (x_ - prev).cwiseAbs().maxCoeff();
+      updateCurvature(prev);
       // A linearization can be infeasible where the true F(a) is not (a muscle near full
       // activation); the next one, about the least-squares compromise, may not be. An
       // infeasible fixed point is reported as the frame's infeasibility.
@@ -172,8 +180,13 @@ void StaticOptimizer::solveQp(double time) {
 
   // Objective sum x^p: p = 2 is one QP; otherwise reweighted QPs w_i = (p/2) x_i^(p-2).
   const double p = options_.activationExponent;
-  w_.setOnes();
-  c_.setZero();
+  if (options_.tendon == SoTendon::Compliant && p == 2.0) {
+    w_ = hessW_;
+    c_ = hessC_;
+  } else {
+    w_.setOnes();
+    c_.setZero();
+  }
   qp_.solve(w_, c_, A_, b_, lb_, ub_, x_);
   if (p != 2.0) {
     for (int it = 0; it < options_.maxReweightIterations && qp_.status().converged(); ++it) {
@@ -198,9 +211,30 @@ void StaticOptimizer::evaluateCompliant() {
     guess_[m] = e.fiberLength;
     force_[m] = k * e.force;
     fopt_[m] = k * e.dForceDa;
+    slope_[m] = fopt_[m];
     passive_[m] = k * (e.force - e.dForceDa * x_[m]);
     frame_.fiberLength[m] = e.fiberLength;
     frame_.equilibriumResidual[m] = k * e.residual;
+  }
+}
+
+// Newton-SQP: the Hessian of the Lagrangian 1/2 |x|^2 - lambda'(R'F(a) + G c - tau) in a_m is
+// 1 - (R lambda)_m F_m''(a_m); F'' from the secant of the exact slopes of the last two
+// linearizations. The QP about a^k, 1/2 H (x - a^k)^2 + a^k (x - a^k), has w = H and
+// c = a^k (1 - H); its fixed point is unchanged (stationarity x = A'lambda at x = a^k).
+void StaticOptimizer::updateCurvature(const Eigen::VectorXd& prevX) {
+  const int nm = model_.nmuscle();
+  const Eigen::VectorXd& lambda = qp_.multipliers();
+  for (int m = 0; m < nm; ++m) {
+    if (!compliant_[m]) continue;
+    const double da = x_[m] - prevX[m];
+    if (std::abs(da) > 1e-6) curvature_[m] = (slope_[m] - prevSlope_[m]) / da;
+    double rl = 0;
+    for (int i = 0; i < static_cast<int>(rows_.size()); ++i) rl += paths_.momentArm(m, rows_[i]) * lambda[i];
+    // Kept convex and within a decade of the plain linearization.
+    const double h = std::min(10.0, std::max(0.1, 1 - rl * curvature_[m]));
+    hessW_[m] = h;
+    hessC_[m] = x_[m] * (1 - h);
   }
 }
 

@@ -97,8 +97,12 @@ class StaticOptimizer {
   Eigen::VectorXd b_, w_, c_, lb_, ub_, x_, x0_, fopt_, passive_;
   std::vector<char> compliant_;       // nmuscle: in fiber-tendon equilibrium this run
   Eigen::VectorXd force_, guess_;     // nmuscle: F at x_, N; last equilibrium fiber length, m
+  Eigen::VectorXd slope_, prevSlope_, prevX_, curvature_;  // nmuscle: dF/da now and at the last
+                                      // linearization, its activation, secant d2F/da2 (compliant)
+  Eigen::VectorXd hessW_, hessC_;     // n: the QP's w and c (compliant, p = 2: Newton-SQP curvature)
   void solveQp(double time);          // fills A_, b_ from fopt_, passive_ and solves (p != 2: reweighted)
-  void evaluateCompliant();           // F(x_), dF/da at x_ for compliant muscles -> fopt_, passive_, force_
+  void evaluateCompliant();
+  void updateCurvature(const Eigen::VectorXd& prevX);  // hessW_, hessC_ after a linearization           // F(x_), dF/da at x_ for compliant muscles -> fopt_, passive_, force_
   SoFrame frame_;
 };
 
