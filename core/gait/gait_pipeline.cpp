@@ -27,6 +27,7 @@ SoOptions soOptions(const GaitPipeline& p) {
   SoOptions o;
   o.drivenCoordinates = p.drivenCoordinates();
   o.includePassive = p.settings().includePassive;
+  o.tendon = p.settings().compliantTendons ? SoTendon::Compliant : SoTendon::Rigid;
   o.muscleForceScale = p.settings().muscleForceScale;
   return o;
 }

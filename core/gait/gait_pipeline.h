@@ -65,6 +65,7 @@ struct PipelineSettings {
   std::string torsoBody = "torso";       // the trunk tilt's body ("" or absent: tilt 0)
   double reserveOptimalForce = 1;        // N m per unit control (a reserve costs control^2)
   bool includePassive = true;            // the paper's F_min..F_max force bounds
+  bool compliantTendons = false;         // SO with compliant tendons (SoTendon::Compliant)
   std::vector<double> muscleForceScale;  // nmuscle factors on F0 (weakness; empty: 1), -
 };
 

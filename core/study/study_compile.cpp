@@ -91,6 +91,7 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
       {"height.blend", &knee.blend},         {"height.softness", &knee.softness},    {"height.relaxation", &knee.relaxation}};
   const std::pair<const char*, bool*> flags[] = {{"foot.toe_clearance", &s.foot.toeClearance},
                                                  {"include_passive", &s.includePassive},
+                                                 {"compliant_tendons", &s.compliantTendons},
                                                  {"ik.vertical_momentum_hard", &s.ik.verticalMomentumHard},
                                                  {"ik.adapt_sagittal_momentum", &s.adaptSagittalMomentum},
                                                  {"height.from_legs", &heightFromLegs}};

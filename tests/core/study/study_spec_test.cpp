@@ -37,6 +37,13 @@ TEST(StudySpec, ValuesKeepTheirLines) {
   EXPECT_EQ(s.planner.locOf("x_oto").line, 4);
 }
 
+// <pipeline><compliant_tendons> reaches the pipeline's static optimization (default rigid).
+TEST(StudySpec, CompliantTendonsFlagReachesThePipelineSettings) {
+  EXPECT_FALSE(makePipelineSettings(parseStudy(study(kPlanner, ""), kFile), {}).compliantTendons);
+  const StudySpec s = parseStudy(study(kPlanner, "<pipeline><compliant_tendons>true</compliant_tendons></pipeline>\n"), kFile);
+  EXPECT_TRUE(makePipelineSettings(s, {}).compliantTendons);
+}
+
 TEST(StudySpec, RefusesASecondSingletonElementAtItsLine) {
   const std::string planner = test::inputErrorOf([&] { parseStudy(study(kPlanner, "<planner type=\"eipm\"/>\n"), kFile); });
   EXPECT_NE(planner.find(kFile + ":6: <planner>: duplicate <planner> (the first is at line 2)"), std::string::npos)
