@@ -6,7 +6,8 @@
 // numbers written to DUMP; bench/pipeline_bench.cpp) | gaitapp_bench --processes [REFERENCE_DIR]
 // (whole gaitapp processes against OpenSim: startup, inspect, so end to end; bench/process_bench.cpp)
 // | gaitapp_bench --chain [REFERENCE_DIR] (markers -> IK -> ID -> SO through setup files against
-// OpenSim's tools on the same files; bench/chain_bench.cpp).
+// OpenSim's tools on the same files; bench/chain_bench.cpp) | gaitapp_bench --compliant-so [REFERENCE_DIR]
+// (SO per frame on Rajagopal's walk, rigid against compliant tendons; bench/compliant_so_bench.cpp).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -23,6 +24,7 @@
 #include "core/muscle/muscle_paths.h"
 #include "core/so/static_optimization.h"
 #include "bench/chain_bench.h"
+#include "bench/compliant_so_bench.h"
 #include "bench/pipeline_bench.h"
 #include "bench/process_bench.h"
 #include "bench/study_bench.h"
@@ -79,6 +81,12 @@ int main(int argc, char** argv) {
   }
   if (argc > 1 && std::string(argv[1]) == "--chain") {
     benchChain(argc > 2 ? argv[2] : std::string(GAITAPP_SOURCE_DIR) + "/../shared/reference/opensim46");
+    return 0;
+  }
+  if (argc > 1 && std::string(argv[1]) == "--compliant-so") {
+    Registry registry;
+    registerBuiltins(registry);
+    benchCompliantSo(argc > 2 ? argv[2] : std::string(GAITAPP_SOURCE_DIR) + "/../shared/reference/opensim46", registry);
     return 0;
   }
   if (argc > 1 && std::string(argv[1]) == "--video") {
@@ -169,6 +177,8 @@ int main(int argc, char** argv) {
     std::snprintf(label, sizeof label, "static optimization per frame (%d frames)", frames);
     report(label, tSo, 0.5e-3, base, "so_per_frame");
   }
+  // 3b. The same on Rajagopal's walk, rigid against compliant tendons (bench/compliant_so_bench.cpp).
+  benchCompliantSo(ref, registry);
   // 4. Whole gaitapp processes: startup, inspect, so end to end (bench/process_bench.cpp).
   benchProcesses(ref, base);
   // 4b. markers -> IK -> ID -> SO through setup files, against OpenSim's tools (bench/chain_bench.cpp).
