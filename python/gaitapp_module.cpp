@@ -109,13 +109,17 @@ py::dict inverseDynamicsPy(const PyModel& m, const std::string& coordinates, con
 }
 
 py::dict staticOptimizationPy(const PyModel& m, const std::string& coordinates, const std::string& loads,
-                              const std::string& actuators, double lowpass, double start, double end, double exponent) {
+                              const std::string& actuators, double lowpass, double start, double end, double exponent,
+                              const std::string& tendon) {
+  if (tendon != "rigid" && tendon != "compliant")
+    throw InputError("static_optimization: tendon must be 'rigid' or 'compliant', got '" + tendon + "'");
   TrialInputs in;
   trial(*m.model, coordinates, loads, lowpass, start, end, in);
   std::vector<BoundActuator> acts;
   if (!actuators.empty()) acts = bindActuators(*m.model, readActuatorSet(actuators));
   SoOptions so;
   so.activationExponent = exponent;
+  so.tendon = tendon == "compliant" ? SoTendon::Compliant : SoTendon::Rigid;
   SoResult r = runStaticOptimization(*m.model, in.motion, in.loadsOrNull(), acts, so);
   py::dict d;
   d["time"] = toNumpy(r.time);

@@ -83,10 +83,11 @@ class StaticOptimization:
 
 def static_optimization(model: Model, coordinates: str, external_loads: str = "", actuators: str = "",
                         lowpass: float = -1, start: float = -_FAR, end: float = _FAR,
-                        activation_exponent: float = 2) -> StaticOptimization:
-    """OpenSim's StaticOptimization over a motion: muscle activations and forces per frame."""
+                        activation_exponent: float = 2, tendon: str = "rigid") -> StaticOptimization:
+    """OpenSim's StaticOptimization over a motion: muscle activations and forces per frame.
+    tendon="compliant": compliant-tendon muscles in fiber-tendon equilibrium (gaitapp so --tendon)."""
     d = model._static_optimization(coordinates, external_loads or "", actuators or "", lowpass, start, end,
-                                   activation_exponent)
+                                   activation_exponent, tendon)
     return StaticOptimization(d["time"], list(d["muscles"]), list(d["actuators"]), d["activation"], d["force"],
                               d["tau"], list(d["infeasible"]))
 

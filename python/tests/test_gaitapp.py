@@ -104,6 +104,21 @@ def test_static_optimization_of_subject01_matches_opensim():
     assert so["glut_med1_r"].shape == so.time.shape
 
 
+@need_shared
+def test_static_optimization_tendon_option():
+    d = os.path.join(SHARED, "subject01_walk1")
+    m = gaitapp.Model(os.path.join(SHARED, "models", "subject01_simbody_adjusted.osim"))
+    args = dict(external_loads=os.path.join(d, "subject01_walk1_grf.xml"),
+                actuators=os.path.join(d, "gait2392_SO_Residual_Actuators.xml"), lowpass=6, start=0.6, end=0.7)
+    rigid = gaitapp.static_optimization(m, os.path.join(d, "subject01_walk1_ik.mot"), **args)
+    # gait2392's Thelen muscles have no compliant tendon here: the option adds their passive force.
+    compliant = gaitapp.static_optimization(m, os.path.join(d, "subject01_walk1_ik.mot"), tendon="compliant", **args)
+    assert compliant.activation.shape == rigid.activation.shape
+    assert np.max(np.abs(compliant.activation - rigid.activation)) > 1e-6
+    with pytest.raises(ValueError, match="tendon"):
+        gaitapp.static_optimization(m, os.path.join(d, "subject01_walk1_ik.mot"), tendon="elastic", **args)
+
+
 def test_run_study_reads_typed_results(tmp_path):
     if not os.environ.get("GAITAPP_EXE"):
         pytest.skip("GAITAPP_EXE not set")
