@@ -91,9 +91,12 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
       {"height.blend", &knee.blend},         {"height.softness", &knee.softness},    {"height.relaxation", &knee.relaxation}};
   const std::pair<const char*, bool*> flags[] = {{"foot.toe_clearance", &s.foot.toeClearance},
                                                  {"include_passive", &s.includePassive},
+                                                 {"compliant_tendons", &s.compliantTendons},
                                                  {"ik.vertical_momentum_hard", &s.ik.verticalMomentumHard},
                                                  {"ik.trunk_ground", &s.ik.trunkGroundTask},
                                                  {"ik.adapt_sagittal_momentum", &s.adaptSagittalMomentum},
+                                                 {"steady.periodic", &s.periodicStart},
+                                                 {"steady.linear", &s.linearStart},
                                                  {"height.from_legs", &heightFromLegs}};
   std::vector<std::string> known;
   for (const PipelineSettingDef& d : pipelineSettingTable()) known.push_back(d.key);
