@@ -136,6 +136,10 @@ bad("parameter_not_a_number.xml", [("<x_hr>0.12</x_hr>", "<x_hr>0,12</x_hr>")], 
 bad("vertical_profile_unknown.xml",
     [("<vertical_amplitude>0.03</vertical_amplitude>", "<vertical_profile>sine</vertical_profile>")],
     "<vertical_profile>", "vertical_profile must be constant, cosine or arc")
+bad("double_support_zmp_unknown.xml",
+    [("<vertical_amplitude>0.03</vertical_amplitude>",
+      "<vertical_amplitude>0.03</vertical_amplitude><double_support_zmp>cubic</double_support_zmp>")],
+    "<double_support_zmp>", "double_support_zmp must be linear or smooth, got 'cubic'")
 bad("vertical_arc_without_radius.xml",
     [("<vertical_amplitude>0.03</vertical_amplitude>", "<vertical_profile>arc</vertical_profile>")],
     "<vertical_profile>", "vertical_profile arc needs vertical_radius")

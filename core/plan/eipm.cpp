@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -67,6 +68,7 @@ struct SagittalRules {
   double toAfterOic = 0;                 // x_TO - x_OIC, m (implied by the two MS margins)
   double accelDropRate = 0;              // a_OIC - a_TO (= k_v accel_drop), m/s^2
   std::array<double, 4> stageSpeedSq{};  // per stage: smallest v^2 less the standstill threshold, m^2/s^2
+  SmoothDoubleSupport smooth;            // the smooth law's shape (p.smoothDoubleSupport), no time table
 };
 
 // The acceleration rule: a_OIC - a_TO above this (m/s^2), i.e. accel_drop > 1e-12 / k_v.
@@ -89,16 +91,33 @@ SagittalRules sagittalRules(const EipmParams& p, double dropFloor) {
   m.msAfterOic = ((x[2] - x[4]) * a[4] - r.b.known) / den;
   m.msBeforeTo = ((x[4] - x[2]) * a[2] + r.b.known) / den;
   // v^2 along the four stages (trapezoid rule on a linear in x), from v_oto^2, any sign.
-  const double xs[5] = {x[0], x[1], x[2], x[2] + m.msAfterOic, x[4]};
+  double xs[5] = {x[0], x[1], x[2], x[2] + m.msAfterOic, x[4]};
   const double stopped = kStopFractionSq * p.vOto * p.vOto;
   double w = p.vOto * p.vOto;
   m.minSpeedSq = w;
-  for (int i = 0; i < 4; ++i) {
+  // Smooth law (3.8): the ZMP stays between the trailing toe and the leading heel exactly when
+  // |lambda| <= 3 D; MS is mid double support. dx floored (1 mm) so that the margins stay
+  // finite; x_OIC < x_TO is part of the first. The double support's v^2 is the law's polynomial.
+  const bool smooth = p.smoothDoubleSupport;
+  if (smooth) {
+    const double dx = r.toAfterOic, dz = r.b.z[4] - r.b.z[2];
+    r.smooth = smoothDsShape(x[2], std::max(dx, 1e-3), r.b.z[2], dz, r.b.kv, 0.0, r.b.known);
+    m.msAfterOic = std::min(dx, (3 * dz + r.smooth.lambda) / 6);
+    m.msBeforeTo = (3 * dz - r.smooth.lambda) / 6;
+    xs[3] = x[2] + 0.5 * dx;
+  }
+  for (int i = 0; i < (smooth ? 2 : 4); ++i) {
     const double dx = xs[i + 1] - xs[i];
     const double stageMin = stageMinSquaredVelocity(dx, w, a[i], a[i + 1]);
     r.stageSpeedSq[i] = stageMin - stopped;
     m.minSpeedSq = std::min(m.minSpeedSq, stageMin);
     w += dx * (a[i] + a[i + 1]);
+  }
+  if (smooth) {
+    r.smooth.v0sq = w;
+    const double dsMin = smoothDsMinSpeedSq(r.smooth);
+    r.stageSpeedSq[2] = r.stageSpeedSq[3] = dsMin - stopped;
+    m.minSpeedSq = std::min(m.minSpeedSq, dsMin);
   }
   m.minSpeedSq -= stopped;
   return r;
@@ -140,6 +159,38 @@ void checkSettings(const EipmParams& p, const SagittalRules& rules) {
     fail("c_y", "must be > 0 so that the COG approaches the stance foot and returns, got " + num(p.cY));
 }
 
+// The smooth double support (docs/eipm.md 3.8): stages 2 (OIC -> MS) and 3 (MS -> TO) of the
+// one law, MS at mid double support; t is the time at OIC.
+void planSmoothDoubleSupport(const EipmParams& p, const SagittalRules& rules, EipmPlan& plan, double t) {
+  auto& x = plan.xEvents;
+  auto& z = plan.zmpEvents;
+  auto& a = plan.aEvents;
+  auto& v = plan.vEvents;
+  const Postures& b = rules.b;
+  if (!(rules.stageSpeedSq[2] > 0))
+    fail("x_hr", "the COG stops in the double support (smooth ZMP law); raise v_oto or move the postures");
+  SmoothDoubleSupport& ds = plan.smoothDs;
+  ds = makeSmoothDs(x[2], x[4] - x[2], b.z[2], b.z[4] - b.z[2], b.kv, v[2] * v[2], b.known);
+  z[3] = ds.zmp(0.5);
+  a[3] = ds.accel(0.5);
+  v[3] = std::sqrt(ds.speedSq(0.5));
+  v[4] = std::sqrt(ds.speedSq(1.0));
+  const double tMs = ds.timeTo(0.5);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int i = 2; i < 4; ++i) {
+    EipmStage& st = plan.sagittal[i];
+    st = EipmStage{};
+    st.t0 = t + (i == 2 ? 0.0 : tMs);
+    st.duration = i == 2 ? tMs : ds.duration() - tMs;
+    st.x0 = x[i];
+    st.v0 = v[i];
+    st.a0 = a[i];
+    st.k = st.c = st.d = st.zmpSlope = st.zmpOffset = nan;
+    st.sigma = 1.0;
+    plan.events[i + 1] = st.t0 + st.duration;
+  }
+}
+
 // Sagittal half cycle (docs/eipm.md section 3): boundary postures, stages, durations.
 void planSagittal(const EipmParams& p, const SagittalRules& rules, EipmPlan& plan) {
   const double H = p.height, g = p.gravity;
@@ -155,11 +206,20 @@ void planSagittal(const EipmParams& p, const SagittalRules& rules, EipmPlan& pla
   if (!(rules.accelDropRate > kMinAccelDropRate))
     fail("x_oic", "the forward acceleration at OIC (" + num(a[2]) + " m/s^2) must exceed the one at TO (" +
                       num(a[4]) + " m/s^2) for a mid double-support posture to exist");
-  x[3] = (x[2] * a[2] - x[4] * a[4] - known) / (a[2] - a[4]);
-  z[3] = x[3];
-  if (!(rules.m.msAfterOic > 0 && rules.m.msBeforeTo > 0))
-    fail("x_oic", "no periodic solution: the COG at MS (" + num(x[3]) + " m) would lie outside the double support [" +
-                      num(x[2]) + ", " + num(x[4]) + "]; the single support gains or loses too much speed");
+  const bool smooth = p.smoothDoubleSupport;
+  if (smooth) {
+    if (!(rules.m.msAfterOic > 0 && rules.m.msBeforeTo > 0))
+      fail("x_oic", "no periodic solution with the smooth double-support ZMP: its bump lambda = " +
+                        num(rules.smooth.lambda) + " m would take the ZMP outside [toe, next heel] (|lambda| < 3 (L + heel - toe) = " +
+                        num(3 * (b.z[4] - b.z[2])) + " m); the single support gains or loses too much speed");
+    x[3] = x[2] + 0.5 * rules.toAfterOic;
+  } else {
+    x[3] = (x[2] * a[2] - x[4] * a[4] - known) / (a[2] - a[4]);
+    z[3] = x[3];
+    if (!(rules.m.msAfterOic > 0 && rules.m.msBeforeTo > 0))
+      fail("x_oic", "no periodic solution: the COG at MS (" + num(x[3]) + " m) would lie outside the double support [" +
+                        num(x[2]) + ", " + num(x[4]) + "]; the single support gains or loses too much speed");
+  }
   // Stages: coefficients (paper eqs. 11-13 corrected), end velocity, duration.
   auto& v = plan.vEvents;
   v[0] = p.vOto;
@@ -168,6 +228,10 @@ void planSagittal(const EipmParams& p, const SagittalRules& rules, EipmPlan& pla
   for (int i = 0; i < 4; ++i) {
     const double dx = x[i + 1] - x[i];
     EipmStage& st = plan.sagittal[i];
+    if (smooth && i == 2) {
+      planSmoothDoubleSupport(p, rules, plan, t);
+      break;
+    }
     st.t0 = t;
     st.x0 = x[i];
     st.v0 = v[i];
@@ -193,8 +257,17 @@ void planSagittal(const EipmParams& p, const SagittalRules& rules, EipmPlan& pla
   if (!(std::fabs(v[4] - v[0]) <= 1e-9 * v[0])) failScale(p, "velocity");
   // Angular momentum about the COG: integrate the moments, then remove the half-cycle mean.
   double Lrun = 0.0, area = 0.0;
-  for (auto& st : plan.sagittal) {
+  t = plan.events[4];
+  for (int i = 0; i < 4; ++i) {
+    EipmStage& st = plan.sagittal[i];
     st.L0 = Lrun;
+    if (smooth && i >= 2) {
+      // L_y = L0 + m r (v - v0) (3.3 holds wherever the VPP rule does); its integral uses int v dt = dx.
+      const double dx = x[i + 1] - x[i];
+      area += st.L0 * st.duration + p.mass * p.pivotHeight * (dx - st.v0 * st.duration);
+      Lrun = st.L0 + p.mass * p.pivotHeight * (v[i + 1] - st.v0);
+      continue;
+    }
     const StageEval e = evalStage(st, st.duration);
     area += stageAngularMomentumIntegral(st, e, st.duration, p.mass, g, H);
     Lrun = stageAngularMomentum(st, e, st.duration, p.mass, g, H);
@@ -299,7 +372,24 @@ EipmSample sampleEipm(const EipmPlan& plan, double t) {
   while (i < 3 && tau >= plan.events[i + 1]) ++i;
   const EipmStage& sg = plan.sagittal[i];
   const double ts = tau - sg.t0;
-  const StageEval e = evalStage(sg, ts);
+  StageEval e;
+  const bool smooth = p.smoothDoubleSupport && i >= 2;
+  double zmpX = 0, Ly = 0, My = 0;
+  if (smooth) {
+    const SmoothDoubleSupport& ds = plan.smoothDs;
+    const double u = ds.progressAt(tau - plan.events[2]);
+    e.x = ds.x0 + ds.dx * u;
+    e.v = std::sqrt(std::max(0.0, ds.speedSq(u)));
+    e.a = ds.accel(u);
+    zmpX = ds.zmp(u);
+    Ly = sg.L0 + p.mass * p.pivotHeight * (e.v - sg.v0);
+    My = p.mass * p.pivotHeight * e.a;
+  } else {
+    e = evalStage(sg, ts);
+    zmpX = stageZmp(sg, e.x);
+    Ly = stageAngularMomentum(sg, e, ts, p.mass, p.gravity, p.height);
+    My = stageMoment(sg, e, p.mass, p.gravity, p.height);
+  }
   const double ankle = (2.0 * n + h) * p.stepLength;
   // Frontal stage, mirrored for the left stance half.
   const EipmStage& fr = plan.frontal[i < 2 ? 0 : 1];
@@ -316,12 +406,10 @@ EipmSample sampleEipm(const EipmPlan& plan, double t) {
   out.cog = {ankle + e.x, m * f.x, p.height};
   out.cogVel = {e.v, m * f.v, 0.0};
   out.cogAcc = {e.a, m * f.a, 0.0};
-  out.zmp = {ankle + stageZmp(sg, e.x), m * stageZmp(fr, f.x)};
+  out.zmp = {ankle + zmpX, m * stageZmp(fr, f.x)};
   out.force = p.mass * Eigen::Vector3d(e.a, m * f.a, p.gravity);
-  out.angMom = {m * stageAngularMomentum(fr, f, tf, p.mass, p.gravity, p.height),
-                 stageAngularMomentum(sg, e, ts, p.mass, p.gravity, p.height), 0.0};
-  out.angMomRate = {m * stageMoment(fr, f, p.mass, p.gravity, p.height),
-                      stageMoment(sg, e, p.mass, p.gravity, p.height), 0.0};
+  out.angMom = {m * stageAngularMomentum(fr, f, tf, p.mass, p.gravity, p.height), Ly, 0.0};
+  out.angMomRate = {m * stageMoment(fr, f, p.mass, p.gravity, p.height), My, 0.0};
   return out;
 }
 

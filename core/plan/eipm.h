@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "core/plan/eipm_smooth_ds.h"
 #include "core/plan/eipm_stage.h"
 
 namespace gaitapp {
@@ -37,6 +38,9 @@ struct EipmParams {
   // Frontal parameters (paper A2).
   double s = 0.065;           // lateral COG-to-stance-ZMP distance at OTO and OIC, m
   double cY = 1.0;            // frontal force-direction coefficient (1: no frontal moment), -
+  // Double-support ZMP law (docs/eipm.md 3.8): false = affine in x per stage (the paper's),
+  // true = the smooth law that leaves and reaches the feet with zero rate (MS = mid double support).
+  bool smoothDoubleSupport = false;
 };
 
 /// Gait events of a half cycle, in time order.
@@ -50,6 +54,9 @@ struct EipmPlan {
   EipmParams params;
   // Sagittal stages OTO->HR, HR->OIC, OIC->MS, MS->TO; x relative to the right ankle.
   std::array<EipmStage, 4> sagittal;
+  // The smooth double-support law (params.smoothDoubleSupport; stages 2-3 then hold only
+  // t0, duration, x0, v0, a0 and L0, their closed-form coefficients are NaN).
+  SmoothDoubleSupport smoothDs;
   // Frontal stages single support (OTO->OIC), double support (OIC->TO); world y.
   std::array<EipmStage, 2> frontal;
   std::array<double, 5> events{};        // OTO, HR, OIC, MS, TO within the half cycle, s

@@ -236,6 +236,11 @@ class EipmPlanner : public Planner {
     if (!(halfWidth_ > 0 && std::isfinite(halfWidth_)))
       throw InputError(props.locOf("foot_half_width"), "foot_half_width must be > 0 m");
     vertical_ = readVerticalProfile(props);
+    // The double-support ZMP law (docs/eipm.md 3.8).
+    const std::string ds = props.getString("double_support_zmp", "linear");
+    if (ds != "linear" && ds != "smooth")
+      throw InputError(props.locOf("double_support_zmp"), "double_support_zmp must be linear or smooth, got '" + ds + "'");
+    base_.smoothDoubleSupport = ds == "smooth";
     for (const auto& c : kConstraints)
       if (&c != &kConstraints[kArcReach] || vertical_.kind == VerticalProfile::Kind::kArc) constraints_.push_back(c);
     for (const auto& d : kParams) {
@@ -356,6 +361,8 @@ void registerEipmPlanner(Registry& registry) {
   for (const auto& s : kSettings) info.params.push_back({s.name, s.meaning, s.unit, std::to_string(d.*s.field)});
   info.params.push_back({"vertical_profile", "planned COG height: constant (the paper's H), cosine or arc "
                          "(docs/eipm.md, Vertical COG motion)", "-", "constant"});
+  info.params.push_back({"double_support_zmp", "double-support ZMP law: linear (affine in x per stage, the paper's) or "
+                         "smooth (leaves the toe and reaches the next heel with zero rate; docs/eipm.md 3.8)", "-", "linear"});
   info.params.push_back({"vertical_amplitude", "cosine profile: excursion about H, highest at mid single support",
                          "m", "0", 0, 0.1});
   info.params.push_back({"vertical_radius", "arc profile: radius of the single-support vault over the stance ankle "

@@ -11,6 +11,7 @@
 
 #include "core/common/error.h"
 #include "tests/max_error.h"
+#include "tests/core/plan/plans_eipm.h"
 
 namespace gaitapp {
 namespace {
@@ -21,14 +22,7 @@ double minMargin(const EipmMargins& m) {
   return std::min({m.hrAfterOto, m.oicAfterHr, m.accelDrop, m.msAfterOic, m.msBeforeTo, m.minSpeedSq});
 }
 
-bool plans(const EipmParams& p) {
-  try {
-    planEipm(p);
-    return true;
-  } catch (const InputError&) {
-    return false;
-  }
-}
+bool plans(const EipmParams& p) { return test::plansEipm(p); }
 
 // Random p in a box around the defaults, wide enough that about half of them fail to plan.
 EipmParams randomParams(std::mt19937& rng) {
