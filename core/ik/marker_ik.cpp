@@ -88,9 +88,7 @@ class FrameSolver {
     Ad_.resize(nx, nx);
     for (int it = 1; it <= settings_.maxIterations; ++it) {
       g.noalias() = J.transpose() * r;
-      // J^T J: its lower triangle only, all that the Cholesky factorisation reads.
-      A.setZero();
-      A.selfadjointView<Eigen::Lower>().rankUpdate(J.transpose());
+      normalMatrix(J, A);
       // Variables at a bound that the gradient pushes outward stay there.
       for (int f = 0; f < nx; ++f)
         if ((x[f] <= free_[f].lower && g[f] > 0) || (x[f] >= free_[f].upper && g[f] < 0))
@@ -136,6 +134,42 @@ class FrameSolver {
     }
     throw NumericalError("marker inverse kinematics", t, "coordinates",
                          "no convergence in " + std::to_string(settings_.maxIterations) + " iterations");
+  }
+
+  // A = J^T J, its lower triangle only (all that the Cholesky factorisation reads), from the
+  // nonzeros: a marker moves with the variables of its body's chain to the ground only (6-13 of
+  // subject01's 23), so each marker's three rows add the outer products of their few nonzero
+  // columns, and a coordinate task's row its one entry. docs/ik.md, "Speed".
+  void normalMatrix(const Eigen::MatrixXd& J, Eigen::MatrixXd& A) {
+    const int nr = static_cast<int>(J.rows()), nx = static_cast<int>(J.cols());
+    const int markerRows = 3 * static_cast<int>(active_.size());
+    A.setZero();
+    // J's and A's column-major storage directly, the nonzeros gathered in scratch reused per row.
+    const double* jd = J.data();
+    double* ad = A.data();
+    auto at = [&](int r, int f) { return jd[r + static_cast<Eigen::Index>(f) * nr]; };
+    nzCol_.resize(nx);
+    nzVal_.resize(3 * static_cast<size_t>(nx));
+    for (int r = 0; r < nr; r += r < markerRows ? 3 : 1) {
+      const int rows = r < markerRows ? 3 : 1;
+      int k = 0;
+      for (int f = 0; f < nx; ++f) {
+        bool any = false;
+        for (int d = 0; d < rows; ++d) any |= at(r + d, f) != 0;
+        if (!any) continue;
+        nzCol_[k] = f;
+        for (int d = 0; d < 3; ++d) nzVal_[3 * k + d] = d < rows ? at(r + d, f) : 0.0;
+        ++k;
+      }
+      for (int b = 0; b < k; ++b) {
+        double* col = ad + static_cast<Eigen::Index>(nzCol_[b]) * nx;
+        const double* vb = &nzVal_[3 * b];
+        for (int a = b; a < k; ++a) {
+          const double* va = &nzVal_[3 * a];
+          col[nzCol_[a]] += va[0] * vb[0] + va[1] * vb[1] + va[2] * vb[2];
+        }
+      }
+    }
   }
 
   const Eigen::VectorXd& q() const { return q_; }
@@ -252,18 +286,27 @@ class FrameSolver {
         if (markers_[active_[e]].mobod == b) same = e;
       for (int k = 0; k < nu; ++k) jrow_[a * nu + k] = same < a ? jrow_[same * nu + k] : &data_.J(b, k);
     }
+    // Each marker's residual weight, once (it was a division and a square root per variable).
+    rowScale_.resize(active_.size());
+    for (size_t a = 0; a < active_.size(); ++a) rowScale_[a] = std::sqrt(markers_[active_[a]].weight / wtot);
     SimTK::Vector du;
     for (size_t f = 0; f < free_.size(); ++f) {
       mobilityTerms(q, static_cast<int>(f), du);
       for (size_t a = 0; a < active_.size(); ++a) {
+        // Mobilities outside the chain from the marker's body to the ground have a zero
+        // Jacobian block: skipped (adding their +-0 left v as it was), and when all of the
+        // variable's are, its entries stay the zeros J was set to.
         SimTK::Vec3 v(0);
+        bool moves = false;
         for (const auto& [k, d] : nonzero_) {
           const SimTK::SpatialVec& Jk = *jrow_[a * nu + k];
+          if (Jk[0][0] == 0 && Jk[0][1] == 0 && Jk[0][2] == 0 && Jk[1][0] == 0 && Jk[1][1] == 0 && Jk[1][2] == 0)
+            continue;
+          moves = true;
           v += d * (Jk[1] + Jk[0] % rel[a]);
         }
-        const CompiledMarker& mk = markers_[active_[a]];
-        const double s = std::sqrt(mk.weight / wtot);
-        for (int d = 0; d < 3; ++d) J(3 * a + d, f) = s * v[d];
+        if (!moves) continue;
+        for (int d = 0; d < 3; ++d) J(3 * a + d, f) = rowScale_[a] * v[d];
       }
       const int row0 = 3 * static_cast<int>(active_.size());
       for (size_t j = 0; j < tasks_.size(); ++j) {
@@ -284,6 +327,9 @@ class FrameSolver {
   std::vector<std::pair<int, double>> nonzero_;  // (mobility, du) of one variable (jacobian)
   std::vector<SimTK::Vec3> rel_;                  // marker stations from their body origins, ground axes
   std::vector<const SimTK::SpatialVec*> jrow_;    // J(body of active marker a, k) at [a nu + k]
+  std::vector<double> rowScale_;                  // sqrt(w / W) of each active marker (jacobian)
+  std::vector<int> nzCol_;                        // the nonzero columns of one row (normalMatrix)
+  std::vector<double> nzVal_;                     // and their values, 3 per column (a marker's rows)
   std::vector<CompiledMarker> markers_;
   std::vector<CompiledCoordinateTask> tasks_;
   IkSettings settings_;
