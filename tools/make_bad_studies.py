@@ -129,6 +129,9 @@ bad("foot_l_s_zero.xml", [FOOT, ("<l_s>0.3<", "<l_s>0<")], "<l_s>", "l_s must be
 bad("foot_acceleration_blend_too_long.xml",
     [FOOT, ("<l_s>0.3</l_s>", "<l_s>0.3</l_s><acceleration_blend>0.5</acceleration_blend>")], "<acceleration_blend>",
     "acceleration_blend must lie in [0, 0.2] s, got 0.5")
+bad("contact_height_too_large.xml",
+    [FOOT, ("</foot></pipeline>", "</foot><contact><height>0.2</height></contact></pipeline>")], "<height>0.2",
+    "contact.height must lie in [0.002, 0.05] m, got 0.2")
 bad("step_length_two_metres.xml", [("<step_length>0.55<", "<step_length>2<")], "<step_length>",
     "must be at most twice the COG height")
 bad("parameter_not_a_number.xml", [("<x_hr>0.12</x_hr>", "<x_hr>0,12</x_hr>")], "<x_hr>0,12",

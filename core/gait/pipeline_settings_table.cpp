@@ -29,6 +29,8 @@ const std::vector<PipelineSettingDef>& pipelineSettingTable() {
        0.0, 0.2, kVar, [](S& s) -> double& { return s.foot.accelerationBlend; }},
       {"foot.half_width", "half width of the feet's contact corners", "m", 0.01, 0.2, kFixed,
        [](S& s) -> double& { return s.footHalfWidth; }},
+      {"contact.height", "band above a foot's lowest corner in which a corner can push (its bound falls to 0 at the top)",
+       "m", 0.002, 0.05, kFixed, [](S& s) -> double& { return s.contact.contactHeight; }},
       {"ik.kp", "task-space position gain", "1/s^2", 1.0, 1e4, kFixed, [](S& s) -> double& { return s.ik.kp; }},
       {"ik.kd", "task-space velocity gain", "1/s", 0.1, 1e3, kFixed, [](S& s) -> double& { return s.ik.kd; }},
       {"ik.posture_k", "upright posture stiffness", "1/s^2", 0.0, 1e4, kVar, [](S& s) -> double& { return s.ik.postureK; }},

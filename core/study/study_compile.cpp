@@ -121,6 +121,9 @@ PipelineSettings makePipelineSettings(const StudySpec& study, const std::vector<
   }
   if (heightFromLegs) s.heightFromLegs = knee;
   if (!(s.footHalfWidth > 0)) throw InputError(p.locOf("foot.half_width"), "foot.half_width must be > 0 m");
+  if (!(s.contact.contactHeight >= 0.002 && s.contact.contactHeight <= 0.05))
+    throw InputError(p.locOf("contact.height"),
+                     "contact.height must lie in [0.002, 0.05] m, got " + std::to_string(s.contact.contactHeight));
   try {
     checkFootMotionParams(s.foot);
   } catch (const InputError& e) {

@@ -146,3 +146,17 @@ TEST(SettingVariables, AChangedSettingChangesTheGaitAndTheConstraints) {
 
 }  // namespace
 }  // namespace gaitapp
+
+namespace gaitapp {
+namespace {
+
+// A fixed pipeline setting of the table reaches the pipeline: the contact split's band
+// (docs/gait_pipeline.md, "Continuous split"; default 1 cm).
+TEST(SettingVariables, ContactHeightReachesTheSplit) {
+  EXPECT_DOUBLE_EQ(compiled("", "")->healthy->settings().contact.contactHeight, 0.01);
+  EXPECT_DOUBLE_EQ(compiled("", "<contact><height>0.015</height></contact>")->healthy->settings().contact.contactHeight,
+                   0.015);
+}
+
+}  // namespace
+}  // namespace gaitapp
