@@ -129,6 +129,9 @@ bad("foot_l_s_zero.xml", [FOOT, ("<l_s>0.3<", "<l_s>0<")], "<l_s>", "l_s must be
 bad("foot_acceleration_blend_too_long.xml",
     [FOOT, ("<l_s>0.3</l_s>", "<l_s>0.3</l_s><acceleration_blend>0.5</acceleration_blend>")], "<acceleration_blend>",
     "acceleration_blend must lie in [0, 0.2] s, got 0.5")
+bad("contact_height_too_large.xml",
+    [FOOT, ("</foot></pipeline>", "</foot><contact><height>0.2</height></contact></pipeline>")], "<height>0.2",
+    "contact.height must lie in [0.002, 0.05] m, got 0.2")
 bad("step_length_two_metres.xml", [("<step_length>0.55<", "<step_length>2<")], "<step_length>",
     "must be at most twice the COG height")
 bad("parameter_not_a_number.xml", [("<x_hr>0.12</x_hr>", "<x_hr>0,12</x_hr>")], "<x_hr>0,12",
@@ -136,6 +139,10 @@ bad("parameter_not_a_number.xml", [("<x_hr>0.12</x_hr>", "<x_hr>0,12</x_hr>")], 
 bad("vertical_profile_unknown.xml",
     [("<vertical_amplitude>0.03</vertical_amplitude>", "<vertical_profile>sine</vertical_profile>")],
     "<vertical_profile>", "vertical_profile must be constant, cosine or arc")
+bad("double_support_zmp_unknown.xml",
+    [("<vertical_amplitude>0.03</vertical_amplitude>",
+      "<vertical_amplitude>0.03</vertical_amplitude><double_support_zmp>cubic</double_support_zmp>")],
+    "<double_support_zmp>", "double_support_zmp must be linear or smooth, got 'cubic'")
 bad("vertical_arc_without_radius.xml",
     [("<vertical_amplitude>0.03</vertical_amplitude>", "<vertical_profile>arc</vertical_profile>")],
     "<vertical_profile>", "vertical_profile arc needs vertical_radius")
