@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/common/smooth_step.h"
 #include "core/kinematics/foot_trajectory.h"
 
 namespace gaitapp {
@@ -11,12 +12,6 @@ namespace gaitapp {
 namespace {
 SimTK::Vec3 toVec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
 
-// Cubic smoothstep clamped to [0, 1]: 0 for x <= 0, 1 for x >= 1, C1.
-double smoothStep01(double x) {
-  if (x <= 0) return 0;
-  if (x >= 1) return 1;
-  return x * x * (3 - 2 * x);
-}
 }  // namespace
 
 GroundWrench wrenchAtCentreOfPressure(const Eigen::Vector3d& force, const Eigen::Vector3d& momentAboutOrigin,
@@ -162,7 +157,7 @@ bool ContactSplitter::solve(ModelData& data, const Eigen::VectorXd& udot, const 
     const int base = s * kPerFoot;
     auto reach = [&](int k) {  // 1 on the ground .. 0 at (and above) the band's top
       const double x = (cornersG_[s][k].y() - std::max(lowest, 0.0)) / settings_.contactHeight;
-      return stance[s] ? 1.0 - smoothStep01(x) : 0.0;
+      return stance[s] ? 1.0 - cubicStepClamped(x) : 0.0;
     };
     // The heel's part: 1 with a heel corner on the ground, 0 with both above the band.
     double heelDown = 0;

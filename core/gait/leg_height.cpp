@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/common/error.h"
+#include "core/common/smooth_step.h"
 #include "core/model/model_data.h"
 
 namespace gaitapp {
@@ -75,7 +76,7 @@ LegHeights heightFromLegs(const Model& model, const GaitPlan& plan, const WholeB
     for (int s = 0; s < 2; ++s) {
       for (const StanceKeyframes& ph : stance[s]) {
         if (t < ph.tIc - b || t > ph.tTo) continue;
-        ws[s] = smoothStep(ph.tIc - b, 0, ph.tIc, 1, t) * smoothStep(ph.tTo - b, 1, ph.tTo, 0, t);
+        ws[s] = quinticStepBetween(ph.tIc - b, 0, ph.tIc, 1, t) * quinticStepBetween(ph.tTo - b, 1, ph.tTo, 0, t);
         const double len = leg.at(knee.at((t - ph.tIc) / (ph.tTo - ph.tIc)));
         const SimTK::Vec3 h = origin(model, d, hip[s]), a = origin(model, d, ankle[s]);
         const double dx = h[0] - a[0], dz = h[2] - a[2];

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/common/smooth_step.h"
 #include "core/model/model_data.h"
 
 namespace gaitapp {
@@ -92,7 +93,7 @@ void PlanTargets::kneeTargets(double t, KneeHeightTask& out) const {
     if (k.tIc >= t) otherIc = std::min(otherIc, k.tIc);
   }
   const double b = knee_.blend;
-  out.blend = smoothStep(otherTo, 0, otherTo + b, 1, t) * smoothStep(otherIc - b, 1, otherIc, 0, t);
+  out.blend = quinticStepBetween(otherTo, 0, otherTo + b, 1, t) * quinticStepBetween(otherIc - b, 1, otherIc, 0, t);
   const StanceKeyframes& k = *on[s];
   const double D = k.tTo - k.tIc;
   double th, thd, thdd;

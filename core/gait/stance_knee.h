@@ -22,9 +22,4 @@ struct StanceKnee {
   void at(double sigma, double& th, double& thd, double& thdd) const;
 };
 
-/// Quintic smoothstep from y0 at x0 to y1 at x1 (zero rate and acceleration at both ends,
-/// clamped outside), and with its first two derivatives in x.
-double smoothStep(double x0, double y0, double x1, double y1, double x);
-void smoothStep(double x0, double y0, double x1, double y1, double x, double& y, double& yd, double& ydd);
-
 }  // namespace gaitapp

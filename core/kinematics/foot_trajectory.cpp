@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "core/common/error.h"
+#include "core/common/smooth_step.h"
 #include "core/model/model_data.h"
 #include "core/plan/vertical_motion.h"
 
@@ -73,9 +74,9 @@ void hermiteC2(double t0, double p0, double v0, double a0, double w0, double t1,
 // Quintic smoothstep 0 -> 1 on [t0, t1] with zero rate and acceleration at both ends.
 void smoothstep(double t0, double t1, double t, double& s, double& sd, double& sdd) {
   const double T = t1 - t0, x = (t - t0) / T;
-  s = x * x * x * (10 - 15 * x + 6 * x * x);
-  sd = 30 * x * x * (1 - x) * (1 - x) / T;
-  sdd = 60 * x * (1 - x) * (1 - 2 * x) / (T * T);
+  s = quinticStep(x);
+  sd = quinticStepRate(x) / T;
+  sdd = quinticStepCurvature(x) / (T * T);
 }
 
 Eigen::Matrix3d rotZ(double th) {

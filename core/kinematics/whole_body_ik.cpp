@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "core/common/error.h"
+#include "core/common/smooth_step.h"
 
 namespace gaitapp {
 
@@ -130,7 +131,7 @@ void sagittalOffset(const WholeBodyIkData& w, double t, double& c, double& cdot)
     c = w.sagC1;
     cdot = 0;
   } else {
-    const double sm = x * x * x * (10 - 15 * x + 6 * x * x), ds = 30 * x * x * (1 - x) * (1 - x) / tau;
+    const double sm = quinticStep(x), ds = quinticStepRate(x) / tau;
     c = w.sagC0 + (w.sagC1 - w.sagC0) * sm;
     cdot = (w.sagC1 - w.sagC0) * ds;
   }
@@ -148,8 +149,8 @@ void trunkBlend(const WholeBodyIkData& w, double t, double& b, double& bd) {
   if (x <= 0) {
     b = 0;
   } else if (x < 1) {
-    b = x * x * x * (10 - 15 * x + 6 * x * x);
-    bd = 30 * x * x * (1 - x) * (1 - x) / tau;
+    b = quinticStep(x);
+    bd = quinticStepRate(x) / tau;
   }
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/common/error.h"
+#include "core/common/smooth_step.h"
 
 namespace gaitapp {
 
@@ -13,8 +14,8 @@ namespace {
 // Quintic smoothstep 0 -> 1 on [t0, t1] and its rate (zero rate and acceleration at the ends).
 void smooth(double t0, double t1, double t, double& s, double& sd) {
   const double T = t1 - t0, x = std::clamp((t - t0) / T, 0.0, 1.0);
-  s = x * x * x * (10 - 15 * x + 6 * x * x);
-  sd = 30 * x * x * (1 - x) * (1 - x) / T;
+  s = quinticStep(x);
+  sd = quinticStepRate(x) / T;
 }
 
 // Index of the table interval holding tau and the local coordinate in [0, 1].
