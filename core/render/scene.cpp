@@ -39,13 +39,6 @@ const JointSpec* findJointSpec(const ModelSpec& spec, const std::string& name) {
   return nullptr;
 }
 
-// Inertia about the COM as a symmetric matrix (xx yy zz xy xz yz).
-Eigen::Matrix3d inertiaMatrix(const std::array<double, 6>& I) {
-  Eigen::Matrix3d m;
-  m << I[0], I[3], I[4], I[3], I[1], I[5], I[4], I[5], I[2];
-  return m;
-}
-
 // Ellipsoid on the body axes whose axis ratios are those of a uniform solid ellipsoid with
 // the body's diagonal moments (I_x = m (b^2 + c^2) / 5, ...), scaled to the volume
 // mass / density. Products of inertia are ignored (the carved trunk's Ixy would tilt it).
