@@ -2,6 +2,7 @@
 
 #include "core/common/simtk_eigen.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/common/smooth_step.h"
@@ -85,6 +86,13 @@ bool ContactSplitter::solveBoxLeastSquares() {
   std::vector<int> freeIdx;
   std::vector<char> atBound(n, 0);
   for (int i = 0; i < n; ++i) atBound[i] = (lb_[i] == ub_[i]) || x_[i] == lb_[i] || x_[i] == ub_[i];
+  // A bound released on a multiplier at rounding level can come back at once: the free-set
+  // minimizer (H's condition number reaches 1e14 here) moves it outward, so the step is zero
+  // and the method returns to the face it left, forever. Such a bound is held ("stuck") until
+  // a step of nonzero length changes the face. Without this the method cycled to its iteration
+  // limit on the GMED optimum (t = 0.24 s: multiplier 9.5e-7, free-set value -8.7e-5).
+  std::vector<char> stuck(n, 0);
+  int released = -1;
   for (int iter = 0; iter < 100; ++iter) {
     freeIdx.clear();
     for (int i = 0; i < n; ++i)
@@ -117,7 +125,15 @@ bool ContactSplitter::solveBoxLeastSquares() {
         if (a < alpha) alpha = a, hit = i;
       }
     }
-    for (int i : freeIdx) x_[i] += alpha * (z[i] - x_[i]);
+    bool moved = false;
+    for (int i : freeIdx) {
+      const double next = x_[i] + alpha * (z[i] - x_[i]);
+      moved = moved || next != x_[i];
+      x_[i] = next;
+    }
+    if (moved) std::fill(stuck.begin(), stuck.end(), 0);
+    if (hit >= 0 && hit == released && alpha == 0) stuck[hit] = 1;
+    released = -1;
     if (hit >= 0) {
       x_[hit] = (z[hit] < lb_[hit]) ? lb_[hit] : ub_[hit];
       atBound[hit] = 1;
@@ -128,12 +144,13 @@ bool ContactSplitter::solveBoxLeastSquares() {
     int release = -1;
     double worst = 1e-12 * (1 + grad.cwiseAbs().maxCoeff());
     for (int i = 0; i < n; ++i) {
-      if (!atBound[i] || lb_[i] == ub_[i]) continue;
+      if (!atBound[i] || lb_[i] == ub_[i] || stuck[i]) continue;
       const double v = (x_[i] == lb_[i]) ? -grad[i] : grad[i];  // > 0: moving inward decreases
       if (v > worst) worst = v, release = i;
     }
     if (release < 0) return true;
     atBound[release] = 0;
+    released = release;
   }
   return false;
 }

@@ -61,6 +61,11 @@ TEST(GmedStudy, WaddlingEmerges) {
   EXPECT_GE(o["constraints"]["zmp_support"]["final"].get<double>(), -1e-4);
   EXPECT_LE(p["com_max_error_m"].get<double>(), 1e-3);
   EXPECT_LE(p["stance_foot_max_slip_m"].get<double>(), 1e-3);
+  // Every frame's ground-force split converged (before the contact split's guard against a
+  // rounding-level release, its active set cycled to the iteration limit at t = 0.24 s of this
+  // optimum: warnings 1).
+  EXPECT_EQ(n["warnings"].get<int>(), 0);
+  EXPECT_EQ(p["warnings"].get<int>(), 0);
   for (const char* f : {"pathological/motion.mot", "pathological/muscle_forces.sto", "optimization.sto"})
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
   fs::remove_all(out);
