@@ -94,8 +94,9 @@ TEST_P(BadCommandInput, FailsWithItsStatusOneLineAndNoOutput) {
   const test::RunResult r = test::runGaitapp(args);
   EXPECT_EQ(r.exitCode, c.exit) << r.err;
   EXPECT_NE(r.err.find(c.fragment), std::string::npos) << "expected '" << c.fragment << "' in: " << r.err;
-  if (c.location != "-")
+  if (c.location != "-") {
     EXPECT_NE(r.err.find(dir + "/" + c.location + ":"), std::string::npos) << "expected " << c.location << " in: " << r.err;
+  }
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "not one line: " << r.err;
   EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
   // Every file the run wrote is free of NaN and infinity; a failed run writes none.
@@ -104,7 +105,9 @@ TEST_P(BadCommandInput, FailsWithItsStatusOneLineAndNoOutput) {
     if (before.count(f)) continue;
     wrote.push_back(f);
     std::error_code ec;
-    if (fs::symlink_status(dir + "/" + f, ec).type() == fs::file_type::regular) EXPECT_FALSE(holdsNonFinite(test::slurp(dir + "/" + f))) << f;
+    if (fs::symlink_status(dir + "/" + f, ec).type() == fs::file_type::regular) {
+      EXPECT_FALSE(holdsNonFinite(test::slurp(dir + "/" + f))) << f;
+    }
   }
   EXPECT_TRUE(wrote.empty()) << "left behind: " << wrote.front();
   // The escaping study name must not have reached above the case folder.

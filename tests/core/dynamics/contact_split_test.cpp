@@ -91,8 +91,9 @@ TEST_F(ContactSplitTest, NoFootLoadJumpsAtTheContactEvents) {
       const double d = std::abs(result->feet[s].force(k + 1, 1) - result->feet[s].force(k, 1));
       worst = std::max(worst, d / weight);
       // The first frame of a stance: the foot has just touched down.
-      if (!result->stance[k][s] && result->stance[k + 1][s])
+      if (!result->stance[k][s] && result->stance[k + 1][s]) {
         EXPECT_LT(result->feet[s].force(k + 1, 1), 0.2 * weight) << "foot " << s << " at frame " << k + 1;
+      }
     }
   std::printf("largest per-frame change of a foot's vertical force: %.3f body weights\n", worst);
   EXPECT_LT(worst, 0.25);

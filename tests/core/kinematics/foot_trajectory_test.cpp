@@ -154,10 +154,11 @@ TEST_F(FootTrajectoryTest, AccelerationsContinuousWithTheBlendAndJumpingWithoutI
       ft.eval(k.t + e, b);
       double jump = std::max({(a.a - b.a).norm(), (a.alpha - b.alpha).norm(), std::abs(a.mtpA - b.mtpA)});
       if (a.toes && b.toes) jump = std::max(jump, (a.talpha - b.talpha).norm());
-      if (blend > 0)
+      if (blend > 0) {
         EXPECT_LT(jump, 1e-3) << "t = " << k.t;
-      else if (k.cubicJumps)
+      } else if (k.cubicJumps) {
         EXPECT_GT(jump, 0.5) << "t = " << k.t;  // m/s^2 or rad/s^2
+      }
     }
   }
 }

@@ -102,8 +102,10 @@ void compareWithSimbody(const std::string& path) {
               model->nu(), 1e6 * tColumns, 1e6 * tBias);
   EXPECT_TRUE(diff.within(1e-13 * std::max(1.0, scale)));
   EXPECT_TRUE(velDiff.within(1e-12));
-  if (test::allocationCounterAvailable()) EXPECT_EQ(nOurs, 0);
-  if (test::allocationCounterAvailable()) EXPECT_GT(nSimbody, 0);  // the counter sees Simbody's allocations
+  if (test::allocationCounterAvailable()) {
+    EXPECT_EQ(nOurs, 0);
+    EXPECT_GT(nSimbody, 0);  // the counter sees Simbody's allocations
+  }
 }
 
 TEST(SystemJacobian, BundledModelMatchesSimbody) {

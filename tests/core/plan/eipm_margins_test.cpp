@@ -216,7 +216,9 @@ TEST(EipmMargins, AreContinuousAcrossTheAccelerationDrop) {
                               m.minSpeedSq - prev.minSpeedSq);
       EXPECT_TRUE(d.allFinite()) << p.xOic;
       worst = worst.cwiseMax(d.cwiseAbs());
-      if (m.accelDrop <= 0) EXPECT_FALSE(plans(p)) << p.xOic;
+      if (m.accelDrop <= 0) {
+        EXPECT_FALSE(plans(p)) << p.xOic;
+      }
       prev = m;
     }
     return worst;
