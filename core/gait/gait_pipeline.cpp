@@ -115,7 +115,7 @@ void GaitPipeline::measureHeightFromLegs(const Eigen::VectorXd& p0) {
   for (int pass = 0; pass < knee.iterations; ++pass) {
     std::unique_ptr<GaitPlan> plan = planOf(p0);
     const double T = plan->cycleTime();
-    PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, kRunIn * T, stanceKnee(), settings_.ik.trunkTarget);
+    const PlanTargets targets = planTargets(*plan, kRunIn * T);
     WholeBodyIkSettings ik = runInSettings(T, kRunIn, 2 * kPerHalf / T, seedQ, seedU, seedOffset);
     ik.checkRanges = false;  // a knee past straight here only lowers the next pass's height
     const WholeBodyMotion wm = solveWholeBodyMotion(model_, targets, 0.0, kRunIn * T, ik);
@@ -134,7 +134,7 @@ void GaitPipeline::storeSteadyStart() {
   constexpr int kRunIn = 2;
   std::unique_ptr<GaitPlan> plan = planOf(initialParameters(planner_));
   const double T = plan->cycleTime();
-  PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, kRunIn * T, stanceKnee(), settings_.ik.trunkTarget);
+  const PlanTargets targets = planTargets(*plan, kRunIn * T);
   // Samples at 0, T, 2T; the seed the study's settings hold (from rest by default).
   const WholeBodyIkSettings ik =
       runInSettings(T, kRunIn, 1.0 / T, settings_.ik.seedQ, settings_.ik.seedU, settings_.ik.sagittalOffset);
@@ -154,7 +154,7 @@ void GaitPipeline::solvePeriodicStart() {
   const CycleFunction cycle = [&](const Eigen::VectorXd& p, const Eigen::VectorXd& z) {
     std::unique_ptr<GaitPlan> plan = planOf(p);
     const double T = plan->cycleTime();
-    PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, T, stanceKnee(), settings_.ik.trunkTarget);
+    const PlanTargets targets = planTargets(*plan, T);
     WholeBodyIkSettings ik = runInSettings(T, 1, 1.0 / T, z.head(n), z.segment(n, n), z[2 * n]);
     ik.sagittalPeriod = 0;
     const WholeBodyMotion wm = solveWholeBodyMotion(model_, targets, 0.0, T, ik);
@@ -189,6 +189,10 @@ void GaitPipeline::solvePeriodicStart() {
   closureRunIn_ = ps.closure0;
   closure_ = ps.closure;
   periodicCycles_ = ps.cycles;
+}
+
+PlanTargets GaitPipeline::planTargets(const GaitPlan& plan, double t1) const {
+  return PlanTargets(model_, plan, settings_.foot, *settings_.footMeasures, 0.0, t1, stanceKnee(), settings_.ik.trunkTarget);
 }
 
 WholeBodyIkSettings GaitPipeline::startSettings(const Eigen::VectorXd& p) const {
@@ -233,7 +237,7 @@ GaitResult GaitPipeline::evaluate(const Eigen::VectorXd& p, PipelineWorkspace& w
   r.stepLength = plan->stepLength();
   r.stepWidth = plan->stepWidth();
   r.stanceFraction = plan->stanceFraction();
-  PlanTargets targets(model_, *plan, settings_.foot, *settings_.footMeasures, 0.0, t1, stanceKnee(), settings_.ik.trunkTarget);
+  const PlanTargets targets = planTargets(*plan, t1);
   WholeBodyIkSettings ik = startSettings(p);
   // The run-in cycles estimate the sagittal momentum constant; the reported one keeps it fixed.
   if (settings_.adaptSagittalMomentum) {

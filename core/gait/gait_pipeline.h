@@ -127,6 +127,8 @@ class GaitPipeline {
                                     const Eigen::VectorXd& seedU, double seedOffset) const;
   std::shared_ptr<const PhaseHeight> height_;  // the height from the legs, or null
   const StanceKnee* stanceKnee() const { return settings_.heightFromLegs ? &*settings_.heightFromLegs : nullptr; }
+  // The IK's targets from a plan over [0, t1], with the study's foot, stance knee and trunk targets.
+  PlanTargets planTargets(const GaitPlan& plan, double t1) const;
   std::string steadyStartWarning_;  // why there is no steady start ("" if there is)
   friend struct PipelineWorkspace;
   const Model& model_;

@@ -262,9 +262,7 @@ SoResult runStaticOptimization(const Model& model, const Motion& motion, const B
   r.force.resize(motion.nframe(), nm + na);
   r.tau.resize(motion.nframe(), model.ncoord());
   r.fiberLength.resize(motion.nframe(), nm);
-  for (int m = 0; m < nm; ++m)
-    r.compliantMuscles += options.tendon == SoTendon::Compliant && model.muscles()[m].appliesForce &&
-                          model.muscles()[m].model->hasCompliantTendon();
+  r.compliantMuscles = so.compliantMuscleCount();
   std::vector<BodyLoad> bl;
   for (int f = 0; f < motion.nframe(); ++f) {
     setCoordinatesAndSpeeds(model, so.data(), motion.q.row(f).transpose(), motion.u.row(f).transpose());

@@ -5,6 +5,7 @@
 //              a_min <= a_m <= a_max,  c_min <= c_k <= c_max
 // with F_m(a) = a * activeMax_m (OpenSim's rigid-tendon convention) or, with the paper's
 // force bounds, F_m(a) = passive_m + a * activeMax_m. Derivation in docs/static_optimization.md.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,8 @@ class StaticOptimizer {
   const PathData& paths() const { return paths_; }
   const std::vector<BoundActuator>& actuators() const { return actuators_; }
   const std::vector<int>& rows() const { return rows_; }
+  /// Muscles solved in fiber-tendon equilibrium (SoTendon::Compliant and a compliant tendon).
+  int compliantMuscleCount() const { return static_cast<int>(std::count(compliant_.begin(), compliant_.end(), 1)); }
   /// Sum over muscles and actuators of the generalized force on each coordinate at the
   /// last solution (ncoord) — equals tau on the driven rows when feasible.
   Eigen::VectorXd suppliedGeneralizedForce() const;
